@@ -1,0 +1,1 @@
+# Google Benchmark programs; each reports ratios within one run.

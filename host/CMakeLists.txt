@@ -1,0 +1,53 @@
+find_package(Boost 1.74 REQUIRED COMPONENTS filesystem)
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# The SDK: header-only, the only headers a plugin includes.
+add_library(gambench_sdk INTERFACE)
+add_library(gambench::sdk ALIAS gambench_sdk)
+target_include_directories(gambench_sdk INTERFACE
+  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>"
+  "$<BUILD_INTERFACE:${GAMBENCH_GENERATED_INCLUDE_DIR}>"
+  "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
+target_compile_features(gambench_sdk INTERFACE cxx_std_20)
+target_link_libraries(gambench_sdk INTERFACE Boost::headers)
+set_target_properties(gambench_sdk PROPERTIES EXPORT_NAME sdk)
+
+# The commit, regenerated at every build (results record it).
+set(GIT_INFO_CPP "${CMAKE_CURRENT_BINARY_DIR}/generated/git_info.cpp")
+add_custom_target(gambench_git_info
+  COMMAND "${CMAKE_COMMAND}" -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DINPUT=${CMAKE_CURRENT_SOURCE_DIR}/src/core/git_info.cpp.in -DOUTPUT=${GIT_INFO_CPP}
+          -P "${PROJECT_SOURCE_DIR}/cmake/git_info.cmake"
+  BYPRODUCTS "${GIT_INFO_CPP}"
+  COMMENT "Recording git commit")
+
+# The host core: everything but main(), linked by the executable and the tests.
+# Never links Bullet or libtorch.
+add_library(gambench_host STATIC
+  src/core/atomic_file.cpp
+  src/core/config_loader.cpp
+  src/core/experiment.cpp
+  src/core/plugin_registry.cpp
+  src/core/result_tables.cpp
+  src/core/run_metadata.cpp
+  src/core/statistics.cpp
+  src/core/suggest.cpp
+  "${GIT_INFO_CPP}")
+add_dependencies(gambench_host gambench_git_info)
+target_include_directories(gambench_host PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/src")
+target_link_libraries(gambench_host PUBLIC gambench::sdk Boost::filesystem tomlplusplus::tomlplusplus
+                                           nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+target_compile_definitions(gambench_host PUBLIC "GAMBENCH_PLUGIN_BUILD_TYPE=\"$<CONFIG>\"")
+gambench_set_warnings(gambench_host)
+
+add_executable(gambench
+  src/cli/main.cpp
+  src/cli/check_command.cpp
+  src/cli/plugins_command.cpp
+  src/cli/text_columns.cpp)
+target_link_libraries(gambench PRIVATE gambench_host CLI11::CLI11)
+gambench_set_warnings(gambench)
+# Beside the plugins/ folder, so the host finds the build's plugins without configuration.
+set_target_properties(gambench PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")

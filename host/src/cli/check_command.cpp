@@ -1,0 +1,54 @@
+// gambench check: validate an experiment file against the loaded plugins and show
+// the cells it expands to, without running anything.
+#include <iostream>
+
+#include "cli/command.hpp"
+#include "cli/text_columns.hpp"
+#include "core/experiment.hpp"
+
+namespace gambench::cli {
+namespace {
+
+struct CheckOptions {
+  std::filesystem::path file;
+  bool smoke = false;
+  std::vector<std::string> overrides;
+};
+
+int check_experiment(const GlobalOptions& options, const CheckOptions& check) {
+  const host::PluginRegistry registry = load_plugins(options);
+  const host::Experiment experiment = host::load_experiment(check.file, registry, check.smoke, check.overrides);
+  const std::size_t cells = experiment.variants.size() * experiment.training_seeds.size();
+  std::cout << check.file.string() << ": ok" << (experiment.smoke ? " (smoke scale)" : "") << "\n"
+            << "experiment '" << experiment.name << "': " << experiment.variants.size() << " variant(s) x "
+            << experiment.training_seeds.size() << " training seed(s) = " << cells << " cell(s); "
+            << experiment.tasks.size() << " task(s); " << experiment.noise_seeds.size()
+            << " noise seed(s) per task grid; " << experiment.demos_per_task << " demos per task; observation "
+            << experiment.observation << "\n\n";
+  TextColumns table({"VARIANT", "LABEL", "POLICY", "NON-DEFAULT CONFIG"});
+  for (const auto& variant : experiment.variants) {
+    std::string changed;
+    for (const auto& entry : variant.config.entries()) {
+      if (entry.origin == "default") continue;
+      if (!changed.empty()) changed += "\n";
+      changed += entry.name + " (" + entry.origin + ")";
+    }
+    table.add({variant.id + (variant.id == experiment.reference ? " *" : ""), variant.label, variant.policy,
+               changed.empty() ? "-" : changed});
+  }
+  std::cout << table.render() << "* reference row\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+void add_check_command(CLI::App& app, const GlobalOptions& options, Runner& run) {
+  auto* command = app.add_subcommand("check", "validate an experiment file and list the cells it expands to");
+  auto check = std::make_shared<CheckOptions>();
+  command->add_option("file", check->file, "experiment TOML file")->required();
+  command->add_flag("--smoke", check->smoke, "apply the file's [smoke] scale");
+  command->add_option("--set", check->overrides, "key=value override for every variant's config (repeatable)");
+  command->callback([&options, &run, check] { run = [&options, check] { return check_experiment(options, *check); }; });
+}
+
+}  // namespace gambench::cli

@@ -1,0 +1,28 @@
+// The pieces every subcommand shares: global options, exit codes, plugin loading.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/plugin_registry.hpp"
+
+namespace gambench::cli {
+
+enum ExitCode : int { kExitOk = 0, kExitRunFailure = 1, kExitUsage = 2 };
+
+struct GlobalOptions {
+  std::vector<std::filesystem::path> plugin_dirs;
+};
+
+// Scans the build's plugin folder, GAMBENCH_PLUGIN_PATH and --plugin-dir.
+host::PluginRegistry load_plugins(const GlobalOptions& options);
+
+// Each subcommand registers itself and, when chosen, sets `run`.
+using Runner = std::function<int()>;
+void add_plugins_command(CLI::App& app, const GlobalOptions& options, Runner& run);
+void add_check_command(CLI::App& app, const GlobalOptions& options, Runner& run);
+
+}  // namespace gambench::cli

@@ -1,0 +1,49 @@
+// gambench: the host program. Exit codes: 0 ok, 1 run failure, 2 usage or config error.
+#include <exception>
+#include <iostream>
+
+#include "cli/command.hpp"
+#include "core/config_loader.hpp"
+
+namespace gambench::cli {
+
+host::PluginRegistry load_plugins(const GlobalOptions& options) {
+  host::PluginRegistry registry;
+  registry.scan(host::PluginRegistry::search_path(options.plugin_dirs));
+  return registry;
+}
+
+}  // namespace gambench::cli
+
+int main(int argc, char** argv) {
+  using namespace gambench::cli;
+  CLI::App app{"gambench: benchmark robot action representations on Bullet tasks"};
+  app.require_subcommand(1);
+  app.fallthrough();
+  GlobalOptions options;
+  app.add_option("--plugin-dir", options.plugin_dirs, "extra folder to load plugins from (repeatable)");
+
+  Runner run;
+  add_plugins_command(app, options, run);
+  add_check_command(app, options, run);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return kExitUsage;
+  }
+  try {
+    return run();
+  } catch (const gambench::host::ConfigErrors& e) {
+    std::cerr << e.what() << "\n";
+    return kExitUsage;
+  } catch (const std::exception& e) {
+    std::cerr << "gambench: " << e.what() << "\n";
+    return kExitRunFailure;
+  }
+}

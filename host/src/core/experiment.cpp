@@ -1,0 +1,206 @@
+#include "core/experiment.hpp"
+
+#include <set>
+
+#include "core/config_loader.hpp"
+#include "core/suggest.hpp"
+
+namespace gambench::host {
+namespace {
+
+ConfigSchema experiment_schema() {
+  ConfigSchema schema;
+  schema.add({"name", ValueKind::string, std::nullopt, {}, {}, {}, "experiment name, used for results/<name>/"});
+  schema.string("title", "", "table caption");
+  schema.add({"tasks", ValueKind::string_list, std::nullopt, {}, {}, {}, "task plugins, the table's columns"});
+  schema.add({"reference", ValueKind::string, std::nullopt, {}, {}, {}, "variant id the other rows are tested against"});
+  schema.choice("observation", "state", {"rgb", "state"}, "what policies observe");
+  schema.add({"training_seeds", ValueKind::integer_list, ConfigValue{std::vector<std::int64_t>{0, 1, 2}}, 0.0, {}, {},
+              "one cell per variant and training seed"});
+  schema.add({"noise_seeds", ValueKind::integer_list, ConfigValue{std::vector<std::int64_t>{0, 1, 2}}, 0.0, {}, {},
+              "evaluation repeats each task's grid once per noise seed"});
+  return schema;
+}
+
+ConfigSchema data_schema() {
+  ConfigSchema schema;
+  schema.integer("demos_per_task", 50, 1.0, {}, "expert demonstrations collected per task");
+  schema.integer("seed", 1000, 0.0, {}, "seed of the demonstration episodes");
+  return schema;
+}
+
+ConfigSchema smoke_schema() {
+  ConfigSchema schema;
+  schema.add({"training_seeds", ValueKind::integer_list, ConfigValue{std::vector<std::int64_t>{0}}, 0.0, {}, {},
+              "training seeds at --smoke"});
+  schema.add({"noise_seeds", ValueKind::integer_list, ConfigValue{std::vector<std::int64_t>{0}}, 0.0, {}, {},
+              "noise seeds at --smoke"});
+  schema.integer("demos_per_task", 5, 1.0, {}, "demonstrations per task at --smoke");
+  schema.add({"set", ValueKind::string_list, ConfigValue{std::vector<std::string>{}}, {}, {}, {},
+              "key=value overrides applied to every variant at --smoke"});
+  return schema;
+}
+
+ConfigSchema variant_schema() {
+  ConfigSchema schema;
+  schema.add({"id", ValueKind::string, std::nullopt, {}, {}, {}, "row key"});
+  schema.string("label", "", "row label (default: the id)");
+  schema.add({"policy", ValueKind::string, std::nullopt, {}, {}, {}, "policy plugin name"});
+  return schema;
+}
+
+const std::vector<std::string> kTopLevelKeys = {"experiment", "data", "smoke", "variant"};
+
+std::vector<std::string> names_of(const PluginRegistry& plugins, PluginKind kind) {
+  std::vector<std::string> names;
+  for (const auto& record : plugins.plugins()) {
+    if (record.kind == kind) names.push_back(record.name);
+  }
+  return names;
+}
+
+std::string unknown_plugin(PluginKind kind, const std::string& name, const PluginRegistry& plugins) {
+  const auto known = names_of(plugins, kind);
+  std::string message = std::string("unknown ") + to_string(kind) + " plugin '" + name + "'";
+  if (auto guess = nearest(name, known)) {
+    message += " (did you mean '" + *guess + "'?)";
+  } else if (known.empty()) {
+    message += " (no " + std::string(to_string(kind)) + " plugin is loaded; see 'gambench plugins')";
+  } else {
+    message += " (loaded: ";
+    for (std::size_t i = 0; i < known.size(); ++i) message += (i ? ", " : "") + known[i];
+    message += ")";
+  }
+  return message;
+}
+
+// The sub-table `key` of table, or an empty table; a non-table is reported.
+toml::table section(const toml::table& root, const std::string& key, std::vector<ConfigDiagnostic>& diagnostics) {
+  const toml::node* node = root.get(key);
+  if (node == nullptr) return {};
+  if (!node->is_table()) {
+    diagnostics.push_back({location_of(*node), "'" + key + "' must be a table ([" + key + "])"});
+    return {};
+  }
+  return *node->as_table();
+}
+
+}  // namespace
+
+Experiment load_experiment(const std::filesystem::path& path, const PluginRegistry& plugins, bool smoke,
+                           const std::vector<std::string>& overrides) {
+  const toml::table root = parse_toml_file(path);
+  const std::string file_location = path.string() + ":1:1";
+  std::vector<ConfigDiagnostic> diagnostics;
+
+  for (auto&& [key, node] : root) {
+    const std::string name(key.str());
+    bool known = false;
+    for (const auto& top : kTopLevelKeys) known = known || top == name;
+    if (!known) {
+      std::string message = "unknown top-level key '" + name + "'";
+      if (auto guess = nearest(name, kTopLevelKeys)) message += " (did you mean '" + *guess + "'?)";
+      diagnostics.push_back({location_of(key.source()), message});
+    }
+  }
+
+  Experiment experiment;
+  experiment.source = path;
+  experiment.smoke = smoke;
+  const Config meta = validate_table(section(root, "experiment", diagnostics), experiment_schema(),
+                                     file_location, "[experiment]", diagnostics);
+  const Config data = validate_table(section(root, "data", diagnostics), data_schema(), file_location, "[data]",
+                                     diagnostics);
+  const Config smoke_config = validate_table(section(root, "smoke", diagnostics), smoke_schema(), file_location,
+                                             "[smoke]", diagnostics);
+  if (!meta.contains("name") || !meta.contains("tasks") || !meta.contains("reference")) {
+    throw_if_any(std::move(diagnostics));
+  }
+  experiment.name = meta.string("name");
+  experiment.title = meta.string("title");
+  experiment.tasks = meta.string_list("tasks");
+  experiment.reference = meta.string("reference");
+  experiment.observation = meta.string("observation");
+  experiment.training_seeds = meta.integer_list("training_seeds");
+  experiment.noise_seeds = meta.integer_list("noise_seeds");
+  experiment.demos_per_task = data.integer("demos_per_task");
+  experiment.data_seed = data.integer("seed");
+  if (smoke) {
+    experiment.training_seeds = smoke_config.integer_list("training_seeds");
+    experiment.noise_seeds = smoke_config.integer_list("noise_seeds");
+    experiment.demos_per_task = smoke_config.integer("demos_per_task");
+  }
+
+  const toml::node* tasks_node = root.at_path("experiment.tasks").node();
+  if (experiment.tasks.empty()) {
+    diagnostics.push_back({location_of(*tasks_node), "'tasks' lists no task"});
+  }
+  for (std::size_t i = 0; i < experiment.tasks.size(); ++i) {
+    if (plugins.find(PluginKind::task, experiment.tasks[i]) == nullptr) {
+      diagnostics.push_back({location_of(*tasks_node->as_array()->get(i)),
+                             unknown_plugin(PluginKind::task, experiment.tasks[i], plugins)});
+    }
+  }
+  if (experiment.training_seeds.empty()) diagnostics.push_back({file_location, "no training seed"});
+  if (experiment.noise_seeds.empty()) diagnostics.push_back({file_location, "no noise seed"});
+
+  const toml::node* variants_node = root.get("variant");
+  const toml::array* variants = variants_node != nullptr ? variants_node->as_array() : nullptr;
+  if (variants == nullptr || variants->empty() || !variants->is_array_of_tables()) {
+    diagnostics.push_back({variants_node != nullptr ? location_of(*variants_node) : file_location,
+                           "expected one or more [[variant]] tables"});
+    throw_if_any(std::move(diagnostics));
+  }
+
+  std::set<std::string> ids;
+  for (const toml::node& element : *variants) {
+    const toml::table& table = *element.as_table();
+    const std::string where = location_of(table);
+    toml::table without_config = table;
+    without_config.erase("config");
+    const Config fields = validate_table(without_config, variant_schema(), where, "[[variant]]", diagnostics);
+    if (!fields.contains("id") || !fields.contains("policy")) continue;
+
+    ExperimentVariant variant;
+    variant.id = fields.string("id");
+    variant.label = fields.string("label").empty() ? variant.id : fields.string("label");
+    variant.policy = fields.string("policy");
+    if (!ids.insert(variant.id).second) {
+      diagnostics.push_back({location_of(*table.get("id")), "duplicate variant id '" + variant.id + "'"});
+    }
+    const PluginRecord* record = plugins.find(PluginKind::policy, variant.policy);
+    if (record == nullptr) {
+      diagnostics.push_back({location_of(*table.get("policy")), unknown_plugin(PluginKind::policy, variant.policy, plugins)});
+      continue;
+    }
+    const std::string subject = "policy '" + variant.policy + "' (variant '" + variant.id + "')";
+    toml::table config_table;
+    if (const toml::node* config_node = table.get("config")) {
+      if (config_node->is_table()) {
+        config_table = *config_node->as_table();
+      } else {
+        diagnostics.push_back({location_of(*config_node), "'config' must be a table"});
+      }
+    }
+    variant.config = validate_table(config_table, record->schema, where, subject, diagnostics);
+    if (smoke) {
+      for (const auto& assignment : smoke_config.string_list("set")) {
+        apply_override(variant.config, record->schema, assignment, subject + " from [smoke] set", diagnostics);
+      }
+    }
+    for (const auto& assignment : overrides) {
+      apply_override(variant.config, record->schema, assignment, subject, diagnostics);
+    }
+    experiment.variants.push_back(std::move(variant));
+  }
+  if (!ids.empty() && !ids.contains(experiment.reference)) {
+    std::vector<std::string> known(ids.begin(), ids.end());
+    std::string message = "reference '" + experiment.reference + "' is not a variant id";
+    if (auto guess = nearest(experiment.reference, known)) message += " (did you mean '" + *guess + "'?)";
+    diagnostics.push_back({location_of(*root.at_path("experiment.reference").node()), message});
+  }
+  throw_if_any(std::move(diagnostics));
+  return experiment;
+}
+
+}  // namespace gambench::host

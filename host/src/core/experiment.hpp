@@ -1,0 +1,45 @@
+// An experiment file: which policy variants to train (with which configs and seeds),
+// on which demonstrations, evaluated on which tasks. One file per paper table.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <gambench/config.hpp>
+
+#include "core/plugin_registry.hpp"
+
+namespace gambench::host {
+
+struct ExperimentVariant {
+  std::string id;      // row key, e.g. "gam_no_saf"
+  std::string label;   // row label in tables, e.g. "w/o SAF"
+  std::string policy;  // plugin name
+  Config config;       // validated against the plugin's schema, overrides applied
+};
+
+struct Experiment {
+  std::filesystem::path source;
+  bool smoke = false;
+  std::string name;
+  std::string title;
+  std::vector<std::string> tasks;
+  std::string reference;    // variant id every other row is compared with
+  std::string observation;  // "rgb" or "state"
+  std::vector<std::int64_t> training_seeds;
+  std::vector<std::int64_t> noise_seeds;
+  std::int64_t demos_per_task = 0;
+  std::int64_t data_seed = 0;
+  std::vector<ExperimentVariant> variants;
+};
+
+// Parses and checks an experiment file against the loaded plugins. `overrides` are
+// "key=value" assignments applied to every variant's config after the file's own
+// (and, with smoke, after the file's [smoke] set). Throws ConfigErrors listing every
+// problem with file:line:column.
+Experiment load_experiment(const std::filesystem::path& path, const PluginRegistry& plugins, bool smoke,
+                           const std::vector<std::string>& overrides);
+
+}  // namespace gambench::host

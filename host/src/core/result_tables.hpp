@@ -1,0 +1,31 @@
+// Result tables as people and programs read them: Markdown, CSV, JSON.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/run_metadata.hpp"
+
+namespace gambench::host {
+
+// "90.0 [59.6, 98.2] (10)": success rate in percent, its Wilson 95% interval, trials.
+std::string format_rate_cell(std::int64_t successes, std::int64_t trials);
+
+struct TextTable {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;  // each as long as header
+};
+
+// A GitHub-flavoured Markdown table (cells with '|' are escaped).
+std::string render_markdown(const TextTable& table);
+// RFC 4180 CSV: fields with commas, quotes or newlines are quoted.
+std::string render_csv(const TextTable& table);
+
+// Writes {"context": ..., "data": ...} atomically.
+void write_json_result(const std::filesystem::path& path, const RunContext& context, const nlohmann::json& data);
+
+}  // namespace gambench::host

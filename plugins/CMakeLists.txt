@@ -1,0 +1,1 @@
+# Task plugins link plugins/tasks/sim; policy plugins link plugins/policies/core.

@@ -1,0 +1,5 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+add_subdirectory(plugins)
+add_subdirectory(unit)
+add_subdirectory(integration)

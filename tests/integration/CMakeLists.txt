@@ -1,0 +1,21 @@
+add_executable(host_integration_tests
+  host/plugin_loading_test.cpp
+  host/experiment_file_test.cpp
+  host/cli_test.cpp)
+target_link_libraries(host_integration_tests PRIVATE gambench_host GTest::gtest_main)
+target_compile_definitions(host_integration_tests PRIVATE
+  "GAMBENCH_TEST_FIXTURE_PLUGIN_DIR=\"${GAMBENCH_TEST_FIXTURE_PLUGIN_DIR}\""
+  "GAMBENCH_TEST_BROKEN_PLUGIN_DIR=\"${GAMBENCH_TEST_BROKEN_PLUGIN_DIR}\""
+  "GAMBENCH_EXECUTABLE=\"$<TARGET_FILE:gambench>\"")
+add_dependencies(host_integration_tests gambench fixture_policy fixture_task
+  broken_missing_manifest broken_wrong_abi_version broken_wrong_struct_size broken_fingerprint_mismatch
+  broken_throwing_create broken_duplicate_a broken_duplicate_b broken_unresolved_symbol)
+gambench_set_warnings(host_integration_tests)
+gtest_discover_tests(host_integration_tests PROPERTIES LABELS integration)
+
+# The SDK installed to a scratch prefix, the example plugin built against it with
+# find_package(gambench), and loaded by the installed host.
+add_test(NAME out_of_tree_example_plugin
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree_example.sh"
+          "${CMAKE_BINARY_DIR}" "${PROJECT_SOURCE_DIR}/examples/nearest_neighbour_policy" "${CMAKE_BUILD_TYPE}")
+set_tests_properties(out_of_tree_example_plugin PROPERTIES LABELS integration TIMEOUT 600)

@@ -1,0 +1,114 @@
+// The gambench executable as a user runs it: exit codes and what it prints.
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CommandRun {
+  int exit_code;
+  std::string output;  // stdout and stderr
+};
+
+CommandRun run(const std::string& arguments) {
+  const std::string command = std::string(GAMBENCH_EXECUTABLE) + " " + arguments + " 2>&1";
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (pipe == nullptr) throw std::runtime_error("popen failed");
+  std::string output;
+  std::array<char, 4096> buffer;
+  while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) output += buffer.data();
+  const int status = ::pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+TEST(Cli, NoSubcommandIsAUsageError) {
+  const CommandRun r = run("");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(contains(r.output, "A subcommand is required")) << r.output;
+}
+
+TEST(Cli, HelpExitsZero) {
+  const CommandRun r = run("--help");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_TRUE(contains(r.output, "plugins")) << r.output;
+  EXPECT_TRUE(contains(r.output, "check")) << r.output;
+}
+
+TEST(Cli, PluginsShowsEachBrokenPluginRefusedAtItsStage) {
+  const CommandRun r = run(std::string("plugins --plugin-dir ") + GAMBENCH_TEST_BROKEN_PLUGIN_DIR);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  for (const char* stage : {"missing_symbol", "abi_mismatch", "fingerprint_mismatch", "create_failed",
+                            "duplicate_name", "dlopen"}) {
+    EXPECT_TRUE(contains(r.output, stage)) << stage << " not shown:\n" << r.output;
+  }
+  EXPECT_TRUE(contains(r.output, "Refused (8)")) << r.output;
+}
+
+TEST(Cli, PluginsJsonListsLoadedPlugins) {
+  const CommandRun r = run(std::string("plugins --json --plugin-dir ") + GAMBENCH_TEST_FIXTURE_PLUGIN_DIR);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "\"name\": \"fixture_policy\"")) << r.output;
+  EXPECT_TRUE(contains(r.output, "\"kind\": \"task\"")) << r.output;
+}
+
+class CliCheck : public ::testing::Test {
+ protected:
+  fs::path write(const std::string& text) {
+    const fs::path path = fs::temp_directory_path() / "gambench_cli_check.toml";
+    std::ofstream(path) << text;
+    return path;
+  }
+  std::string fixture_dir() { return std::string(" --plugin-dir ") + GAMBENCH_TEST_FIXTURE_PLUGIN_DIR; }
+};
+
+const char* kExperiment = R"([experiment]
+name = "cli"
+tasks = ["fixture_task"]
+reference = "a"
+
+[[variant]]
+id = "a"
+policy = "fixture_policy"
+config = { horizon = 4 }
+)";
+
+TEST_F(CliCheck, ValidFileIsSummarised) {
+  const CommandRun r = run("check " + write(kExperiment).string() + fixture_dir());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "1 variant(s) x 3 training seed(s) = 3 cell(s)")) << r.output;
+  EXPECT_TRUE(contains(r.output, "horizon (")) << r.output;
+}
+
+TEST_F(CliCheck, MisspelledKeyExitsTwoWithLocationAndSuggestion) {
+  std::string text = kExperiment;
+  text.replace(text.find("reference"), 9, "refrence");
+  const fs::path path = write(text);
+  const CommandRun r = run("check " + path.string() + fixture_dir());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(contains(r.output, path.string() + ":4:1: unknown key 'refrence' for [experiment] (did you mean "
+                                                 "'reference'?)"))
+      << r.output;
+}
+
+TEST_F(CliCheck, MalformedTomlExitsTwoWithLocation) {
+  const fs::path path = write("[experiment\nname = 1\n");
+  const CommandRun r = run("check " + path.string() + fixture_dir());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(contains(r.output, path.string() + ":1:")) << r.output;
+  EXPECT_TRUE(contains(r.output, "TOML syntax error")) << r.output;
+}
+
+TEST_F(CliCheck, BadSetExitsTwo) {
+  const CommandRun r = run("check " + write(kExperiment).string() + fixture_dir() + " --set model.width=-3");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(contains(r.output, "--set model.width=-3: key 'model.width' must be >= 1")) << r.output;
+}
+
+}  // namespace

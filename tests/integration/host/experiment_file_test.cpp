@@ -1,0 +1,141 @@
+#include "core/experiment.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+
+#include "core/config_loader.hpp"
+
+namespace gambench::host {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* kValid = R"([experiment]
+name = "fixture_ablation"
+tasks = ["fixture_task"]
+reference = "full"
+training_seeds = [0, 1]
+
+[data]
+demos_per_task = 10
+
+[smoke]
+demos_per_task = 2
+set = ["train.steps=3"]
+
+[[variant]]
+id = "full"
+label = "Full"
+policy = "fixture_policy"
+[variant.config]
+horizon = 30
+model.width = 32
+
+[[variant]]
+id = "no_vel"
+policy = "fixture_policy"
+config = { horizon = 30, train.vel_loss = false }
+)";
+
+class ExperimentFile : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { registry_.scan({GAMBENCH_TEST_FIXTURE_PLUGIN_DIR}); }
+  fs::path write(const std::string& text) {
+    const fs::path path = fs::temp_directory_path() /
+                          ("gambench_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+                           ".toml");
+    std::ofstream(path) << text;
+    return path;
+  }
+  // Loads text and returns the error lines with the file name replaced by "F".
+  std::string errors_of(const std::string& text, const std::vector<std::string>& overrides = {}) {
+    const fs::path path = write(text);
+    try {
+      load_experiment(path, registry_, false, overrides);
+    } catch (const ConfigErrors& e) {
+      std::string out = e.what();
+      for (auto pos = out.find(path.string()); pos != std::string::npos; pos = out.find(path.string())) {
+        out.replace(pos, path.string().size(), "F");
+      }
+      return out;
+    }
+    return "";
+  }
+  static std::string replace(std::string text, const std::string& from, const std::string& to) {
+    const auto pos = text.find(from);
+    if (pos == std::string::npos) throw std::runtime_error("fixture text lacks " + from);
+    return text.replace(pos, from.size(), to);
+  }
+  static PluginRegistry registry_;
+};
+
+PluginRegistry ExperimentFile::registry_;
+
+TEST_F(ExperimentFile, ValidFileExpandsToVariantsWithValidatedConfigs) {
+  const Experiment e = load_experiment(write(kValid), registry_, false, {});
+  EXPECT_EQ(e.name, "fixture_ablation");
+  ASSERT_EQ(e.variants.size(), 2u);
+  EXPECT_EQ(e.variants[0].label, "Full");
+  EXPECT_EQ(e.variants[1].label, "no_vel");  // defaults to the id
+  EXPECT_EQ(e.variants[0].config.integer("model.width"), 32);
+  EXPECT_FALSE(e.variants[1].config.boolean("train.vel_loss"));
+  EXPECT_EQ(e.training_seeds, (std::vector<std::int64_t>{0, 1}));
+  EXPECT_EQ(e.noise_seeds, (std::vector<std::int64_t>{0, 1, 2}));  // the default
+  EXPECT_EQ(e.demos_per_task, 10);
+}
+
+TEST_F(ExperimentFile, SmokeScaleAppliesItsSectionAndOverrides) {
+  const Experiment e = load_experiment(write(kValid), registry_, true, {"train.learning_rate=0.5"});
+  EXPECT_TRUE(e.smoke);
+  EXPECT_EQ(e.demos_per_task, 2);
+  EXPECT_EQ(e.training_seeds, (std::vector<std::int64_t>{0}));
+  for (const auto& v : e.variants) {
+    EXPECT_EQ(v.config.integer("train.steps"), 3);
+    EXPECT_EQ(v.config.real("train.learning_rate"), 0.5);
+  }
+}
+
+TEST_F(ExperimentFile, MisspelledPluginKeyCitesLineColumnAndSuggests) {
+  EXPECT_EQ(errors_of(replace(kValid, "model.width = 32", "model.widht = 32")),
+            "F:20:7: unknown key 'model.widht' for policy 'fixture_policy' (variant 'full') (did you mean "
+            "'model.width'?)");
+}
+
+TEST_F(ExperimentFile, MisspelledSectionKeySuggests) {
+  EXPECT_EQ(errors_of(replace(kValid, "training_seeds", "training_seed")),
+            "F:5:1: unknown key 'training_seed' for [experiment] (did you mean 'training_seeds'?)");
+}
+
+TEST_F(ExperimentFile, MisspelledTopLevelTableSuggests) {
+  EXPECT_EQ(errors_of(replace(kValid, "[data]", "[dta]")), "F:7:2: unknown top-level key 'dta' (did you mean 'data'?)");
+}
+
+TEST_F(ExperimentFile, UnknownPluginsAreNamedWithSuggestions) {
+  EXPECT_EQ(errors_of(replace(kValid, "[\"fixture_task\"]", "[\"fixture_tsak\"]")),
+            "F:3:10: unknown task plugin 'fixture_tsak' (did you mean 'fixture_task'?)");
+  EXPECT_EQ(errors_of(replace(kValid, "policy = \"fixture_policy\"\n[variant", "policy = \"gam\"\n[variant")),
+            "F:17:10: unknown policy plugin 'gam' (loaded: fixture_policy)");
+}
+
+TEST_F(ExperimentFile, ReferenceMustBeAVariant) {
+  EXPECT_EQ(errors_of(replace(kValid, "reference = \"full\"", "reference = \"fulll\"")),
+            "F:4:13: reference 'fulll' is not a variant id (did you mean 'full'?)");
+}
+
+TEST_F(ExperimentFile, DuplicateVariantIdIsRefused) {
+  EXPECT_EQ(errors_of(replace(kValid, "id = \"no_vel\"", "id = \"full\"")), "F:23:6: duplicate variant id 'full'");
+}
+
+TEST_F(ExperimentFile, BadOverrideNamesTheArgument) {
+  EXPECT_EQ(errors_of(kValid, {"model.width=0"}),
+            "--set model.width=0: key 'model.width' must be >= 1\n--set model.width=0: key 'model.width' must be >= 1");
+}
+
+TEST_F(ExperimentFile, MissingVariantsAreReported) {
+  const std::string text = std::string(kValid).substr(0, std::string(kValid).find("[[variant]]"));
+  EXPECT_EQ(errors_of(text), "F:1:1: expected one or more [[variant]] tables");
+}
+
+}  // namespace
+}  // namespace gambench::host

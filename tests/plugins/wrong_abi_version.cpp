@@ -1,0 +1,9 @@
+// A manifest from a future SDK: the loader must stop after reading abi_version.
+#include <gambench/plugin.hpp>
+
+namespace {
+const gambench::PluginManifest manifest{gambench::kAbiVersion + 998, sizeof(gambench::PluginManifest),
+                                        gambench::PluginKind::policy, "future_policy", "built for ABI 999",
+                                        GAMBENCH_BUILD_FINGERPRINT, nullptr, nullptr};
+}
+BOOST_DLL_ALIAS(manifest, gambench_manifest)
