@@ -46,6 +46,7 @@ add_executable(gambench
   src/cli/main.cpp
   src/cli/check_command.cpp
   src/cli/plugins_command.cpp
+  src/cli/saf_command.cpp
   src/cli/text_columns.cpp)
 target_link_libraries(gambench PRIVATE gambench_host CLI11::CLI11)
 gambench_set_warnings(gambench)

@@ -1,1 +1,2 @@
 # Task plugins link plugins/tasks/sim; policy plugins link plugins/policies/core.
+add_subdirectory(policies)

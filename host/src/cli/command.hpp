@@ -24,5 +24,6 @@ host::PluginRegistry load_plugins(const GlobalOptions& options);
 using Runner = std::function<int()>;
 void add_plugins_command(CLI::App& app, const GlobalOptions& options, Runner& run);
 void add_check_command(CLI::App& app, const GlobalOptions& options, Runner& run);
+void add_saf_command(CLI::App& app, Runner& run);
 
 }  // namespace gambench::cli

@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   Runner run;
   add_plugins_command(app, options, run);
   add_check_command(app, options, run);
+  add_saf_command(app, run);
 
   try {
     app.parse(argc, argv);

@@ -1,0 +1,51 @@
+// gambench saf: Schema-Affine Factorization of a user's trajectory CSV. The maths lives
+// in the libtorch policy core, so the host runs the gambench-saf tool built beside it
+// rather than linking libtorch itself.
+#include <boost/dll/runtime_symbol_info.hpp>
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+#include <cerrno>
+#include <cstring>
+#include <unistd.h>
+
+#include "cli/command.hpp"
+
+namespace gambench::cli {
+namespace {
+
+struct SafOptions {
+  std::string in, out;
+  bool inverse = false;
+};
+
+int run_saf_tool(const SafOptions& options) {
+  boost::dll::fs::error_code ec;
+  const std::filesystem::path tool =
+      std::filesystem::path(boost::dll::program_location(ec).parent_path().string()) / "gambench-saf";
+  if (ec || !std::filesystem::exists(tool)) {
+    throw std::runtime_error("gambench-saf not found beside the gambench executable (" + tool.string() +
+                             "); it is built with the policy plugins");
+  }
+  std::vector<std::string> arguments = {tool.string(), "--in", options.in, "--out", options.out};
+  if (options.inverse) arguments.push_back("--inverse");
+  std::vector<char*> argv;
+  for (auto& argument : arguments) argv.push_back(argument.data());
+  argv.push_back(nullptr);
+  ::execv(tool.c_str(), argv.data());
+  throw std::runtime_error("cannot run " + tool.string() + ": " + std::strerror(errno));
+}
+
+}  // namespace
+
+void add_saf_command(CLI::App& app, Runner& run) {
+  auto* command = app.add_subcommand(
+      "saf", "Schema-Affine Factorization of a trajectory CSV (x,y,z,rx,ry,rz,gripper per row): prints mu, U, sigma");
+  auto options = std::make_shared<SafOptions>();
+  command->add_option("--in", options->in, "input CSV")->required();
+  command->add_option("--out", options->out, "output CSV (canonical shape, with the frame in '# saf' lines)")->required();
+  command->add_flag("--inverse", options->inverse, "map a canonical CSV written by 'gambench saf' back to the world");
+  command->callback([&run, options] { run = [options] { return run_saf_tool(*options); }; });
+}
+
+}  // namespace gambench::cli

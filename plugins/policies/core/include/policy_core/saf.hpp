@@ -1,0 +1,53 @@
+// Schema-Affine Factorization (paper §3.3.2, DESIGN §6): a chunk of T waypoints
+// (position 3, rotation vector 3, gripper 1) factors into a frame (mu, U, sigma) and a
+// canonical shape that is invariant to rotating, translating and scaling the chunk.
+#pragma once
+
+#include <torch/torch.h>
+
+namespace gambench::policy_core {
+
+inline constexpr int64_t kWaypointDims = 7;  // position 3, rotation vector 3, gripper 1
+
+struct SafOptions {
+  // Floor of sigma (metres): a stationary chunk (the gripper closing) would divide by 0.
+  double sigma_floor = 1e-3;
+  // Two eigenvalues closer than this fraction of the largest count as equal: the
+  // eigenvectors are then not unique and the completion rules below decide the frame.
+  double eigen_gap = 1e-6;
+};
+
+struct SafFrame {
+  torch::Tensor mu;     // (B, 3) centroid of the positions
+  torch::Tensor basis;  // (B, 3, 3) U, columns are the principal axes, det +1
+  torch::Tensor sigma;  // (B) RMS distance to mu, floored
+};
+
+struct SafResult {
+  SafFrame frame;
+  torch::Tensor canonical;  // (B, T, 7): U^T (p - mu) / sigma, U^T o R, gripper unchanged
+};
+
+// The frame of each chunk, computed in double precision. The basis is unique:
+//  - axes ordered by descending eigenvalue of the positions' scatter matrix;
+//  - each axis' sign from the chunk itself: the sign of the third moment of the
+//    positions along it, else of the chunk's displacement, else of its first
+//    off-centre point; the third axis is u1 x u2 so det U = +1;
+//  - where eigenvalues coincide (straight, planar-isotropic or stationary chunks) the
+//    free axes are completed from, in order, the chunk's displacement, its first
+//    point and the axes of its first orientation, projected onto the free subspace.
+// None of these rules look at the world axes, so the canonical shape stays invariant.
+SafFrame saf_frame(const torch::Tensor& chunks, const SafOptions& options = {});  // (B, T, 7)
+
+// Canonical shape of chunks in a given frame, and its inverse; both differentiable.
+torch::Tensor canonicalize(const torch::Tensor& chunks, const SafFrame& frame);
+torch::Tensor decanonicalize(const torch::Tensor& canonical, const SafFrame& frame);
+
+SafResult saf(const torch::Tensor& chunks, const SafOptions& options = {});
+
+// z_pose (B, 10) = mu (3), U as continuous 6-D (6), sigma (1); and back (U by
+// Gram-Schmidt, sigma floored), so a predicted z_pose always gives a valid frame.
+torch::Tensor frame_to_zpose(const SafFrame& frame);
+SafFrame zpose_to_frame(const torch::Tensor& zpose, double sigma_floor = SafOptions{}.sigma_floor);
+
+}  // namespace gambench::policy_core

@@ -1,0 +1,153 @@
+#include "policy_core/saf.hpp"
+
+#include <gtest/gtest.h>
+
+#include "policy_core/rotation.hpp"
+#include "test_chunks.hpp"
+
+namespace gambench::policy_core {
+namespace {
+
+using test::f64;
+using torch::indexing::Ellipsis;
+using torch::indexing::Slice;
+
+double max_abs(const torch::Tensor& t) { return t.abs().max().item<double>(); }
+
+// Compares canonical shapes: positions and gripper exactly, rotations as rotations.
+void expect_same_canonical(const torch::Tensor& a, const torch::Tensor& b, double tolerance, const std::string& what) {
+  EXPECT_LT(max_abs(a.index({Ellipsis, Slice(0, 3)}) - b.index({Ellipsis, Slice(0, 3)})), tolerance) << what;
+  EXPECT_LT(test::rotation_difference(a.index({Ellipsis, Slice(3, 6)}), b.index({Ellipsis, Slice(3, 6)})), tolerance)
+      << what;
+  EXPECT_LT(max_abs(a.index({Ellipsis, 6}) - b.index({Ellipsis, 6})), 1e-15) << what;
+}
+
+struct NamedChunk {
+  std::string name;
+  torch::Tensor chunk;
+};
+
+std::vector<NamedChunk> chunks_of_every_kind() {
+  torch::Generator generator = at::detail::createCPUGenerator(11);
+  return {{"curved", test::curved_chunk(30, generator)},
+          {"straight", test::straight_chunk(30)},
+          {"planar", test::planar_chunk(30)},
+          {"circle", test::circle_chunk(30)},
+          {"stationary", test::stationary_chunk(30)}};
+}
+
+TEST(Saf, CanonicalShapeIsInvariantToRotationTranslationAndScale) {
+  torch::Generator generator = at::detail::createCPUGenerator(5);
+  const auto rotations = test::random_rotations(20, generator);
+  for (const auto& [name, chunk] : chunks_of_every_kind()) {
+    const auto reference = saf(chunk).canonical;
+    for (int64_t i = 0; i < rotations.size(0); ++i) {
+      const double scale = name == "stationary" ? 1.0 : 0.3 + 2.0 * torch::rand({1}, generator, f64()).item<double>();
+      const auto translation = torch::randn({3}, generator, f64());
+      const auto moved = test::transform_chunk(chunk, rotations[i], scale, translation);
+      expect_same_canonical(saf(moved).canonical, reference, 1e-5, name + " #" + std::to_string(i));
+    }
+  }
+}
+
+TEST(Saf, FrameMovesWithTheChunk) {
+  torch::Generator generator = at::detail::createCPUGenerator(9);
+  const auto chunk = test::curved_chunk(30, generator);
+  const auto rotation = test::random_rotations(1, generator)[0];
+  const auto translation = torch::tensor({0.5, -0.2, 0.1}, f64());
+  const SafFrame a = saf_frame(chunk);
+  const SafFrame b = saf_frame(test::transform_chunk(chunk, rotation, 2.0, translation));
+  EXPECT_LT(max_abs(b.mu[0] - (2.0 * rotation.matmul(a.mu[0]) + translation)), 1e-12);
+  EXPECT_LT(max_abs(b.basis[0] - rotation.matmul(a.basis[0])), 1e-9);
+  EXPECT_NEAR(b.sigma[0].item<double>(), 2.0 * a.sigma[0].item<double>(), 1e-12);
+}
+
+TEST(Saf, BasisIsOrthonormalAndProper) {
+  for (const auto& [name, chunk] : chunks_of_every_kind()) {
+    const auto u = saf_frame(chunk).basis[0];
+    EXPECT_LT(max_abs(u.matmul(u.transpose(0, 1)) - torch::eye(3, f64())), 1e-12) << name;
+    EXPECT_NEAR(torch::linalg::det(u).item<double>(), 1.0, 1e-12) << name;
+  }
+}
+
+TEST(Saf, InverseReconstructsTheChunk) {
+  for (const auto& [name, chunk] : chunks_of_every_kind()) {
+    const SafResult result = saf(chunk);
+    const auto back = decanonicalize(result.canonical, result.frame);
+    EXPECT_LT(max_abs(back.index({Ellipsis, Slice(0, 3)}) - chunk.index({Ellipsis, Slice(0, 3)})), 1e-12) << name;
+    EXPECT_LT(test::rotation_difference(back.index({Ellipsis, Slice(3, 6)}), chunk.index({Ellipsis, Slice(3, 6)})),
+              1e-12)
+        << name;
+  }
+}
+
+TEST(Saf, CanonicalPositionsAreCentredWithUnitRmsAndPrincipalAxesInOrder) {
+  torch::Generator generator = at::detail::createCPUGenerator(2);
+  const auto canonical = saf(test::curved_chunk(30, generator)).canonical;
+  const auto p = canonical[0].index({Slice(), Slice(0, 3)});
+  EXPECT_LT(max_abs(p.mean(0)), 1e-12);
+  EXPECT_NEAR(p.pow(2).sum(-1).mean().item<double>(), 1.0, 1e-12);
+  const auto spread = p.pow(2).mean(0);  // variance along each canonical axis
+  EXPECT_GT(spread[0].item<double>(), spread[1].item<double>());
+  EXPECT_GT(spread[1].item<double>(), spread[2].item<double>());
+  const auto scatter = p.transpose(0, 1).matmul(p);
+  EXPECT_LT(max_abs(scatter - torch::diag(torch::diag(scatter))), 1e-10);  // decorrelated
+}
+
+TEST(Saf, StationaryChunkFloorsSigmaAndStaysFinite) {
+  const SafOptions options;
+  const SafResult result = saf(test::stationary_chunk(30), options);
+  EXPECT_DOUBLE_EQ(result.frame.sigma[0].item<double>(), options.sigma_floor);
+  EXPECT_TRUE(torch::isfinite(result.canonical).all().item<bool>());
+  EXPECT_LT(max_abs(result.canonical.index({Ellipsis, Slice(0, 3)})), 1e-12);
+}
+
+TEST(Saf, GripperPassesThroughUnchanged) {
+  for (const auto& [name, chunk] : chunks_of_every_kind()) {
+    EXPECT_TRUE(torch::equal(saf(chunk).canonical.index({Ellipsis, 6}), chunk.index({Ellipsis, 6}))) << name;
+  }
+}
+
+TEST(Saf, ZposeRoundTripsAndPredictedZposeAlwaysGivesAValidFrame) {
+  torch::Generator generator = at::detail::createCPUGenerator(4);
+  const SafFrame frame = saf_frame(test::curved_chunk(30, generator));
+  const auto zpose = frame_to_zpose(frame);
+  ASSERT_EQ(zpose.sizes(), (std::vector<int64_t>{1, 10}));
+  const SafFrame back = zpose_to_frame(zpose);
+  EXPECT_LT(max_abs(back.basis - frame.basis), 1e-12);
+  EXPECT_LT(max_abs(back.mu - frame.mu), 1e-15);
+  const SafFrame noisy = zpose_to_frame(torch::randn({8, 10}, generator, f64()));
+  EXPECT_LT(max_abs(noisy.basis.matmul(noisy.basis.transpose(1, 2)) - torch::eye(3, f64())), 1e-12);
+  EXPECT_GE(noisy.sigma.min().item<double>(), SafOptions{}.sigma_floor);
+}
+
+TEST(Saf, BatchedFramesEqualOneAtATime) {
+  const auto chunks = chunks_of_every_kind();
+  std::vector<torch::Tensor> parts;
+  for (const auto& c : chunks) parts.push_back(c.chunk);
+  const auto batched = saf(torch::cat(parts, 0)).canonical;
+  for (std::size_t i = 0; i < chunks.size(); ++i) {
+    EXPECT_LT(max_abs(batched[static_cast<int64_t>(i)] - saf(chunks[i].chunk).canonical[0]), 1e-15) << chunks[i].name;
+  }
+}
+
+TEST(Saf, DecanonicalizeIsDifferentiableInTheFrame) {
+  torch::Generator generator = at::detail::createCPUGenerator(6);
+  const SafResult result = saf(test::curved_chunk(30, generator));
+  auto zpose = frame_to_zpose(result.frame).clone().requires_grad_(true);
+  decanonicalize(result.canonical, zpose_to_frame(zpose)).pow(2).sum().backward();
+  EXPECT_TRUE(torch::isfinite(zpose.grad()).all().item<bool>());
+  EXPECT_GT(zpose.grad().abs().sum().item<double>(), 0.0);
+}
+
+TEST(Saf, RejectsChunksOfTheWrongShapeNamingTheShape) {
+  try {
+    saf(torch::zeros({2, 30, 6}, f64()));
+    FAIL() << "expected invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), "saf_frame: expected chunks of shape (B, T, 7), got [2, 30, 6]");
+  }
+}
+
+}  // namespace
+}  // namespace gambench::policy_core
