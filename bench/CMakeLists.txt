@@ -1,1 +1,9 @@
-# Google Benchmark programs; each reports ratios within one run.
+# Google Benchmark programs; each reports ratios or per-item costs within one run.
+find_package(benchmark REQUIRED)
+
+if(TARGET gambench_policy_core)
+  add_executable(bench_policy_core policy_core_bench.cpp)
+  target_link_libraries(bench_policy_core PRIVATE gambench_policy_core benchmark::benchmark)
+  gambench_reuse_torch_pch(bench_policy_core)
+  gambench_set_warnings(bench_policy_core)
+endif()

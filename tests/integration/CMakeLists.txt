@@ -19,3 +19,6 @@ add_test(NAME out_of_tree_example_plugin
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree_example.sh"
           "${CMAKE_BINARY_DIR}" "${PROJECT_SOURCE_DIR}/examples/nearest_neighbour_policy" "${CMAKE_BUILD_TYPE}")
 set_tests_properties(out_of_tree_example_plugin PROPERTIES LABELS integration TIMEOUT 600)
+if(TARGET gambench-saf)
+  add_dependencies(host_integration_tests gambench-saf)
+endif()

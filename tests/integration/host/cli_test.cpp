@@ -1,5 +1,7 @@
 // The gambench executable as a user runs it: exit codes and what it prints.
 #include <array>
+#include <cmath>
+#include <sstream>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -109,6 +111,77 @@ TEST_F(CliCheck, BadSetExitsTwo) {
   const CommandRun r = run("check " + write(kExperiment).string() + fixture_dir() + " --set model.width=-3");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_TRUE(contains(r.output, "--set model.width=-3: key 'model.width' must be >= 1")) << r.output;
+}
+
+}  // namespace
+
+namespace {
+
+std::vector<std::vector<double>> read_rows(const fs::path& path) {
+  std::ifstream in(path);
+  std::vector<std::vector<double>> rows;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#' || line[0] == 'x') continue;
+    std::vector<double> row;
+    std::stringstream stream(line);
+    std::string field;
+    while (std::getline(stream, field, ',')) row.push_back(std::stod(field));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+class CliSaf : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / "gambench_cli_saf";
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+TEST_F(CliSaf, CanonicaliseThenInvertReproducesTheInput) {
+  {
+    std::ofstream out(dir_ / "chunk.csv");
+    out << "x,y,z,rx,ry,rz,gripper\n";
+    for (int t = 0; t < 30; ++t) {
+      const double s = t / 29.0;
+      out << 0.3 + 0.2 * s << "," << 0.1 * std::sin(3 * s) << "," << 0.1 + 0.05 * s * s * s << "," << 0.1 * s << ","
+          << 3.0 - 0.2 * s << "," << 0.5 << "," << (s < 0.5 ? 1 : -1) << "\n";
+    }
+  }
+  const CommandRun forward =
+      run("saf --in " + (dir_ / "chunk.csv").string() + " --out " + (dir_ / "canonical.csv").string());
+  ASSERT_EQ(forward.exit_code, 0) << forward.output;
+  EXPECT_TRUE(contains(forward.output, "mu:")) << forward.output;
+  EXPECT_TRUE(contains(forward.output, "sigma:")) << forward.output;
+  const CommandRun inverse = run("saf --inverse --in " + (dir_ / "canonical.csv").string() + " --out " +
+                                 (dir_ / "restored.csv").string());
+  ASSERT_EQ(inverse.exit_code, 0) << inverse.output;
+  const auto original = read_rows(dir_ / "chunk.csv");
+  const auto restored = read_rows(dir_ / "restored.csv");
+  ASSERT_EQ(original.size(), restored.size());
+  for (std::size_t t = 0; t < original.size(); ++t) {
+    for (std::size_t i = 0; i < 7; ++i) EXPECT_NEAR(original[t][i], restored[t][i], 1e-6) << "row " << t << " col " << i;
+  }
+}
+
+TEST_F(CliSaf, MalformedRowIsRefusedWithFileAndLine) {
+  std::ofstream(dir_ / "bad.csv") << "x,y,z,rx,ry,rz,gripper\n0,0,0,0,0,0,1\n0,0,0,0,0\n";
+  const CommandRun r = run("saf --in " + (dir_ / "bad.csv").string() + " --out " + (dir_ / "o.csv").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(contains(r.output, (dir_ / "bad.csv").string() + ":3: expected 7 columns")) << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "o.csv"));
+}
+
+TEST_F(CliSaf, InvertingAFileWithoutAFrameIsRefused) {
+  std::ofstream(dir_ / "plain.csv") << "0,0,0,0,0,0,1\n1,0,0,0,0,0,1\n";
+  const CommandRun r =
+      run("saf --inverse --in " + (dir_ / "plain.csv").string() + " --out " + (dir_ / "o.csv").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(contains(r.output, "no '# saf' frame lines")) << r.output;
 }
 
 }  // namespace
