@@ -1,0 +1,20 @@
+# The shared Bullet library of the task plugins: URDF loading, world, arm control,
+# contacts, rendering. No task logic. Static and position independent (see core).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
+find_package(urdfdom REQUIRED)
+find_package(assimp REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+
+add_library(gambench_sim STATIC
+  src/arm_controller.cpp
+  src/kinematics.cpp
+  src/widowx.cpp
+  src/urdf_model.cpp
+  src/world.cpp)
+target_include_directories(gambench_sim PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include"
+                                        PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src")
+target_include_directories(gambench_sim SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(gambench_sim PUBLIC Eigen3::Eigen PkgConfig::BULLET PRIVATE ${urdfdom_LIBRARIES} assimp::assimp)
+target_compile_definitions(gambench_sim PUBLIC "GAMBENCH_ASSET_DIR=\"${PROJECT_SOURCE_DIR}/assets\"")
+gambench_set_warnings(gambench_sim)
