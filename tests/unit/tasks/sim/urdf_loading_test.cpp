@@ -29,7 +29,7 @@ TEST(UrdfLoading, WidowXMatchesTheFile) {
   EXPECT_DOUBLE_EQ(model.link("upper_arm_link").inertial.mass, 0.43);
   EXPECT_EQ(model.joint("ee_gripper").type, JointType::fixed);
   EXPECT_EQ(model.link("gripper_link").visuals.size(), 1u);
-  EXPECT_TRUE(model.link("lower_forearm_link").visuals[0].rgba.isApprox(Vec4d(0.85, 0.35, 0.1, 1)));
+  EXPECT_TRUE(model.link("lower_forearm_link").visuals[0].rgba.isApprox(Vec4d(0.85, 0.35, 0.1, 1), 1e-6));  // urdfdom stores float
   for (std::size_t i = 0; i < model.joints.size(); ++i) EXPECT_EQ(model.joints[i].child, model.links[i + 1].name);
 }
 
