@@ -2,6 +2,8 @@ find_package(Boost 1.74 REQUIRED COMPONENTS filesystem)
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS CXX)
+find_package(PNG REQUIRED)
 
 # The SDK: header-only, the only headers a plugin includes.
 add_library(gambench_sdk INTERFACE)
@@ -28,9 +30,12 @@ add_custom_target(gambench_git_info
 add_library(gambench_host STATIC
   src/core/atomic_file.cpp
   src/core/config_loader.cpp
+  src/core/demo_file.cpp
   src/core/experiment.cpp
   src/core/plugin_registry.cpp
+  src/core/png_file.cpp
   src/core/result_tables.cpp
+  src/core/rollout.cpp
   src/core/run_metadata.cpp
   src/core/statistics.cpp
   src/core/suggest.cpp
@@ -38,13 +43,17 @@ add_library(gambench_host STATIC
 add_dependencies(gambench_host gambench_git_info)
 target_include_directories(gambench_host PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/src")
 target_link_libraries(gambench_host PUBLIC gambench::sdk Boost::filesystem tomlplusplus::tomlplusplus
-                                           nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+                                           nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} ${HDF5_CXX_LIBRARIES} PNG::PNG)
+target_include_directories(gambench_host SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(gambench_host PUBLIC "GAMBENCH_PLUGIN_BUILD_TYPE=\"$<CONFIG>\"")
 gambench_set_warnings(gambench_host)
 
 add_executable(gambench
   src/cli/main.cpp
   src/cli/check_command.cpp
+  src/cli/collect_command.cpp
+  src/cli/expert_command.cpp
+  src/cli/render_command.cpp
   src/cli/plugins_command.cpp
   src/cli/saf_command.cpp
   src/cli/text_columns.cpp)

@@ -1,1 +1,5 @@
 add_subdirectory(sim)
+add_subdirectory(put_spoon)
+add_subdirectory(put_carrot)
+add_subdirectory(stack_block)
+add_subdirectory(put_eggplant)

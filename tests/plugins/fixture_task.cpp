@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <stdexcept>
 
 #include <gambench/plugin.hpp>
 
@@ -17,6 +18,7 @@ class FixtureExpert final : public gambench::Expert {
   gambench::Action act(const gambench::Observation& observation) override;
   std::string strategy() const override { return "straight"; }
   double speed_scale() const override { return scale_; }
+  bool finished() const override { return false; }
 
  private:
   const FixtureTask& task_;
@@ -68,6 +70,7 @@ class FixtureTask final : public gambench::Task {
     return result;
   }
   std::unique_ptr<gambench::Expert> expert() override { return std::make_unique<FixtureExpert>(*this); }
+  gambench::Image render(int, int) override { throw std::runtime_error("fixture_task does not render"); }
   const gambench::Vec3& goal() const { return goal_; }
 
  private:

@@ -3,7 +3,8 @@ add_executable(host_unit_tests
   host/result_tables_test.cpp
   host/statistics_test.cpp
   host/suggest_test.cpp
-  host/fingerprint_test.cpp)
+  host/fingerprint_test.cpp
+  host/png_file_test.cpp)
 target_link_libraries(host_unit_tests PRIVATE gambench_host GTest::gtest_main)
 gambench_set_warnings(host_unit_tests)
 gtest_discover_tests(host_unit_tests PROPERTIES LABELS unit)

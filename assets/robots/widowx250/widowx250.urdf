@@ -100,8 +100,8 @@
   <link name="left_finger_link">
     <inertial><origin xyz="0.03 -0.005 0"/><mass value="0.03"/>
       <inertia ixx="0.000002" ixy="0" ixz="0" iyy="0.000008" iyz="0" izz="0.000008"/></inertial>
-    <visual><origin xyz="0.03 -0.005 0"/><geometry><box size="0.055 0.01 0.022"/></geometry><material name="pad"/></visual>
-    <collision><origin xyz="0.03 -0.005 0"/><geometry><box size="0.055 0.01 0.022"/></geometry></collision>
+    <visual><origin xyz="0.025 -0.005 0"/><geometry><box size="0.048 0.01 0.022"/></geometry><material name="pad"/></visual>
+    <collision><origin xyz="0.025 -0.005 0"/><geometry><box size="0.048 0.01 0.022"/></geometry></collision>
   </link>
 
   <joint name="right_finger" type="prismatic">
@@ -112,7 +112,7 @@
   <link name="right_finger_link">
     <inertial><origin xyz="0.03 0.005 0"/><mass value="0.03"/>
       <inertia ixx="0.000002" ixy="0" ixz="0" iyy="0.000008" iyz="0" izz="0.000008"/></inertial>
-    <visual><origin xyz="0.03 0.005 0"/><geometry><box size="0.055 0.01 0.022"/></geometry><material name="pad"/></visual>
-    <collision><origin xyz="0.03 0.005 0"/><geometry><box size="0.055 0.01 0.022"/></geometry></collision>
+    <visual><origin xyz="0.025 0.005 0"/><geometry><box size="0.048 0.01 0.022"/></geometry><material name="pad"/></visual>
+    <collision><origin xyz="0.025 0.005 0"/><geometry><box size="0.048 0.01 0.022"/></geometry></collision>
   </link>
 </robot>

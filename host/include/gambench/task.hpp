@@ -20,6 +20,8 @@ class Expert {
   virtual Action act(const Observation& observation) = 0;
   virtual std::string strategy() const = 0;
   virtual double speed_scale() const = 0;
+  // True once the demonstration is complete; a recorded demo ends here.
+  virtual bool finished() const = 0;
 };
 
 class Task {
@@ -39,6 +41,9 @@ class Task {
   virtual StepResult step(const Action& action) = 0;
   // The expert acts in this task's current episode; it lives no longer than the task.
   virtual std::unique_ptr<Expert> expert() = 0;
+  // The current scene from the task's camera at any size (videos); throws if this
+  // machine cannot render, with the reason.
+  virtual Image render(int width, int height) = 0;
 };
 
 }  // namespace gambench::inline GAMBENCH_ABI_NAMESPACE

@@ -25,5 +25,8 @@ using Runner = std::function<int()>;
 void add_plugins_command(CLI::App& app, const GlobalOptions& options, Runner& run);
 void add_check_command(CLI::App& app, const GlobalOptions& options, Runner& run);
 void add_saf_command(CLI::App& app, Runner& run);
+void add_expert_command(CLI::App& app, const GlobalOptions& options, Runner& run);
+void add_collect_command(CLI::App& app, const GlobalOptions& options, Runner& run);
+void add_render_command(CLI::App& app, const GlobalOptions& options, Runner& run);
 
 }  // namespace gambench::cli

@@ -27,6 +27,9 @@ int main(int argc, char** argv) {
   add_plugins_command(app, options, run);
   add_check_command(app, options, run);
   add_saf_command(app, run);
+  add_expert_command(app, options, run);
+  add_collect_command(app, options, run);
+  add_render_command(app, options, run);
 
   try {
     app.parse(argc, argv);

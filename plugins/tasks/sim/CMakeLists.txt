@@ -5,11 +5,11 @@ pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
 find_package(urdfdom REQUIRED)
 find_package(assimp REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
-find_package(PNG REQUIRED)
 
 add_library(gambench_sim STATIC
   src/arm_controller.cpp
   src/kinematics.cpp
+  src/pick_place_task.cpp
   src/renderer.cpp
   src/widowx.cpp
   src/urdf_model.cpp
@@ -17,12 +17,7 @@ add_library(gambench_sim STATIC
 target_include_directories(gambench_sim PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include"
                                         PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src")
 target_include_directories(gambench_sim SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
-target_link_libraries(gambench_sim PUBLIC Eigen3::Eigen PkgConfig::BULLET PRIVATE ${urdfdom_LIBRARIES} assimp::assimp PNG::PNG ${CMAKE_DL_LIBS})
+target_link_libraries(gambench_sim PUBLIC gambench::sdk Eigen3::Eigen PkgConfig::BULLET PRIVATE ${urdfdom_LIBRARIES} assimp::assimp ${CMAKE_DL_LIBS})
 target_compile_definitions(gambench_sim PUBLIC "GAMBENCH_ASSET_DIR=\"${PROJECT_SOURCE_DIR}/assets\"")
 gambench_set_warnings(gambench_sim)
 
-# sim-snapshot: a PNG of the WidowX over the table, through the EGL renderer.
-add_executable(sim-snapshot tools/snapshot.cpp)
-target_link_libraries(sim-snapshot PRIVATE gambench_sim)
-gambench_set_warnings(sim-snapshot)
-set_target_properties(sim-snapshot PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")

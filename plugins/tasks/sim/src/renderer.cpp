@@ -6,7 +6,6 @@
 #include <cstring>
 #include <dlfcn.h>
 #include <map>
-#include <png.h>
 #include <stdexcept>
 #include <tuple>
 
@@ -430,35 +429,6 @@ std::unique_ptr<Renderer> Renderer::create(std::string& error) {
   auto renderer = std::make_unique<EglRenderer>();
   if (!renderer->open(error)) return nullptr;
   return renderer;
-}
-
-void write_png(const std::filesystem::path& file, const RgbImage& image) {
-  if (image.width <= 0 || image.height <= 0 ||
-      image.rgb.size() != static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 3) {
-    throw std::invalid_argument("write_png: " + file.string() + ": image has no pixels or the wrong size");
-  }
-  const std::string temporary = file.string() + ".tmp";
-  FILE* out = std::fopen(temporary.c_str(), "wb");
-  if (out == nullptr) throw std::runtime_error("write_png: cannot write " + file.string());
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-  png_infop info = png ? png_create_info_struct(png) : nullptr;
-  if (png == nullptr || info == nullptr || setjmp(png_jmpbuf(png))) {
-    png_destroy_write_struct(&png, &info);
-    std::fclose(out);
-    std::filesystem::remove(temporary);
-    throw std::runtime_error("write_png: libpng failed writing " + file.string());
-  }
-  png_init_io(png, out);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 8,
-               PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_write_info(png, info);
-  for (int y = 0; y < image.height; ++y) {
-    png_write_row(png, const_cast<png_bytep>(&image.rgb[static_cast<std::size_t>(y) * image.width * 3]));
-  }
-  png_write_end(png, nullptr);
-  png_destroy_write_struct(&png, &info);
-  std::fclose(out);
-  std::filesystem::rename(temporary, file);
 }
 
 }  // namespace gambench::sim

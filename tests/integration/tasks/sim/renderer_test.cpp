@@ -96,34 +96,6 @@ TEST(Renderer, APointOnTheOpticalAxisLandsOnThePrincipalPoint) {
   EXPECT_GT(right.rgb[static_cast<std::size_t>((30 * camera.width + 26) * 3)], 200);
 }
 
-TEST(Renderer, PngHasTheImageSize) {
-  RgbImage image;
-  image.width = 5;
-  image.height = 3;
-  image.rgb.assign(45, 128);
-  const auto path = std::filesystem::temp_directory_path() / "gambench_renderer_test.png";
-  write_png(path, image);
-  std::ifstream in(path, std::ios::binary);
-  std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  ASSERT_GT(bytes.size(), 24u);
-  EXPECT_EQ(std::string(bytes.begin() + 1, bytes.begin() + 4), "PNG");
-  EXPECT_EQ(bytes[19], 5);  // IHDR width (big-endian)
-  EXPECT_EQ(bytes[23], 3);  // IHDR height
-  std::filesystem::remove(path);
-}
-
-TEST(Renderer, WrongSizedImageIsRefusedNamingTheFile) {
-  RgbImage image;
-  image.width = 4;
-  image.height = 4;
-  try {
-    write_png("/tmp/x.png", image);
-    FAIL() << "expected invalid_argument";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("/tmp/x.png"), std::string::npos);
-  }
-}
-
 TEST(Camera, ResizingScalesTheIntrinsics) {
   Camera camera;
   const Camera small = camera.resized(96, 72);

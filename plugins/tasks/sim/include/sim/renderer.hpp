@@ -57,7 +57,4 @@ class Renderer {
   virtual std::string description() const = 0;  // GL vendor, renderer, version
 };
 
-// Writes an 8-bit RGB PNG; throws std::runtime_error naming the file on failure.
-void write_png(const std::filesystem::path& file, const RgbImage& image);
-
 }  // namespace gambench::sim

@@ -1,0 +1,95 @@
+// gambench collect: expert demonstrations of one task into an HDF5 file. Failed
+// demonstrations are discarded and counted; the file is written atomically at the end.
+#include <chrono>
+#include <iostream>
+
+#include "cli/command.hpp"
+#include "core/demo_file.hpp"
+#include "core/plugin_registry.hpp"
+#include "core/rollout.hpp"
+#include "core/run_metadata.hpp"
+
+namespace gambench::cli {
+namespace {
+
+struct CollectOptions {
+  std::string task;
+  int episodes = 50;
+  std::filesystem::path out;
+  std::uint64_t seed = 0;
+  int image_size = 0;
+  std::vector<std::string> overrides;
+};
+
+int collect(const GlobalOptions& options, const CollectOptions& collect) {
+  const host::PluginRegistry registry = load_plugins(options);
+  std::vector<std::string> overrides = collect.overrides;
+  overrides.push_back("image_size=" + std::to_string(collect.image_size));
+  auto task = host::make_task(registry, collect.task, overrides);
+  const TaskInfo info = task->info();
+  Dataset dataset;
+  int attempts = 0, discarded = 0;
+  const auto start = std::chrono::steady_clock::now();
+  // Give up after three times the requested number of attempts: an expert that fails
+  // that often has a bug, and its data would not be trustworthy anyway.
+  while (static_cast<int>(dataset.demos.size()) < collect.episodes && attempts < 3 * collect.episodes) {
+    const std::uint64_t seed = collect.seed + static_cast<std::uint64_t>(attempts++);
+    Demo demo;
+    const auto outcome = host::run_expert_episode(*task, task->random_episode(seed), seed, &demo);
+    if (!outcome.error.empty()) throw std::runtime_error("task '" + collect.task + "': " + outcome.error);
+    if (outcome.success) {
+      dataset.demos.push_back(std::move(demo));
+    } else {
+      ++discarded;
+    }
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double eta = elapsed / attempts * std::max(0, collect.episodes - static_cast<int>(dataset.demos.size()));
+    std::cerr << "\rcollect " << collect.task << ": " << dataset.demos.size() << "/" << collect.episodes << " demos, "
+              << discarded << " discarded, " << static_cast<int>(elapsed) << " s, eta " << static_cast<int>(eta) << " s   "
+              << std::flush;
+  }
+  std::cerr << "\n";
+  if (static_cast<int>(dataset.demos.size()) < collect.episodes) {
+    throw std::runtime_error("task '" + collect.task + "': only " + std::to_string(dataset.demos.size()) + " of " +
+                             std::to_string(collect.episodes) + " demonstrations succeeded in " +
+                             std::to_string(attempts) + " attempts; nothing written");
+  }
+  host::DemoFileInfo file_info;
+  file_info.task = info.name;
+  file_info.instruction = info.instruction;
+  file_info.env_args = {{"control_hz", info.control_hz}, {"physics_hz", info.physics_hz},
+                        {"max_steps", info.max_steps},   {"image_size", collect.image_size}};
+  file_info.metadata = {{"git_commit", host::git_commit()},
+                        {"build_fingerprint", host::PluginRegistry::host_fingerprint()},
+                        {"seed", collect.seed},
+                        {"attempts", attempts},
+                        {"discarded", discarded}};
+  host::write_demo_file(collect.out, file_info, dataset);
+  std::size_t steps = 0;
+  for (const auto& demo : dataset.demos) steps += demo.actions.size();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::cout << "wrote " << collect.out.string() << ": " << dataset.demos.size() << " demos (" << steps << " steps), "
+            << discarded << " of " << attempts << " attempts discarded ("
+            << (attempts ? 100.0 * (attempts - discarded) / attempts : 0.0) << "% expert success), " << wall << " s\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+void add_collect_command(CLI::App& app, const GlobalOptions& options, Runner& run) {
+  auto* command = app.add_subcommand("collect", "record expert demonstrations of a task to HDF5");
+  auto collect_options = std::make_shared<CollectOptions>();
+  command->add_option("--task", collect_options->task, "task plugin name")->required();
+  command->add_option("--episodes", collect_options->episodes, "successful demonstrations to keep")
+      ->check(CLI::Range(1, 100000));
+  command->add_option("--out", collect_options->out, "output .hdf5 file")->required();
+  command->add_option("--seed", collect_options->seed, "seed of the first demonstration episode");
+  command->add_option("--image-size", collect_options->image_size, "square RGB frames to record (0: state only)")
+      ->check(CLI::Range(0, 1024));
+  command->add_option("--set", collect_options->overrides, "task config override key=value (repeatable)");
+  command->callback([&options, &run, collect_options] {
+    run = [&options, collect_options] { return collect(options, *collect_options); };
+  });
+}
+
+}  // namespace gambench::cli

@@ -1,0 +1,361 @@
+#include "core/demo_file.hpp"
+
+#include <H5Cpp.h>
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+namespace gambench::host {
+namespace {
+
+using Matrix = std::vector<double>;  // row-major rows x cols
+
+const H5::StrType& string_type() {
+  static const H5::StrType type(H5::PredType::C_S1, H5T_VARIABLE);
+  return type;
+}
+
+void write_string(H5::H5Object& object, const std::string& name, const std::string& value) {
+  object.createAttribute(name, string_type(), H5::DataSpace(H5S_SCALAR)).write(string_type(), value);
+}
+
+void write_number(H5::H5Object& object, const std::string& name, double value) {
+  object.createAttribute(name, H5::PredType::NATIVE_DOUBLE, H5::DataSpace(H5S_SCALAR))
+      .write(H5::PredType::NATIVE_DOUBLE, &value);
+}
+
+void write_integer(H5::H5Object& object, const std::string& name, std::int64_t value) {
+  object.createAttribute(name, H5::PredType::NATIVE_INT64, H5::DataSpace(H5S_SCALAR))
+      .write(H5::PredType::NATIVE_INT64, &value);
+}
+
+template <typename T>
+void write_dataset(H5::Group& group, const std::string& name, const std::vector<hsize_t>& dims, const T* data,
+                   const H5::PredType& memory, const H5::PredType& file) {
+  H5::DataSpace space(static_cast<int>(dims.size()), dims.data());
+  H5::DSetCreatPropList properties;
+  if (dims.size() == 4) {  // images: chunk per frame and compress
+    const std::array<hsize_t, 4> chunk = {1, dims[1], dims[2], dims[3]};
+    properties.setChunk(4, chunk.data());
+    properties.setDeflate(4);
+  }
+  group.createDataSet(name, file, space, properties).write(data, memory);
+}
+
+void write_matrix(H5::Group& group, const std::string& name, const Matrix& values, std::size_t cols,
+                  const H5::PredType& file_type = H5::PredType::IEEE_F32LE) {
+  const std::vector<hsize_t> dims = {values.size() / cols, cols};
+  write_dataset(group, name, dims, values.data(), H5::PredType::NATIVE_DOUBLE, file_type);
+}
+
+struct Reader {
+  std::filesystem::path path;
+  H5::H5File file;
+
+  [[noreturn]] void fail(const std::string& what) const { throw DemoFileError(path.string() + ": " + what); }
+
+  bool exists(const std::string& name) const {
+    // nameExists fails on a missing intermediate group; walk the path.
+    std::string prefix;
+    std::stringstream stream(name);
+    std::string part;
+    while (std::getline(stream, part, '/')) {
+      if (part.empty()) continue;
+      prefix += "/" + part;
+      if (!file.nameExists(prefix)) return false;
+    }
+    return true;
+  }
+
+  // A dataset as doubles, with its dimensions; a missing one is named.
+  Matrix read(const std::string& name, std::vector<hsize_t>& dims) const {
+    if (!exists(name)) fail("missing dataset " + name);
+    H5::DataSet set = file.openDataSet(name);
+    H5::DataSpace space = set.getSpace();
+    dims.assign(static_cast<std::size_t>(space.getSimpleExtentNdims()), 0);
+    space.getSimpleExtentDims(dims.data());
+    std::size_t count = 1;
+    for (hsize_t d : dims) count *= d;
+    Matrix values(count);
+    set.read(values.data(), H5::PredType::NATIVE_DOUBLE);
+    return values;
+  }
+
+  Matrix read_columns(const std::string& name, std::size_t rows, std::size_t cols) const {
+    std::vector<hsize_t> dims;
+    Matrix values = read(name, dims);
+    if (dims.size() != 2 || dims[0] != rows || dims[1] != cols) {
+      std::string shape;
+      for (hsize_t d : dims) shape += (shape.empty() ? "" : "x") + std::to_string(d);
+      fail("dataset " + name + " has shape " + shape + ", expected " + std::to_string(rows) + "x" + std::to_string(cols));
+    }
+    return values;
+  }
+
+  std::optional<std::string> string_attribute(const H5::H5Object& object, const std::string& name) const {
+    if (!object.attrExists(name)) return std::nullopt;
+    H5::Attribute attribute = object.openAttribute(name);
+    std::string value;
+    attribute.read(attribute.getStrType(), value);
+    return value;
+  }
+
+  std::optional<double> number_attribute(const H5::H5Object& object, const std::string& name) const {
+    if (!object.attrExists(name)) return std::nullopt;
+    double value = 0;
+    object.openAttribute(name).read(H5::PredType::NATIVE_DOUBLE, &value);
+    return value;
+  }
+};
+
+}  // namespace
+
+std::string to_json(const EpisodeSpec& spec) {
+  nlohmann::json parameters = nlohmann::json::object();
+  for (const auto& p : spec.parameters) parameters[p.name] = p.value;
+  return nlohmann::json{{"task", spec.task},
+                        {"index", spec.index},
+                        {"seed", spec.seed},
+                        {"parameters", parameters},
+                        {"shift", {{"kind", static_cast<int>(spec.shift.kind)}, {"magnitude", spec.shift.magnitude}}}}
+      .dump();
+}
+
+EpisodeSpec episode_spec_from_json(const std::string& text) {
+  const auto j = nlohmann::json::parse(text);
+  EpisodeSpec spec;
+  spec.task = j.at("task").get<std::string>();
+  spec.index = j.at("index").get<std::uint32_t>();
+  spec.seed = j.at("seed").get<std::uint64_t>();
+  for (const auto& [name, value] : j.at("parameters").items()) spec.parameters.push_back({name, value.get<double>()});
+  spec.shift.kind = static_cast<ShiftKind>(j.at("shift").at("kind").get<int>());
+  spec.shift.magnitude = j.at("shift").at("magnitude").get<double>();
+  return spec;
+}
+
+void write_demo_file(const std::filesystem::path& path, const DemoFileInfo& info, const Dataset& dataset) {
+  H5::Exception::dontPrint();
+  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+  const std::string temporary = path.string() + ".tmp." + std::to_string(::getpid());
+  try {
+    H5::H5File file(temporary, H5F_ACC_TRUNC);
+    H5::Group data = file.createGroup("/data");
+    std::int64_t total = 0;
+    for (const auto& demo : dataset.demos) total += static_cast<std::int64_t>(demo.actions.size());
+    write_string(data, "task", info.task);
+    write_string(data, "instruction", info.instruction);
+    write_string(data, "action_convention", "absolute");
+    write_string(data, "macros_image_convention", "top_row_first");
+    write_string(data, "problem_info", nlohmann::json{{"language_instruction", info.instruction}}.dump());
+    write_string(data, "env_args", info.env_args.dump());
+    write_string(data, "gambench", info.metadata.dump());
+    write_integer(data, "num_demos", static_cast<std::int64_t>(dataset.demos.size()));
+    write_integer(data, "total", total);
+    for (std::size_t d = 0; d < dataset.demos.size(); ++d) {
+      const Demo& demo = dataset.demos[d];
+      const std::size_t n = demo.actions.size();
+      if (demo.observations.size() != n) {
+        throw DemoFileError(path.string() + ": demo " + std::to_string(d) + " has " +
+                            std::to_string(demo.observations.size()) + " observations for " + std::to_string(n) +
+                            " actions");
+      }
+      H5::Group group = data.createGroup("demo_" + std::to_string(d));
+      write_integer(group, "num_samples", static_cast<std::int64_t>(n));
+      write_string(group, "episode_spec", to_json(demo.spec));
+      write_integer(group, "seed", static_cast<std::int64_t>(demo.spec.seed));
+      write_string(group, "strategy", demo.strategy);
+      write_number(group, "speed_scale", demo.speed_scale);
+      write_number(group, "control_hz", demo.control_hz);
+      Matrix actions, ee_pos, ee_ori, gripper, joints, objects;
+      std::vector<std::string> object_names;
+      for (std::size_t i = 0; i < n; ++i) {
+        const Action& a = demo.actions[i];
+        actions.insert(actions.end(), {a.position[0], a.position[1], a.position[2], a.rotation[0], a.rotation[1],
+                                       a.rotation[2], a.gripper});
+        const Observation& o = demo.observations[i];
+        ee_pos.insert(ee_pos.end(), o.proprio.end_effector.position.begin(), o.proprio.end_effector.position.end());
+        ee_ori.insert(ee_ori.end(), o.proprio.end_effector.rotation.begin(), o.proprio.end_effector.rotation.end());
+        gripper.push_back(o.proprio.gripper);
+        joints.insert(joints.end(), o.proprio.joint_positions.begin(), o.proprio.joint_positions.end());
+        for (const auto& object : o.objects) {
+          objects.insert(objects.end(), object.pose.position.begin(), object.pose.position.end());
+          objects.insert(objects.end(), object.pose.rotation.begin(), object.pose.rotation.end());
+          if (i == 0) object_names.push_back(object.name);
+        }
+      }
+      write_matrix(group, "actions", actions, 7);
+      H5::Group obs = group.createGroup("obs");
+      write_matrix(obs, "ee_pos", ee_pos, 3, H5::PredType::IEEE_F64LE);
+      write_matrix(obs, "ee_ori", ee_ori, 3, H5::PredType::IEEE_F64LE);
+      write_matrix(obs, "gripper_states", gripper, 1);
+      const std::size_t joint_count = n > 0 ? demo.observations[0].proprio.joint_positions.size() : 0;
+      if (joint_count > 0) write_matrix(obs, "joint_states", joints, joint_count);
+      if (!object_names.empty()) {
+        write_matrix(obs, "object_state", objects, 6 * object_names.size(), H5::PredType::IEEE_F64LE);
+        std::string names;
+        for (const auto& name : object_names) names += (names.empty() ? "" : ",") + name;
+        write_string(obs, "object_names", names);
+      }
+      if (n > 0 && !demo.observations[0].rgb.empty()) {
+        const Image& first = demo.observations[0].rgb;
+        std::vector<std::uint8_t> frames;
+        frames.reserve(n * first.rgb.size());
+        for (const auto& o : demo.observations) {
+          if (o.rgb.width != first.width || o.rgb.height != first.height) {
+            throw DemoFileError(path.string() + ": demo " + std::to_string(d) + " changes image size");
+          }
+          frames.insert(frames.end(), o.rgb.rgb.begin(), o.rgb.rgb.end());
+        }
+        write_dataset(obs, "agentview_rgb",
+                      {n, static_cast<hsize_t>(first.height), static_cast<hsize_t>(first.width), 3}, frames.data(),
+                      H5::PredType::NATIVE_UINT8, H5::PredType::STD_U8LE);
+      }
+    }
+    file.close();
+  } catch (const H5::Exception& e) {
+    std::filesystem::remove(temporary);
+    throw DemoFileError(path.string() + ": HDF5 error while writing: " + e.getDetailMsg());
+  } catch (...) {
+    std::filesystem::remove(temporary);
+    throw;
+  }
+  std::filesystem::rename(temporary, path);
+}
+
+Dataset read_demo_file(const std::filesystem::path& path) {
+  H5::Exception::dontPrint();
+  if (!std::filesystem::is_regular_file(path)) throw DemoFileError(path.string() + ": no such file");
+  Reader reader{path, {}};
+  try {
+    if (!H5::H5File::isHdf5(path.string())) throw DemoFileError(path.string() + ": not an HDF5 file");
+    reader.file.openFile(path.string(), H5F_ACC_RDONLY);
+  } catch (const H5::Exception& e) {
+    throw DemoFileError(path.string() + ": cannot open (truncated or corrupt?): " + e.getDetailMsg());
+  }
+  try {
+    if (!reader.exists("/data")) reader.fail("missing group /data (not a robomimic/LIBERO demonstration file)");
+    H5::Group data = reader.file.openGroup("/data");
+    const std::string convention = reader.string_attribute(data, "action_convention").value_or("delta");
+    const bool delta = convention == "delta";
+    const bool upside_down = reader.string_attribute(data, "macros_image_convention").value_or("") == "opengl";
+    std::string instruction = reader.string_attribute(data, "instruction").value_or("");
+    if (instruction.empty()) {
+      if (auto info = reader.string_attribute(data, "problem_info")) {
+        instruction = nlohmann::json::parse(*info).value("language_instruction", "");
+      }
+    }
+    const std::string task = reader.string_attribute(data, "task").value_or("");
+    std::vector<std::string> demo_names;
+    for (hsize_t i = 0; i < data.getNumObjs(); ++i) {
+      const std::string name = data.getObjnameByIdx(i);
+      if (name.rfind("demo_", 0) == 0) demo_names.push_back(name);
+    }
+    std::sort(demo_names.begin(), demo_names.end(), [](const std::string& a, const std::string& b) {
+      return std::stol(a.substr(5)) < std::stol(b.substr(5));
+    });
+    if (demo_names.empty()) reader.fail("/data holds no demo_<i> groups");
+
+    Dataset dataset;
+    for (const auto& name : demo_names) {
+      const std::string base = "/data/" + name;
+      std::vector<hsize_t> dims;
+      const Matrix actions = reader.read(base + "/actions", dims);
+      if (dims.size() != 2 || dims[1] != 7) reader.fail("dataset " + base + "/actions must be N x 7");
+      const std::size_t n = dims[0];
+      const Matrix ee_pos = reader.read_columns(base + "/obs/ee_pos", n, 3);
+      const Matrix ee_ori = reader.read_columns(base + "/obs/ee_ori", n, 3);
+      std::vector<hsize_t> gdims;
+      const Matrix gripper = reader.read(base + "/obs/gripper_states", gdims);
+      if (gdims.size() != 2 || gdims[0] != n) reader.fail("dataset " + base + "/obs/gripper_states must have N rows");
+      Matrix joints;
+      std::vector<hsize_t> jdims;
+      if (reader.exists(base + "/obs/joint_states")) joints = reader.read(base + "/obs/joint_states", jdims);
+      Matrix objects;
+      std::vector<hsize_t> odims;
+      std::vector<std::string> object_names;
+      if (reader.exists(base + "/obs/object_state")) {
+        objects = reader.read(base + "/obs/object_state", odims);
+        H5::Group obs = reader.file.openGroup(base + "/obs");
+        std::stringstream names(reader.string_attribute(obs, "object_names").value_or(""));
+        std::string item;
+        while (std::getline(names, item, ',')) object_names.push_back(item);
+      }
+      std::vector<hsize_t> idims;
+      Matrix frames;
+      if (reader.exists(base + "/obs/agentview_rgb")) {
+        frames = reader.read(base + "/obs/agentview_rgb", idims);
+        if (idims.size() != 4 || idims[0] != n || idims[3] != 3) reader.fail("dataset " + base + "/obs/agentview_rgb must be N x H x W x 3");
+      }
+
+      Demo demo;
+      demo.task = task;
+      demo.instruction = instruction;
+      demo.convention = delta ? ActionConvention::delta : ActionConvention::absolute;
+      H5::Group group = reader.file.openGroup(base);
+      if (auto spec = reader.string_attribute(group, "episode_spec")) demo.spec = episode_spec_from_json(*spec);
+      demo.strategy = reader.string_attribute(group, "strategy").value_or("");
+      demo.speed_scale = reader.number_attribute(group, "speed_scale").value_or(1.0);
+      demo.control_hz = reader.number_attribute(group, "control_hz").value_or(delta ? 20.0 : 5.0);
+      for (std::size_t i = 0; i < n; ++i) {
+        Observation o;
+        o.instruction = instruction;
+        for (int k = 0; k < 3; ++k) {
+          o.proprio.end_effector.position[static_cast<std::size_t>(k)] = ee_pos[3 * i + static_cast<std::size_t>(k)];
+          o.proprio.end_effector.rotation[static_cast<std::size_t>(k)] = ee_ori[3 * i + static_cast<std::size_t>(k)];
+        }
+        o.proprio.gripper = gripper[gdims[1] * i];
+        if (!joints.empty()) o.proprio.joint_positions.assign(joints.begin() + static_cast<std::ptrdiff_t>(jdims[1] * i),
+                                                             joints.begin() + static_cast<std::ptrdiff_t>(jdims[1] * (i + 1)));
+        for (std::size_t k = 0; k < object_names.size() && 6 * (k + 1) <= odims[1]; ++k) {
+          ObjectState object;
+          object.name = object_names[k];
+          for (int c = 0; c < 3; ++c) {
+            object.pose.position[static_cast<std::size_t>(c)] = objects[odims[1] * i + 6 * k + static_cast<std::size_t>(c)];
+            object.pose.rotation[static_cast<std::size_t>(c)] = objects[odims[1] * i + 6 * k + 3 + static_cast<std::size_t>(c)];
+          }
+          o.objects.push_back(object);
+        }
+        if (!frames.empty()) {
+          const std::size_t h = idims[1], w = idims[2], frame = h * w * 3;
+          o.rgb.width = static_cast<int>(w);
+          o.rgb.height = static_cast<int>(h);
+          o.rgb.rgb.resize(frame);
+          for (std::size_t y = 0; y < h; ++y) {
+            const std::size_t source_row = upside_down ? h - 1 - y : y;
+            for (std::size_t x = 0; x < w * 3; ++x) {
+              o.rgb.rgb[y * w * 3 + x] = static_cast<std::uint8_t>(frames[i * frame + source_row * w * 3 + x]);
+            }
+          }
+        }
+        demo.observations.push_back(std::move(o));
+        Action a;
+        if (delta) {
+          // Delta files: the absolute waypoint of step i is the pose observed at i + 1
+          // (the last step holds); robosuite's gripper is -1 open, +1 closed.
+          const std::size_t next = std::min(i + 1, n - 1);
+          for (int k = 0; k < 3; ++k) {
+            a.position[static_cast<std::size_t>(k)] = ee_pos[3 * next + static_cast<std::size_t>(k)];
+            a.rotation[static_cast<std::size_t>(k)] = ee_ori[3 * next + static_cast<std::size_t>(k)];
+          }
+          a.gripper = -actions[7 * i + 6];
+        } else {
+          for (int k = 0; k < 3; ++k) {
+            a.position[static_cast<std::size_t>(k)] = actions[7 * i + static_cast<std::size_t>(k)];
+            a.rotation[static_cast<std::size_t>(k)] = actions[7 * i + 3 + static_cast<std::size_t>(k)];
+          }
+          a.gripper = actions[7 * i + 6];
+        }
+        demo.actions.push_back(a);
+      }
+      demo.convention = ActionConvention::absolute;  // converted above
+      dataset.demos.push_back(std::move(demo));
+    }
+    return dataset;
+  } catch (const H5::Exception& e) {
+    reader.fail("HDF5 error while reading (truncated?): " + e.getDetailMsg());
+  }
+}
+
+}  // namespace gambench::host

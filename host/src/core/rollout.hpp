@@ -1,0 +1,46 @@
+// Episodes as the host runs them: task.reset -> (expert or policy) -> task.step until
+// the task says done. Every plugin call is guarded: an exception or a non-finite action
+// fails that episode with the message recorded, never the whole run.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <gambench/config.hpp>
+#include <gambench/dataset.hpp>
+#include <gambench/policy.hpp>
+#include <gambench/task.hpp>
+
+#include "core/plugin_registry.hpp"
+
+namespace gambench::host {
+
+struct EpisodeOutcome {
+  EpisodeSpec spec;
+  bool grasped = false;
+  bool success = false;         // at the final step
+  bool success_strict = false;  // at the final step
+  int steps = 0;
+  std::string failure_reason;  // the task's reason at the final step
+  std::string error;           // a plugin failure, if any (then success is false)
+  std::string strategy;        // expert episodes
+  double speed_scale = 1.0;
+};
+
+// A task plugin instance configured from its schema's defaults plus key=value overrides.
+std::shared_ptr<Task> make_task(const PluginRegistry& plugins, const std::string& name,
+                                const std::vector<std::string>& overrides);
+
+// The task's expert on one episode, to the task's last step. With `record`, the
+// observation/action pairs until the expert reports finished are stored in it.
+EpisodeOutcome run_expert_episode(Task& task, const EpisodeSpec& spec, std::uint64_t expert_seed, Demo* record);
+
+// A trained policy on one episode; it replans after `execute_steps` actions of each chunk.
+EpisodeOutcome run_policy_episode(Task& task, Policy& policy, const EpisodeSpec& spec, int execute_steps);
+
+// The task's grid repeated once per noise seed.
+std::vector<EpisodeSpec> evaluation_episodes(Task& task, const std::vector<std::int64_t>& noise_seeds);
+
+}  // namespace gambench::host

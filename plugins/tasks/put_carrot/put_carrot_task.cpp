@@ -1,0 +1,38 @@
+// put_carrot: "put carrot on plate" (SimplerEnv's WidowX carrot task).
+#include <cmath>
+#include <gambench/plugin.hpp>
+
+#include "sim/pick_place_task.hpp"
+
+namespace {
+
+gambench::sim::PickPlaceDefinition put_carrot() {
+  gambench::sim::PickPlaceDefinition d;
+  d.name = "put_carrot";
+  d.instruction = "put carrot on plate";
+  d.max_steps = 60;
+  d.source_asset = "objects/carrot.urdf";
+  d.target_asset = "objects/plate.urdf";
+  d.source_rest_z = 0.016;
+  d.source_material.friction = 0.9;
+  d.source_material.rolling_friction = 0.002;  // a round carrot should not roll away for ever
+  d.gap_limit = 0.02;
+  d.exclusive_contact = true;  // resting on the plate only, not on the table
+  d.grid = gambench::sim::corner_pair_grid(d.name, {0.30, 0.0, 0.0}, 0.075, {M_PI, -M_PI / 2});
+  d.source_yaws = {M_PI, -M_PI / 2};
+  d.min_separation = 0.15;
+  d.strategies = {{"thick_end_left_low", 0.0, 0.07}, {"thick_end_right_low", M_PI, 0.07},
+                  {"thick_end_left_high", 0.0, 0.11}, {"thick_end_right_high", M_PI, 0.11}};
+  d.grasp_along = -0.015;
+  d.grasp_height = 0.0;
+  return d;
+}
+
+class PutCarrotTask final : public gambench::sim::PickPlaceTask {
+ public:
+  PutCarrotTask() : PickPlaceTask(put_carrot()) {}
+};
+
+}  // namespace
+
+GAMBENCH_REGISTER_TASK(PutCarrotTask, "put_carrot", "WidowX: put carrot on plate")

@@ -1,0 +1,1 @@
+gambench_add_plugin(stack_block SOURCES stack_block_task.cpp LINK gambench_sim)

@@ -1,0 +1,39 @@
+#include "core/png_file.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+
+namespace gambench::host {
+namespace {
+
+TEST(PngFile, PngHasTheImageSize) {
+  Image image;
+  image.width = 5;
+  image.height = 3;
+  image.rgb.assign(45, 128);
+  const auto path = std::filesystem::temp_directory_path() / "gambench_renderer_test.png";
+  write_png(path, image);
+  std::ifstream in(path, std::ios::binary);
+  std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_GT(bytes.size(), 24u);
+  EXPECT_EQ(std::string(bytes.begin() + 1, bytes.begin() + 4), "PNG");
+  EXPECT_EQ(bytes[19], 5);  // IHDR width (big-endian)
+  EXPECT_EQ(bytes[23], 3);  // IHDR height
+  std::filesystem::remove(path);
+}
+
+TEST(PngFile, WrongSizedImageIsRefusedNamingTheFile) {
+  Image image;
+  image.width = 4;
+  image.height = 4;
+  try {
+    write_png("/tmp/x.png", image);
+    FAIL() << "expected invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("/tmp/x.png"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace gambench::host
