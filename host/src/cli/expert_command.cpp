@@ -52,8 +52,8 @@ int check_experts(const GlobalOptions& options, const ExpertOptions& expert) {
         ++errors;
         std::cerr << name << " episode " << i << ": " << outcome.error << "\n";
       } else if (!outcome.success) {
-        std::cerr << name << " grid " << episodes[i].index << " seed " << episodes[i].seed << " (" << outcome.strategy
-                  << "): " << outcome.failure_reason << "\n";
+        std::cerr << "\r" << name << " --episode " << episodes[i].index << " --seed " << episodes[i].seed
+                  << " --expert-seed " << 1000 + i << " (" << outcome.strategy << "): " << outcome.failure_reason << "\n";
       }
       std::cerr << "\r" << name << ": " << (i + 1) << "/" << episodes.size() << " episodes" << std::flush;
     }

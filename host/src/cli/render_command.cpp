@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <optional>
 
 #include "cli/command.hpp"
 #include "core/png_file.hpp"
@@ -15,6 +16,7 @@ struct RenderOptions {
   std::string task;
   int episode = 0;
   std::uint64_t seed = 0;
+  std::optional<std::uint64_t> expert_seed;
   std::filesystem::path out;
   int width = 640, height = 480;
   std::vector<std::string> overrides;
@@ -62,7 +64,7 @@ int render(const GlobalOptions& options, const RenderOptions& render) {
   Observation observation = task->reset(spec);
   recorder.capture();
   auto expert = task->expert();
-  expert->reset(spec, render.seed);
+  expert->reset(spec, render.expert_seed.value_or(render.seed));
   StepResult step;
   while (!step.done) {
     step = task->step(expert->act(observation));
@@ -91,7 +93,9 @@ void add_render_command(CLI::App& app, const GlobalOptions& options, Runner& run
   auto render_options = std::make_shared<RenderOptions>();
   command->add_option("--task", render_options->task, "task plugin name")->required();
   command->add_option("--episode", render_options->episode, "index in the task's evaluation grid");
-  command->add_option("--seed", render_options->seed, "noise seed of the episode and the expert");
+  command->add_option("--seed", render_options->seed, "noise seed of the episode (and of the expert by default)");
+  command->add_option("--expert-seed", render_options->expert_seed,
+                      "seed of the expert's strategy and speed (as printed by 'gambench expert')");
   command->add_option("--out", render_options->out, "output .png (first frame) or .mp4 (whole episode)")->required();
   command->add_option("--width", render_options->width, "frame width")->check(CLI::Range(16, 4096));
   command->add_option("--height", render_options->height, "frame height")->check(CLI::Range(16, 4096));

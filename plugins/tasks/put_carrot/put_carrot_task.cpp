@@ -15,7 +15,7 @@ gambench::sim::PickPlaceDefinition put_carrot() {
   d.target_asset = "objects/plate.urdf";
   d.source_rest_z = 0.016;
   d.source_material.friction = 0.9;
-  d.source_material.rolling_friction = 0.002;  // a round carrot should not roll away for ever
+  d.source_material.rolling_friction = 0.01;  // a round carrot should not roll off the plate
   d.gap_limit = 0.02;
   d.exclusive_contact = true;  // resting on the plate only, not on the table
   d.grid = gambench::sim::corner_pair_grid(d.name, {0.30, 0.0, 0.0}, 0.075, {M_PI, -M_PI / 2});
@@ -25,6 +25,7 @@ gambench::sim::PickPlaceDefinition put_carrot() {
                   {"thick_end_left_high", 0.0, 0.11}, {"thick_end_right_high", M_PI, 0.11}};
   d.grasp_along = -0.015;
   d.grasp_height = 0.0;
+  d.release_clearance = 0.004;  // set it down rather than drop it: it rolls
   return d;
 }
 

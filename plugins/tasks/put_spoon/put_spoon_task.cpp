@@ -13,7 +13,7 @@ gambench::sim::PickPlaceDefinition put_spoon() {
   d.max_steps = 60;
   d.source_asset = "objects/spoon.urdf";
   d.target_asset = "objects/towel.urdf";
-  d.source_rest_z = 0.003;
+  d.source_rest_z = 0.004;
   d.source_material.friction = 0.9;
   d.gap_limit = 0.02;
   d.grid = gambench::sim::corner_pair_grid(d.name, {0.30, 0.0, 0.0}, 0.075, {0.0, M_PI / 2});
@@ -22,7 +22,7 @@ gambench::sim::PickPlaceDefinition put_spoon() {
   d.strategies = {{"handle_left_low", 0.0, 0.06}, {"handle_right_low", M_PI, 0.06},
                   {"handle_left_high", 0.0, 0.10}, {"handle_right_high", M_PI, 0.10}};
   d.grasp_along = -0.015;
-  d.grasp_height = 0.009;
+  d.grasp_height = 0.008;
   return d;
 }
 

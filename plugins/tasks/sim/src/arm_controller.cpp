@@ -15,6 +15,7 @@ ArmController::ArmController(World& world, ArticulatedBody& arm, ArmSpec spec)
   for (const auto& joint : {spec_.left_finger_joint, spec_.right_finger_joint}) {
     arm_.enable_position_control(joint, spec_.finger_kp, spec_.finger_kd, spec_.finger_force);
   }
+  arm_.couple_joints(spec_.left_finger_joint, spec_.right_finger_joint, spec_.finger_force);
   SurfaceMaterial fingers;
   fingers.friction = spec_.finger_friction;
   fingers.spinning_friction = 0.01;

@@ -108,7 +108,7 @@ class PickPlaceExpert final : public Expert {
     const double source_yaw = yaw_of(source);
     const Vec3d grasp = source_frame * Vec3d(d.grasp_along, 0, 0) + Vec3d(0, 0, d.grasp_height);
     // The source rests on the target's top (or the basket's floor) after a short drop.
-    const double place_z = task_.target_support_height() + d.source_rest_z + d.grasp_height + 0.012;
+    const double place_z = task_.target_support_height() + d.source_rest_z + d.grasp_height + d.release_clearance;
     const Vec3d grasp_offset = source_frame.linear() * Vec3d(d.grasp_along, 0, 0);
     const Vec3d place(target.position[0] + grasp_offset.x(), target.position[1] + grasp_offset.y(), place_z);
     const double yaw = wrap_angle(source_yaw + strategy_.grasp_yaw_offset);
@@ -143,7 +143,9 @@ class PickPlaceExpert final : public Expert {
     for (int k = 0; k < 3; ++k) action.position[static_cast<std::size_t>(k)] = p[k];
     const Vec3d r = rotation_vector(top_down(yaw));
     for (int k = 0; k < 3; ++k) action.rotation[static_cast<std::size_t>(k)] = r[k];
-    action.gripper = s >= 1.0 ? b.gripper : a.gripper;
+    // The gripper is commanded from the start of a segment that changes it, so a fast
+    // timing cannot skip the close (or release) between two 5 Hz samples.
+    action.gripper = t > begin ? b.gripper : a.gripper;
     return action;
   }
 
@@ -398,12 +400,15 @@ StepResult PickPlaceTask::step(const Action& action) {
       controller_->apply(Vec3d(action.position[0], action.position[1], action.position[2]),
                          Vec3d(action.rotation[0], action.rotation[1], action.rotation[2]), action.gripper, physics_steps);
   ++steps_;
-  grasped_ = grasped_ || controller_->grasp("source").grasped;
+  const GraspState grasp = controller_->grasp("source");
+  grasped_ = grasped_ || grasp.grasped;
   StepResult result = evaluate();
   result.grasped = grasped_;
   result.done = steps_ >= max_steps_;
   result.diagnostics.push_back({"ik_position_error", report.position_error});
   result.diagnostics.push_back({"ik_rotation_error", report.rotation_error});
+  result.diagnostics.push_back({"left_finger_touching", grasp.left_touching ? 1.0 : 0.0});
+  result.diagnostics.push_back({"right_finger_touching", grasp.right_touching ? 1.0 : 0.0});
   result.observation = observe();
   return result;
 }

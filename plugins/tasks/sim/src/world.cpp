@@ -8,6 +8,7 @@
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyGearConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
@@ -401,6 +402,18 @@ void ArticulatedBody::set_position_target(const std::string& joint, double targe
       set_position_target(other.name, other.mimic->multiplier * target + other.mimic->offset);
     }
   }
+}
+
+void ArticulatedBody::couple_joints(const std::string& leader, const std::string& follower, double max_force) {
+  const int a = bullet_link_of_joint(leader), b = bullet_link_of_joint(follower);
+  btMatrix3x3 identity;
+  identity.setIdentity();
+  auto* gear = new btMultiBodyGearConstraint(multibody_, a, multibody_, b, btVector3(0, 0, 0), btVector3(0, 0, 0),
+                                             identity, identity);
+  gear->setGearRatio(-1);  // -q_leader + q_follower = 0
+  gear->setErp(0.2);       // also pull positions together, not only velocities
+  gear->setMaxAppliedImpulse(btScalar(max_force / world_->options().physics_hz));
+  world_->world_->addMultiBodyConstraint(gear);
 }
 
 Transform ArticulatedBody::link_pose(const std::string& link) const {

@@ -43,6 +43,7 @@ struct PickPlaceDefinition {
   std::vector<ExpertStrategy> strategies;
   double grasp_height = 0.0;  // tool centre above the source frame at the grasp
   double grasp_along = 0.0;   // grasp point along the source's x axis
+  double release_clearance = 0.012;  // source bottom above its support when released
   double speed_min = 0.85, speed_max = 1.3;
 };
 

@@ -75,6 +75,9 @@ class ArticulatedBody final {
   // in N or N m. A joint with <mimic> follows its master's target automatically.
   void enable_position_control(const std::string& joint, double kp, double kd, double max_force);
   void set_position_target(const std::string& joint, double target);
+  // Keeps follower = leader (both joint positions) with a gear constraint, so the two
+  // fingers of a parallel gripper close together and centre what they hold.
+  void couple_joints(const std::string& leader, const std::string& follower, double max_force);
 
   // World pose of a URDF link frame (merged links included).
   Transform link_pose(const std::string& link) const;
