@@ -32,7 +32,7 @@ gambench::sim::PickPlaceDefinition stack_block() {
   d.strategies = {{"faces_x_low", 0.0, 0.06}, {"faces_y_low", M_PI / 2, 0.06},
                   {"faces_x_high", 0.0, 0.10}, {"faces_y_high", M_PI / 2, 0.10}};
   d.grasp_height = 0.003;
-  d.release_clearance = 0.004;
+  d.release_clearance = 0.0;  // the block sits ~2.5 mm above the grasp point: a short, gentle drop
   return d;
 }
 

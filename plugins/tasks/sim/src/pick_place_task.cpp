@@ -123,7 +123,7 @@ class PickPlaceExpert final : public Expert {
              {grasp + Vec3d(0, 0, lift), yaw, -1, 0.8},
              {place + Vec3d(0, 0, lift), yaw, -1, 1.6},
              {place, yaw, -1, 0.8},
-             {place, yaw, 1, 0.4},
+             {place, yaw, 1, 0.8},
              {place + Vec3d(0, 0, 0.06), yaw, 1, 0.6}};
     total_ = 0;
     for (const auto& k : plan_) total_ += k.duration;

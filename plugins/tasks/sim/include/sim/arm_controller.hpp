@@ -23,7 +23,7 @@ struct ArmSpec {
   double finger_closed = 0.015;
   double arm_kp = 0.3, arm_kd = 1.0;  // motor gains (per step, 0..1)
   double arm_force_scale = 4.0;       // motor force limit = scale x URDF effort
-  double finger_kp = 0.05, finger_kd = 1.0, finger_force = 40.0;
+  double finger_kp = 0.05, finger_kd = 1.0, finger_force = 10.0;
   double finger_friction = 2.0;
   double interpolation = 0.6;  // fraction of a control period over which targets move
   IkOptions ik;
