@@ -23,7 +23,15 @@ if(TARGET gambench-saf)
   add_dependencies(host_integration_tests gambench-saf)
 endif()
 
-add_executable(sim_integration_tests tasks/sim/arm_control_test.cpp tasks/sim/renderer_test.cpp)
+add_executable(sim_integration_tests tasks/sim/arm_control_test.cpp tasks/sim/renderer_test.cpp
+  tasks/sim/pick_place_rules_test.cpp)
 target_link_libraries(sim_integration_tests PRIVATE gambench_sim GTest::gtest_main)
 gambench_set_warnings(sim_integration_tests)
 gtest_discover_tests(sim_integration_tests PROPERTIES LABELS integration)
+
+add_executable(task_plugin_tests tasks/task_plugins_test.cpp)
+target_link_libraries(task_plugin_tests PRIVATE gambench_host GTest::gtest_main)
+target_compile_definitions(task_plugin_tests PRIVATE "GAMBENCH_BUILD_PLUGIN_DIR=\"${GAMBENCH_PLUGIN_OUTPUT_DIR}\"")
+add_dependencies(task_plugin_tests put_spoon put_carrot stack_block put_eggplant)
+gambench_set_warnings(task_plugin_tests)
+gtest_discover_tests(task_plugin_tests PROPERTIES LABELS integration)

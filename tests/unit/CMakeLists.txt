@@ -4,7 +4,9 @@ add_executable(host_unit_tests
   host/statistics_test.cpp
   host/suggest_test.cpp
   host/fingerprint_test.cpp
-  host/png_file_test.cpp)
+  host/png_file_test.cpp
+  host/demo_file_test.cpp
+  host/speed_jitter_test.cpp)
 target_link_libraries(host_unit_tests PRIVATE gambench_host GTest::gtest_main)
 gambench_set_warnings(host_unit_tests)
 gtest_discover_tests(host_unit_tests PROPERTIES LABELS unit)

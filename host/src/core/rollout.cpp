@@ -53,7 +53,9 @@ std::shared_ptr<Task> make_task(const PluginRegistry& plugins, const std::string
   try {
     task->configure(config);
   } catch (const ConfigError& e) {
-    const std::string origin = config.contains(e.key()) ? config.origin(e.key()) : "--task " + name;
+    // Cite where the key came from, unless it is a default the user never wrote.
+    const bool written = config.contains(e.key()) && config.origin(e.key()) != "default";
+    const std::string origin = written ? config.origin(e.key()) : "--task " + name;
     throw ConfigErrors({{origin, subject + ": " + e.what()}});
   }
   return task;

@@ -381,8 +381,8 @@ StepResult PickPlaceTask::evaluate() {
   const bool exclusive = !definition_.exclusive_contact || !touching_other;
   result.success = inside && above && exclusive;
   if (!inside) result.failure_reason = "not above target";
-  else if (!above) result.failure_reason = gap > definition_.gap_limit ? "too high above target" : "below target";
   else if (!exclusive) result.failure_reason = "touching " + other;
+  else if (!above) result.failure_reason = gap > definition_.gap_limit ? "too high above target" : "below target";
 
   const bool released = controller_->gripper_state() > 0.5 && controller_->finger_contacts("source").empty();
   const bool resting = touching_target && world_->object("source").linear_velocity().norm() < 0.05;

@@ -1,0 +1,100 @@
+// The four task plugins as the host loads them: their grids, their experts.
+#include <gtest/gtest.h>
+#include <set>
+
+#include "core/rollout.hpp"
+
+namespace gambench::host {
+namespace {
+
+const std::vector<std::string> kTasks = {"put_spoon", "put_carrot", "stack_block", "put_eggplant"};
+
+class TaskPlugins : public ::testing::TestWithParam<std::string> {
+ protected:
+  static void SetUpTestSuite() { registry_.scan({GAMBENCH_BUILD_PLUGIN_DIR}); }
+  static PluginRegistry registry_;
+};
+PluginRegistry TaskPlugins::registry_;
+
+TEST_P(TaskPlugins, GridHas24DistinctDeterministicEpisodes) {
+  auto task = make_task(registry_, GetParam(), {});
+  const auto grid = task->episodes();
+  ASSERT_EQ(grid.size(), 24u);
+  std::set<std::vector<double>> distinct;
+  for (std::size_t i = 0; i < grid.size(); ++i) {
+    EXPECT_EQ(grid[i].index, i);
+    EXPECT_EQ(grid[i].task, GetParam());
+    std::vector<double> values;
+    for (const auto& p : grid[i].parameters) values.push_back(p.value);
+    distinct.insert(values);
+  }
+  EXPECT_EQ(distinct.size(), 24u);
+  const auto again = make_task(registry_, GetParam(), {})->episodes();
+  for (std::size_t i = 0; i < grid.size(); ++i) {
+    for (std::size_t p = 0; p < grid[i].parameters.size(); ++p) {
+      EXPECT_EQ(grid[i].parameters[p].value, again[i].parameters[p].value);
+    }
+  }
+}
+
+TEST_P(TaskPlugins, InfoHasTheInstructionAndStepLimit) {
+  auto task = make_task(registry_, GetParam(), {});
+  const TaskInfo info = task->info();
+  EXPECT_EQ(info.name, GetParam());
+  EXPECT_FALSE(info.instruction.empty());
+  EXPECT_EQ(info.max_steps, GetParam() == "put_eggplant" ? 120 : 60);
+  EXPECT_DOUBLE_EQ(info.control_hz, 5.0);
+}
+
+TEST_P(TaskPlugins, ExpertSolvesSampleGridEpisodes) {
+  auto task = make_task(registry_, GetParam(), {});
+  const auto grid = task->episodes();
+  for (std::size_t i : {std::size_t{0}, std::size_t{9}, std::size_t{17}}) {
+    const EpisodeOutcome outcome = run_expert_episode(*task, grid[i], 100 + i, nullptr);
+    EXPECT_TRUE(outcome.error.empty()) << outcome.error;
+    EXPECT_TRUE(outcome.success) << GetParam() << " grid " << i << ": " << outcome.failure_reason;
+    EXPECT_TRUE(outcome.grasped);
+  }
+}
+
+TEST_P(TaskPlugins, ExpertVariesStrategyAndSpeedWithItsSeed) {
+  auto task = make_task(registry_, GetParam(), {});
+  std::set<std::string> strategies;
+  std::set<double> speeds;
+  for (std::uint64_t seed = 0; seed < 12; ++seed) {
+    task->reset(task->episodes()[0]);
+    auto expert = task->expert();
+    expert->reset(task->episodes()[0], seed);
+    strategies.insert(expert->strategy());
+    speeds.insert(expert->speed_scale());
+  }
+  EXPECT_GE(strategies.size(), 2u);
+  EXPECT_GE(speeds.size(), 10u);
+}
+
+TEST_P(TaskPlugins, RgbObservationsWhenConfigured) {
+  auto task = make_task(registry_, GetParam(), {"image_size=32"});
+  const Observation observation = task->reset(task->episodes()[0]);
+  EXPECT_EQ(observation.rgb.width, 32);
+  EXPECT_EQ(observation.rgb.rgb.size(), 32u * 32u * 3u);
+  EXPECT_EQ(observation.objects.size(), 2u);
+}
+
+INSTANTIATE_TEST_SUITE_P(AllTasks, TaskPlugins, ::testing::ValuesIn(kTasks));
+
+TEST(TaskConfig, BadOverrideNamesTheTaskAndKey) {
+  PluginRegistry registry;
+  registry.scan({GAMBENCH_BUILD_PLUGIN_DIR});
+  try {
+    make_task(registry, "put_spoon", {"control_hz=3"});
+    FAIL() << "expected ConfigErrors";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("--task put_spoon: task 'put_spoon': physics_hz (500.000000) must be a "
+                                         "multiple of control_hz (3.000000)"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace gambench::host

@@ -1,0 +1,176 @@
+#include "core/demo_file.hpp"
+
+#include <H5Cpp.h>
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+
+namespace gambench::host {
+namespace {
+
+namespace fs = std::filesystem;
+
+Dataset synthetic(bool with_images) {
+  Dataset dataset;
+  for (int d = 0; d < 2; ++d) {
+    Demo demo;
+    demo.task = "stack_block";
+    demo.instruction = "stack the green block on the yellow block";
+    demo.spec.task = "stack_block";
+    demo.spec.index = 1000000;
+    demo.spec.seed = 40 + d;
+    demo.spec.parameters = {{"source_x", 0.3 + d}, {"source_y", -0.1}};
+    demo.spec.shift = {ShiftKind::camera, 0.5};
+    demo.strategy = d ? "faces_y_low" : "faces_x_high";
+    demo.speed_scale = 1.1 + d;
+    demo.control_hz = 5;
+    for (int i = 0; i < 4 + d; ++i) {
+      Observation o;
+      o.instruction = demo.instruction;
+      o.proprio.end_effector = {{0.1 * i, 0.2, 0.3}, {0.0, 3.0, 0.01 * i}};
+      o.proprio.gripper = i % 2 ? -1.0 : 1.0;
+      o.proprio.joint_positions = {0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.02, 0.02};
+      o.objects = {{"source", {{0.3, 0.0, 0.015}, {0, 0, 0.1 * i}}}, {"target", {{0.3, 0.1, 0.015}, {0, 0, 0}}}};
+      if (with_images) o.rgb = {3, 2, std::vector<std::uint8_t>(18, static_cast<std::uint8_t>(10 * i + d))};
+      demo.observations.push_back(o);
+      demo.actions.push_back({{0.1 * i, 0.2, 0.3 - 0.01 * i}, {0.0, 3.0, 0.0}, i > 2 ? -1.0 : 1.0});
+    }
+    dataset.demos.push_back(demo);
+  }
+  return dataset;
+}
+
+class DemoFile : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("gambench_h5_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string error_reading(const fs::path& path) {
+    try {
+      read_demo_file(path);
+    } catch (const DemoFileError& e) {
+      return e.what();
+    }
+    return "";
+  }
+  fs::path dir_;
+};
+
+TEST_F(DemoFile, RoundTripKeepsEveryField) {
+  const Dataset original = synthetic(true);
+  write_demo_file(dir_ / "d.hdf5", {"stack_block", original.demos[0].instruction, {}, {}}, original);
+  const Dataset back = read_demo_file(dir_ / "d.hdf5");
+  ASSERT_EQ(back.demos.size(), 2u);
+  for (std::size_t d = 0; d < 2; ++d) {
+    const Demo& a = original.demos[d];
+    const Demo& b = back.demos[d];
+    EXPECT_EQ(b.task, a.task);
+    EXPECT_EQ(b.instruction, a.instruction);
+    EXPECT_EQ(b.strategy, a.strategy);
+    EXPECT_DOUBLE_EQ(b.speed_scale, a.speed_scale);
+    EXPECT_EQ(b.spec.seed, a.spec.seed);
+    EXPECT_EQ(b.spec.shift.kind, ShiftKind::camera);
+    ASSERT_EQ(b.spec.parameters.size(), 2u);
+    EXPECT_EQ(b.convention, ActionConvention::absolute);
+    ASSERT_EQ(b.actions.size(), a.actions.size());
+    for (std::size_t i = 0; i < a.actions.size(); ++i) {
+      for (int k = 0; k < 3; ++k) {
+        EXPECT_NEAR(b.actions[i].position[k], a.actions[i].position[k], 1e-7);  // stored as float32
+        EXPECT_DOUBLE_EQ(b.observations[i].proprio.end_effector.position[k], a.observations[i].proprio.end_effector.position[k]);
+      }
+      EXPECT_EQ(b.actions[i].gripper, a.actions[i].gripper);
+      EXPECT_EQ(b.observations[i].proprio.joint_positions.size(), 8u);
+      ASSERT_EQ(b.observations[i].objects.size(), 2u);
+      EXPECT_EQ(b.observations[i].objects[1].name, "target");
+      EXPECT_DOUBLE_EQ(b.observations[i].objects[0].pose.rotation[2], a.observations[i].objects[0].pose.rotation[2]);
+      EXPECT_EQ(b.observations[i].rgb.rgb, a.observations[i].rgb.rgb);
+      EXPECT_EQ(b.observations[i].rgb.width, 3);
+    }
+  }
+}
+
+TEST_F(DemoFile, TruncatedFileIsRefusedNamingIt) {
+  write_demo_file(dir_ / "d.hdf5", {"t", "i", {}, {}}, synthetic(false));
+  const auto size = fs::file_size(dir_ / "d.hdf5");
+  fs::resize_file(dir_ / "d.hdf5", size / 2);
+  const std::string error = error_reading(dir_ / "d.hdf5");
+  EXPECT_NE(error.find((dir_ / "d.hdf5").string() + ": "), std::string::npos) << error;
+  EXPECT_FALSE(error.empty());
+}
+
+TEST_F(DemoFile, TextFileIsNotAnHdf5File) {
+  std::ofstream(dir_ / "notes.hdf5") << "hello";
+  EXPECT_EQ(error_reading(dir_ / "notes.hdf5"), (dir_ / "notes.hdf5").string() + ": not an HDF5 file");
+}
+
+TEST_F(DemoFile, ForeignFileNamesTheMissingGroup) {
+  { H5::H5File file((dir_ / "f.hdf5").string(), H5F_ACC_TRUNC); file.createGroup("/images"); }
+  EXPECT_EQ(error_reading(dir_ / "f.hdf5"),
+            (dir_ / "f.hdf5").string() + ": missing group /data (not a robomimic/LIBERO demonstration file)");
+}
+
+TEST_F(DemoFile, MissingDatasetIsNamed) {
+  {
+    H5::H5File file((dir_ / "m.hdf5").string(), H5F_ACC_TRUNC);
+    H5::Group demo = file.createGroup("/data").createGroup("demo_0");
+    const hsize_t dims[2] = {2, 7};
+    std::vector<float> zeros(14, 0.0f);
+    demo.createDataSet("actions", H5::PredType::IEEE_F32LE, H5::DataSpace(2, dims)).write(zeros.data(), H5::PredType::NATIVE_FLOAT);
+    demo.createGroup("obs");
+  }
+  EXPECT_EQ(error_reading(dir_ / "m.hdf5"), (dir_ / "m.hdf5").string() + ": missing dataset /data/demo_0/obs/ee_pos");
+}
+
+TEST_F(DemoFile, LiberoDeltaFileBecomesAbsoluteWaypointsWithImagesUpright) {
+  {
+    H5::H5File file((dir_ / "libero.hdf5").string(), H5F_ACC_TRUNC);
+    H5::Group data = file.createGroup("/data");
+    H5::StrType text(H5::PredType::C_S1, H5T_VARIABLE);
+    data.createAttribute("problem_info", text, H5::DataSpace(H5S_SCALAR))
+        .write(text, std::string(R"({"language_instruction": "open the drawer"})"));
+    data.createAttribute("macros_image_convention", text, H5::DataSpace(H5S_SCALAR)).write(text, std::string("opengl"));
+    H5::Group demo = data.createGroup("demo_0");
+    H5::Group obs = demo.createGroup("obs");
+    auto put = [](H5::Group& g, const char* name, std::vector<hsize_t> dims, const std::vector<double>& values) {
+      g.createDataSet(name, H5::PredType::IEEE_F64LE, H5::DataSpace(static_cast<int>(dims.size()), dims.data()))
+          .write(values.data(), H5::PredType::NATIVE_DOUBLE);
+    };
+    put(demo, "actions", {3, 7}, {0.01, 0, 0, 0, 0, 0, -1, 0.01, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 1});
+    put(obs, "ee_pos", {3, 3}, {0.5, 0, 0.2, 0.51, 0, 0.2, 0.52, 0, 0.2});
+    put(obs, "ee_ori", {3, 3}, {3.1, 0, 0, 3.1, 0, 0, 3.1, 0, 0});
+    put(obs, "gripper_states", {3, 2}, {0.04, -0.04, 0.04, -0.04, 0.02, -0.02});
+    // One 2x1 frame per step: top row 0, bottom row 200, stored upside down.
+    std::vector<double> frames;
+    for (int i = 0; i < 3; ++i) frames.insert(frames.end(), {200, 200, 200, 0, 0, 0});
+    put(obs, "agentview_rgb", {3, 2, 1, 3}, frames);
+  }
+  const Dataset dataset = read_demo_file(dir_ / "libero.hdf5");
+  ASSERT_EQ(dataset.demos.size(), 1u);
+  const Demo& demo = dataset.demos[0];
+  EXPECT_EQ(demo.instruction, "open the drawer");
+  EXPECT_DOUBLE_EQ(demo.control_hz, 20.0);
+  ASSERT_EQ(demo.actions.size(), 3u);
+  EXPECT_DOUBLE_EQ(demo.actions[0].position[0], 0.51);  // the next observed pose
+  EXPECT_DOUBLE_EQ(demo.actions[2].position[0], 0.52);  // the last step holds
+  EXPECT_DOUBLE_EQ(demo.actions[0].gripper, 1.0);       // robosuite -1 (open) is our +1
+  EXPECT_DOUBLE_EQ(demo.actions[1].gripper, -1.0);
+  EXPECT_EQ(demo.observations[0].rgb.rgb[0], 0);    // flipped upright: top row first
+  EXPECT_EQ(demo.observations[0].rgb.rgb[3], 200);
+}
+
+TEST(EpisodeSpecJson, RoundTrips) {
+  EpisodeSpec spec{"put_spoon", 7, 123456789012345ULL, {{"source_x", 0.25}, {"source_yaw", -1.5}}, {ShiftKind::visual, 0.3}};
+  const EpisodeSpec back = episode_spec_from_json(to_json(spec));
+  EXPECT_EQ(back.task, "put_spoon");
+  EXPECT_EQ(back.index, 7u);
+  EXPECT_EQ(back.seed, 123456789012345ULL);
+  ASSERT_EQ(back.parameters.size(), 2u);
+  EXPECT_EQ(back.shift.kind, ShiftKind::visual);
+  EXPECT_DOUBLE_EQ(back.shift.magnitude, 0.3);
+}
+
+}  // namespace
+}  // namespace gambench::host
