@@ -29,11 +29,6 @@ gambench::sim::PickPlaceDefinition put_carrot() {
   return d;
 }
 
-class PutCarrotTask final : public gambench::sim::PickPlaceTask {
- public:
-  PutCarrotTask() : PickPlaceTask(put_carrot()) {}
-};
-
 }  // namespace
 
-GAMBENCH_REGISTER_TASK(PutCarrotTask, "put_carrot", "WidowX: put carrot on plate")
+GAMBENCH_REGISTER_PICK_PLACE_TASK(PutCarrotTask, put_carrot, "put_carrot", "WidowX: put carrot on plate")

@@ -51,11 +51,6 @@ gambench::sim::PickPlaceDefinition put_eggplant() {
   return d;
 }
 
-class PutEggplantTask final : public gambench::sim::PickPlaceTask {
- public:
-  PutEggplantTask() : PickPlaceTask(put_eggplant()) {}
-};
-
 }  // namespace
 
-GAMBENCH_REGISTER_TASK(PutEggplantTask, "put_eggplant", "WidowX: put eggplant into yellow basket")
+GAMBENCH_REGISTER_PICK_PLACE_TASK(PutEggplantTask, put_eggplant, "put_eggplant", "WidowX: put eggplant into yellow basket")

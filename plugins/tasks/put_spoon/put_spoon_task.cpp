@@ -26,11 +26,6 @@ gambench::sim::PickPlaceDefinition put_spoon() {
   return d;
 }
 
-class PutSpoonTask final : public gambench::sim::PickPlaceTask {
- public:
-  PutSpoonTask() : PickPlaceTask(put_spoon()) {}
-};
-
 }  // namespace
 
-GAMBENCH_REGISTER_TASK(PutSpoonTask, "put_spoon", "WidowX: put the spoon on the towel")
+GAMBENCH_REGISTER_PICK_PLACE_TASK(PutSpoonTask, put_spoon, "put_spoon", "WidowX: put the spoon on the towel")

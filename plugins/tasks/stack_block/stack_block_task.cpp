@@ -36,11 +36,6 @@ gambench::sim::PickPlaceDefinition stack_block() {
   return d;
 }
 
-class StackBlockTask final : public gambench::sim::PickPlaceTask {
- public:
-  StackBlockTask() : PickPlaceTask(stack_block()) {}
-};
-
 }  // namespace
 
-GAMBENCH_REGISTER_TASK(StackBlockTask, "stack_block", "WidowX: stack the green block on the yellow block")
+GAMBENCH_REGISTER_PICK_PLACE_TASK(StackBlockTask, stack_block, "stack_block", "WidowX: stack the green block on the yellow block")

@@ -185,3 +185,33 @@ TEST_F(CliSaf, InvertingAFileWithoutAFrameIsRefused) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(CliCollect, WritesTheDemoFileLayoutAndRefusesAnUnknownTask) {
+  const fs::path out = fs::temp_directory_path() / "gambench_cli_collect.hdf5";
+  fs::remove(out);
+  const CommandRun r = run("collect --task stack_block --episodes 2 --seed 5 --image-size 16 --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "2 demos")) << r.output;
+  ASSERT_TRUE(fs::exists(out));
+  EXPECT_FALSE(fs::exists(out.string() + ".tmp." + std::to_string(0)));
+  const CommandRun bad = run("collect --task stack_blok --episodes 1 --out " + out.string() + "x");
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_TRUE(contains(bad.output, "no task plugin named 'stack_blok'")) << bad.output;
+  EXPECT_FALSE(fs::exists(out.string() + "x"));
+  fs::remove(out);
+}
+
+TEST(CliRender, WritesAPngOfTheScene) {
+  const fs::path out = fs::temp_directory_path() / "gambench_cli_render.png";
+  const CommandRun r = run("render --task put_carrot --episode 3 --width 64 --height 48 --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_GT(fs::file_size(out), 100u);
+  const CommandRun bad = run("render --task put_carrot --episode 24 --out " + out.string());
+  EXPECT_EQ(bad.exit_code, 1) << bad.output;
+  EXPECT_TRUE(contains(bad.output, "--episode 24 is outside task 'put_carrot''s grid of 24 episodes")) << bad.output;
+  fs::remove(out);
+}
+
+}  // namespace

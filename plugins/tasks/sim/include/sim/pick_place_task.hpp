@@ -97,3 +97,14 @@ class PickPlaceTask : public Task {
 };
 
 }  // namespace gambench::sim
+
+// Registers a task plugin whose whole content is a PickPlaceDefinition returned by
+// `definition` (a function in the plugin). Use after including <gambench/plugin.hpp>.
+#define GAMBENCH_REGISTER_PICK_PLACE_TASK(Class, definition, plugin_name, plugin_description) \
+  namespace {                                                                                \
+  class Class final : public ::gambench::sim::PickPlaceTask {                                \
+   public:                                                                                   \
+    Class() : PickPlaceTask(definition()) {}                                                 \
+  };                                                                                         \
+  }                                                                                          \
+  GAMBENCH_REGISTER_TASK(Class, plugin_name, plugin_description)
