@@ -17,6 +17,7 @@ struct RenderOptions {
   int episode = 0;
   std::uint64_t seed = 0;
   std::optional<std::uint64_t> expert_seed;
+  std::string shift = "none";
   std::filesystem::path out;
   int width = 640, height = 480;
   std::vector<std::string> overrides;
@@ -41,6 +42,30 @@ class FrameRecorder final {
   int frames_ = 0;
 };
 
+// "visual", "camera:0.5", "none": a shift kind and magnitude (default 1).
+Shift parse_shift(const std::string& text) {
+  const auto colon = text.find(':');
+  const std::string kind = text.substr(0, colon);
+  Shift shift;
+  if (kind == "none") return shift;
+  if (kind == "visual") shift.kind = ShiftKind::visual;
+  else if (kind == "camera") shift.kind = ShiftKind::camera;
+  else if (kind == "dynamics") shift.kind = ShiftKind::dynamics;
+  else throw std::invalid_argument("--shift '" + text + "': kind must be none, visual, camera or dynamics");
+  shift.magnitude = 1.0;
+  if (colon != std::string::npos) {
+    try {
+      shift.magnitude = std::stod(text.substr(colon + 1));
+    } catch (const std::exception&) {
+      throw std::invalid_argument("--shift '" + text + "': magnitude must be a number in [0, 1]");
+    }
+  }
+  if (!(shift.magnitude >= 0 && shift.magnitude <= 1)) {
+    throw std::invalid_argument("--shift '" + text + "': magnitude must be in [0, 1]");
+  }
+  return shift;
+}
+
 int render(const GlobalOptions& options, const RenderOptions& render) {
   const host::PluginRegistry registry = load_plugins(options);
   auto task = host::make_task(registry, render.task, render.overrides);
@@ -51,6 +76,7 @@ int render(const GlobalOptions& options, const RenderOptions& render) {
   }
   EpisodeSpec spec = grid[static_cast<std::size_t>(render.episode)];
   spec.seed = render.seed;
+  spec.shift = parse_shift(render.shift);
   if (render.out.extension() == ".png") {
     task->reset(spec);
     host::write_png(render.out, task->render(render.width, render.height));
@@ -99,6 +125,8 @@ void add_render_command(CLI::App& app, const GlobalOptions& options, Runner& run
   command->add_option("--out", render_options->out, "output .png (first frame) or .mp4 (whole episode)")->required();
   command->add_option("--width", render_options->width, "frame width")->check(CLI::Range(16, 4096));
   command->add_option("--height", render_options->height, "frame height")->check(CLI::Range(16, 4096));
+  command->add_option("--shift", render_options->shift,
+                      "evaluation shift kind[:magnitude]: none, visual, camera or dynamics (magnitude 0..1, default 1)");
   command->add_option("--set", render_options->overrides, "task config override key=value (repeatable)");
   command->callback([&options, &run, render_options] {
     run = [&options, render_options] { return render(options, *render_options); };

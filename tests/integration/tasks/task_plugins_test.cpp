@@ -80,6 +80,25 @@ TEST_P(TaskPlugins, RgbObservationsWhenConfigured) {
   EXPECT_EQ(observation.objects.size(), 2u);
 }
 
+TEST_P(TaskPlugins, VisualAndCameraShiftsChangeTheImageAndNoShiftIsDeterministic) {
+  auto task = make_task(registry_, GetParam(), {"image_size=48"});
+  EpisodeSpec spec = task->episodes()[4];
+  spec.seed = 2;
+  const auto plain = task->reset(spec).rgb.rgb;
+  EXPECT_EQ(task->reset(spec).rgb.rgb, plain);
+  auto differing = [&](ShiftKind kind) {
+    EpisodeSpec shifted = spec;
+    shifted.shift = {kind, 1.0};
+    const auto image = task->reset(shifted).rgb.rgb;
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < image.size(); ++i) count += image[i] != plain[i];
+    return static_cast<double>(count) / static_cast<double>(image.size());
+  };
+  EXPECT_GT(differing(ShiftKind::visual), 0.3);
+  EXPECT_GT(differing(ShiftKind::camera), 0.05);
+  EXPECT_EQ(differing(ShiftKind::dynamics), 0.0);  // same scene to the eye
+}
+
 INSTANTIATE_TEST_SUITE_P(AllTasks, TaskPlugins, ::testing::ValuesIn(kTasks));
 
 TEST(TaskConfig, BadOverrideNamesTheTaskAndKey) {

@@ -292,6 +292,7 @@ Observation PickPlaceTask::reset(const EpisodeSpec& episode) {
   const double m = std::clamp(episode.shift.magnitude, 0.0, 1.0);
   lighting_ = Lighting{};
   table_colour_ = Vec4d(0.62, 0.48, 0.33, 1);
+  table_checker_size_ = 0.0;
   camera_ = Camera{};
   Vec3d eye(0.75, -0.45, 0.55), look(0.3, 0.0, 0.02);
   switch (episode.shift.kind) {
@@ -301,6 +302,10 @@ Observation PickPlaceTask::reset(const EpisodeSpec& episode) {
       lighting_.background = (lighting_.background + m * Vec3d(shift_draw(0.4), shift_draw(0.4), shift_draw(0.4)))
                                  .cwiseMax(0.0).cwiseMin(1.0);
       lighting_.direction = Vec3d(shift_draw(1.0), shift_draw(1.0), 1.0);
+      // A checkered table cloth of random cell size and second colour.
+      table_checker_size_ = m > 0 ? 0.03 + 0.05 * (0.5 + 0.5 * shift_draw(1.0)) : 0.0;
+      table_checker_.head<3>() = (table_colour_.head<3>() + Vec3d(shift_draw(0.5), shift_draw(0.5), shift_draw(0.5)))
+                                     .cwiseMax(0.0).cwiseMin(1.0);
       lighting_.intensity *= 1.0 + m * shift_draw(0.5);
       break;
     case ShiftKind::camera:
@@ -355,7 +360,11 @@ Image PickPlaceTask::render(int width, int height) {
                                   ? nullptr
                                   : &world_->object("table").model().links[0].visuals[0].geometry;
   for (auto& item : items) {
-    if (item.geometry == table_top) item.rgba = table_colour_;
+    if (item.geometry == table_top) {
+      item.rgba = table_colour_;
+      item.checker_size = table_checker_size_;
+      item.checker_rgba = table_checker_;
+    }
   }
   const RgbImage frame = renderer_->render(items, camera_.resized(width, height), lighting_);
   return Image{frame.width, frame.height, frame.rgb};

@@ -140,24 +140,35 @@ const char* kVertexShader = R"(#version 330 core
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 normal;
 uniform mat4 model_view_projection;
+uniform mat4 model;
 uniform mat3 normal_to_world;
 out vec3 world_normal;
+out vec3 world_position;
 void main() {
   gl_Position = model_view_projection * vec4(position, 1.0);
   world_normal = normal_to_world * normal;
+  world_position = (model * vec4(position, 1.0)).xyz;
 }
 )";
 
 const char* kFragmentShader = R"(#version 330 core
 in vec3 world_normal;
+in vec3 world_position;
 uniform vec4 color;
+uniform vec4 checker_color;
+uniform float checker_size;
 uniform vec3 light_direction;
 uniform float light_intensity;
 uniform float ambient;
 out vec4 fragment;
 void main() {
   float diffuse = max(dot(normalize(world_normal), light_direction), 0.0);
-  fragment = vec4(clamp(color.rgb * (ambient + light_intensity * diffuse), 0.0, 1.0), 1.0);
+  vec3 base = color.rgb;
+  if (checker_size > 0.0) {
+    ivec2 cell = ivec2(floor(world_position.xy / checker_size));
+    if (((cell.x + cell.y) & 1) == 1) base = checker_color.rgb;
+  }
+  fragment = vec4(clamp(base * (ambient + light_intensity * diffuse), 0.0, 1.0), 1.0);
 }
 )";
 
@@ -263,7 +274,12 @@ class EglRenderer final : public Renderer {
       const Eigen::Matrix4f mvp = (view_projection * item.pose.matrix()).cast<float>();
       const Eigen::Matrix3f rotation = item.pose.linear().cast<float>();
       const Eigen::Vector4f color = item.rgba.cast<float>();
+      const Eigen::Vector4f checker = item.checker_rgba.cast<float>();
+      const Eigen::Matrix4f model = item.pose.matrix().cast<float>();
       gl_.glUniformMatrix4fv(uniform("model_view_projection"), 1, GL_FALSE, mvp.data());
+      gl_.glUniformMatrix4fv(uniform("model"), 1, GL_FALSE, model.data());
+      gl_.glUniform4fv(uniform("checker_color"), 1, checker.data());
+      gl_.glUniform1f(uniform("checker_size"), static_cast<float>(item.checker_size));
       gl_.glUniformMatrix3fv(uniform("normal_to_world"), 1, GL_FALSE, rotation.data());
       gl_.glUniform4fv(uniform("color"), 1, color.data());
       gl_.glBindVertexArray(mesh.array);

@@ -91,6 +91,8 @@ class PickPlaceTask : public Task {
   Camera camera_;
   Lighting lighting_;
   Vec4d table_colour_{0.62, 0.48, 0.33, 1};
+  double table_checker_size_ = 0.0;  // the visual shift's table texture
+  Vec4d table_checker_{0, 0, 0, 1};
   int steps_ = 0;
   bool grasped_ = false;
   int resting_steps_ = 0;

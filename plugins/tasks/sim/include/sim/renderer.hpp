@@ -43,6 +43,10 @@ struct DrawItem {
   const Geometry* geometry = nullptr;
   Transform pose = Transform::Identity();  // geometry frame in the world
   Vec4d rgba{0.7, 0.7, 0.7, 1.0};
+  // A procedural texture: a checkerboard in world x-y with cells of this size (metres;
+  // 0 for none) alternating rgba and checker_rgba (the visual shift's table texture).
+  double checker_size = 0.0;
+  Vec4d checker_rgba{0.0, 0.0, 0.0, 1.0};
 };
 
 // Every visual of every body in the world, at its current pose.
