@@ -52,11 +52,13 @@ add_executable(gambench
   src/cli/main.cpp
   src/cli/check_command.cpp
   src/cli/collect_command.cpp
+  src/cli/eval_command.cpp
   src/cli/expert_command.cpp
   src/cli/render_command.cpp
   src/cli/plugins_command.cpp
   src/cli/saf_command.cpp
-  src/cli/text_columns.cpp)
+  src/cli/text_columns.cpp
+  src/cli/train_command.cpp)
 target_link_libraries(gambench PRIVATE gambench_host CLI11::CLI11)
 gambench_set_warnings(gambench)
 # Beside the plugins/ folder, so the host finds the build's plugins without configuration.

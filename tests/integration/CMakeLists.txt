@@ -35,3 +35,12 @@ target_compile_definitions(task_plugin_tests PRIVATE "GAMBENCH_BUILD_PLUGIN_DIR=
 add_dependencies(task_plugin_tests put_spoon put_carrot stack_block put_eggplant)
 gambench_set_warnings(task_plugin_tests)
 gtest_discover_tests(task_plugin_tests PROPERTIES LABELS integration)
+
+if(TARGET regression)
+  add_executable(policy_plugin_tests policies/regression_policy_test.cpp)
+  target_link_libraries(policy_plugin_tests PRIVATE gambench_host GTest::gtest_main)
+  target_compile_definitions(policy_plugin_tests PRIVATE "GAMBENCH_BUILD_PLUGIN_DIR=\"${GAMBENCH_PLUGIN_OUTPUT_DIR}\"")
+  add_dependencies(policy_plugin_tests regression stack_block)
+  gambench_set_warnings(policy_plugin_tests)
+  gtest_discover_tests(policy_plugin_tests PROPERTIES LABELS integration)
+endif()

@@ -28,5 +28,7 @@ void add_saf_command(CLI::App& app, Runner& run);
 void add_expert_command(CLI::App& app, const GlobalOptions& options, Runner& run);
 void add_collect_command(CLI::App& app, const GlobalOptions& options, Runner& run);
 void add_render_command(CLI::App& app, const GlobalOptions& options, Runner& run);
+void add_train_command(CLI::App& app, const GlobalOptions& options, Runner& run);
+void add_eval_command(CLI::App& app, const GlobalOptions& options, Runner& run);
 
 }  // namespace gambench::cli

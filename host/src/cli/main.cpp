@@ -30,6 +30,8 @@ int main(int argc, char** argv) {
   add_expert_command(app, options, run);
   add_collect_command(app, options, run);
   add_render_command(app, options, run);
+  add_train_command(app, options, run);
+  add_eval_command(app, options, run);
 
   try {
     app.parse(argc, argv);

@@ -107,7 +107,7 @@ EpisodeOutcome run_expert_episode(Task& task, const EpisodeSpec& spec, std::uint
   return outcome;
 }
 
-EpisodeOutcome run_policy_episode(Task& task, Policy& policy, const EpisodeSpec& spec, int execute_steps) {
+EpisodeOutcome run_policy_episode(Task& task, Policy& policy, const EpisodeSpec& spec) {
   EpisodeOutcome outcome;
   outcome.spec = spec;
   Observation observation;
@@ -126,8 +126,7 @@ EpisodeOutcome run_policy_episode(Task& task, Policy& policy, const EpisodeSpec&
       outcome.error = "policy.act() returned an empty chunk";
       return outcome;
     }
-    const std::size_t count = std::min<std::size_t>(chunk.size(), static_cast<std::size_t>(std::max(execute_steps, 1)));
-    for (std::size_t i = 0; i < count && !step.done; ++i) {
+    for (std::size_t i = 0; i < chunk.size() && !step.done; ++i) {
       if (!finite(chunk[i])) {
         outcome.error = "policy.act() returned a non-finite action at chunk step " + std::to_string(i);
         outcome.success = outcome.success_strict = false;

@@ -37,8 +37,9 @@ std::shared_ptr<Task> make_task(const PluginRegistry& plugins, const std::string
 // observation/action pairs until the expert reports finished are stored in it.
 EpisodeOutcome run_expert_episode(Task& task, const EpisodeSpec& spec, std::uint64_t expert_seed, Demo* record);
 
-// A trained policy on one episode; it replans after `execute_steps` actions of each chunk.
-EpisodeOutcome run_policy_episode(Task& task, Policy& policy, const EpisodeSpec& spec, int execute_steps);
+// A trained policy on one episode: every action of each returned chunk is executed
+// (the policy returns as many as it wants executed before it replans).
+EpisodeOutcome run_policy_episode(Task& task, Policy& policy, const EpisodeSpec& spec);
 
 // The task's grid repeated once per noise seed.
 std::vector<EpisodeSpec> evaluation_episodes(Task& task, const std::vector<std::int64_t>& noise_seeds);

@@ -3,13 +3,17 @@
 # needs no runtime search path.
 find_package(Torch REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(nlohmann_json REQUIRED)
 
 add_library(gambench_policy_core STATIC
   src/alp.cpp
+  src/checkpoint.cpp
   src/rotation.cpp
-  src/saf.cpp)
+  src/saf.cpp
+  src/samples.cpp)
 target_include_directories(gambench_policy_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
-target_link_libraries(gambench_policy_core PUBLIC ${TORCH_LIBRARIES} PRIVATE Eigen3::Eigen)
+target_link_libraries(gambench_policy_core PUBLIC gambench::sdk ${TORCH_LIBRARIES}
+                                           PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json)
 # <torch/torch.h> costs ~20 s per file; compile it once for this target.
 target_precompile_headers(gambench_policy_core PRIVATE <torch/torch.h>)
 gambench_set_warnings(gambench_policy_core)

@@ -1,0 +1,2 @@
+gambench_add_plugin(regression SOURCES regression_policy.cpp LINK gambench_policy_core)
+gambench_reuse_torch_pch(regression)

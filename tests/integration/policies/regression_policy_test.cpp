@@ -1,0 +1,125 @@
+// The regression policy plugin as the host drives it: training, checkpoints, determinism.
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+
+#include "core/config_loader.hpp"
+#include "core/rollout.hpp"
+
+namespace gambench::host {
+namespace {
+
+namespace fs = std::filesystem;
+
+class RegressionPolicy : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    registry_.scan({GAMBENCH_BUILD_PLUGIN_DIR});
+    auto task = make_task(registry_, "stack_block", {});
+    for (std::uint64_t seed = 0; seed < 3; ++seed) {
+      Demo demo;
+      run_expert_episode(*task, task->random_episode(seed), seed, &demo);
+      data_.demos.push_back(demo);
+    }
+    data_.key = "test";
+  }
+  struct Silent final : Progress {
+    void report(const ProgressUpdate&) override {}
+    bool stop_requested() const override { return false; }
+  };
+  Config config(const std::vector<std::string>& overrides) {
+    std::vector<ConfigDiagnostic> diagnostics;
+    const PluginRecord* record = registry_.find(PluginKind::policy, "regression");
+    Config c = defaults_of(record->schema, "test", "regression", diagnostics);
+    for (const auto& o : overrides) apply_override(c, record->schema, o, "regression", diagnostics);
+    throw_if_any(diagnostics);
+    return c;
+  }
+  std::shared_ptr<Policy> trained(const std::vector<std::string>& overrides, double* mse = nullptr) {
+    auto policy = std::move(registry_.create_policy("regression")).value();
+    Silent progress;
+    const TrainSummary summary = policy->train(data_, config(overrides), progress);
+    if (mse != nullptr) *mse = summary.metrics.at(0).value;
+    return policy;
+  }
+  static void expect_same(const ActionChunk& a, const ActionChunk& b) {
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      EXPECT_EQ(a[i].position, b[i].position);
+      EXPECT_EQ(a[i].rotation, b[i].rotation);
+      EXPECT_EQ(a[i].gripper, b[i].gripper);
+    }
+  }
+  static PluginRegistry registry_;
+  static Dataset data_;
+};
+PluginRegistry RegressionPolicy::registry_;
+Dataset RegressionPolicy::data_;
+
+TEST_F(RegressionPolicy, TrainingLowersTheLoss) {
+  double few = 0, many = 0;
+  trained({"train.steps=2", "train.warmup=0"}, &few);
+  trained({"train.steps=300", "train.warmup=10"}, &many);
+  EXPECT_LT(many, 0.5 * few);
+}
+
+TEST_F(RegressionPolicy, SameSeedGivesIdenticalActionsAndSaveLoadKeepsThem) {
+  const Observation& observation = data_.demos[0].observations[3];
+  auto a = trained({"train.steps=60", "execute_steps=4"});
+  auto b = trained({"train.steps=60", "execute_steps=4"});
+  const ActionChunk chunk = a->act(observation);
+  EXPECT_EQ(chunk.size(), 4u);
+  expect_same(chunk, b->act(observation));
+  EXPECT_FALSE(a->embedding().empty());
+
+  const fs::path dir = fs::temp_directory_path() / "gambench_regression_ckpt";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  a->save(dir.string());
+  auto loaded = std::move(registry_.create_policy("regression")).value();
+  loaded->load(dir.string());
+  expect_same(chunk, loaded->act(observation));
+  fs::remove_all(dir);
+}
+
+TEST_F(RegressionPolicy, CheckpointOfAnotherVariantIsRefusedNamingBoth) {
+  const fs::path dir = fs::temp_directory_path() / "gambench_regression_foreign";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  trained({"train.steps=5"})->save(dir.string());
+  std::ifstream in(dir / "manifest.json");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text.replace(text.find("\"regression\""), 12, "\"gam_no_saf\"");
+  std::ofstream(dir / "manifest.json") << text;
+  auto policy = std::move(registry_.create_policy("regression")).value();
+  try {
+    policy->load(dir.string());
+    FAIL() << "expected a refusal";
+  } catch (const std::exception& e) {
+    EXPECT_EQ(std::string(e.what()),
+              dir.string() + ": checkpoint of policy 'gam_no_saf', cannot be loaded by 'regression'");
+  }
+  fs::remove_all(dir);
+}
+
+TEST_F(RegressionPolicy, RgbModeIsRefusedNotFaked) {
+  auto policy = std::move(registry_.create_policy("regression")).value();
+  Silent progress;
+  try {
+    policy->train(data_, config({"observation=rgb"}), progress);
+    FAIL() << "expected ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "observation");
+  }
+}
+
+TEST_F(RegressionPolicy, PolicyEpisodeRunsToTheEndWithFiniteActions) {
+  auto policy = trained({"train.steps=30"});
+  auto task = make_task(registry_, "stack_block", {});
+  const EpisodeOutcome outcome = run_policy_episode(*task, *policy, task->episodes()[0]);
+  EXPECT_TRUE(outcome.error.empty()) << outcome.error;
+  EXPECT_EQ(outcome.steps, 60);
+}
+
+}  // namespace
+}  // namespace gambench::host
