@@ -263,6 +263,10 @@ Observation PickPlaceTask::reset(const EpisodeSpec& episode) {
     table_ = load_urdf(asset_path("scene/table.urdf"));
     source_ = load_urdf(asset_path(definition_.source_asset));
     target_ = load_urdf(asset_path(definition_.target_asset));
+    // Our own assets must be fully simulated: anything the loader could only warn about is an error here.
+    for (const UrdfModel* model : {&robot_, &table_, &source_, &target_}) {
+      if (!model->warnings.empty()) throw UrdfError(model->warnings.front());
+    }
   }
   if (episode.task != definition_.name) {
     throw std::invalid_argument("episode is for task '" + episode.task + "', not '" + definition_.name + "'");

@@ -129,6 +129,14 @@ TEST_F(TempAssets, MovingLinkWithoutMassIsRefused) {
   EXPECT_NE(error.find("joint 'j': moves link 'b', which has no <inertial> mass"), std::string::npos) << error;
 }
 
+TEST_F(TempAssets, JointDynamicsAreReportedAsNotSimulated) {
+  const UrdfModel model = load_urdf(write_urdf(R"(<link name="a"/><link name="b"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+    <joint name="j" type="continuous"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/><dynamics damping="0.5"/></joint>)"));
+  ASSERT_EQ(model.warnings.size(), 1u);
+  EXPECT_NE(model.warnings[0].find("joint 'j': <dynamics> damping and friction are not simulated"), std::string::npos)
+      << model.warnings[0];
+}
+
 TEST_F(TempAssets, ElementsForOtherSimulatorsAreReportedNotSilentlyDropped) {
   const UrdfModel model = load_urdf(write_urdf(R"(<link name="a"/><gazebo reference="a"><material>Gazebo/Red</material></gazebo>)"));
   ASSERT_EQ(model.warnings.size(), 1u);
