@@ -23,7 +23,7 @@ std::vector<std::string> resolve_tasks(const host::PluginRegistry& registry, con
   for (const auto& name : asked) {
     if (name == "all") {
       for (const auto& record : registry.plugins()) {
-        if (record.kind == PluginKind::task && record.name.rfind("fixture", 0) != 0) tasks.push_back(record.name);
+        if (record.kind == PluginKind::task) tasks.push_back(record.name);
       }
     } else {
       tasks.push_back(name);

@@ -105,7 +105,7 @@ void World::register_collider(btCollisionObject* collider, const std::string& bo
   collider->setUserPointer(tags_.back().get());
 }
 
-btCollisionShape* World::make_shape(const std::vector<std::pair<Transform, const Shape*>>& shapes, bool is_static) {
+btCollisionShape* World::make_shape(const std::vector<std::pair<Transform, const Shape*>>& shapes) {
   auto compound = std::make_unique<btCompoundShape>();
   const btScalar margin = btScalar(options_.collision_margin);
   for (const auto& [frame, shape] : shapes) {
@@ -137,7 +137,6 @@ btCollisionShape* World::make_shape(const std::vector<std::pair<Transform, const
     compound->addChildShape(to_bt(frame), child.get());
     shapes_.push_back(std::move(child));
   }
-  (void)is_static;
   compound->setMargin(margin);
   shapes_.push_back(std::move(compound));
   return shapes_.back().get();
@@ -227,7 +226,7 @@ ArticulatedBody& World::add_articulated(const std::string& name, const UrdfModel
     // constraints on a link without one are never solved.
     const int bullet_link = body->groups_[g].bullet_link;
     auto* collider = new btMultiBodyLinkCollider(mb, bullet_link);
-    collider->setCollisionShape(make_shape(shapes, false));
+    collider->setCollisionShape(make_shape(shapes));
     apply_material(collider, material);
     register_collider(collider, name, members[g][0]);
     const bool is_static = bullet_link < 0 && fixed_base;
@@ -274,7 +273,7 @@ RigidObject& World::add_object(const std::string& name, const UrdfModel& model, 
   object->inertial_ = link.inertial.origin;
   std::vector<std::pair<Transform, const Shape*>> shapes;
   for (const auto& shape : link.collisions) shapes.emplace_back(object->inertial_.inverse() * shape.origin, &shape);
-  btCollisionShape* shape = make_shape(shapes, is_static);
+  btCollisionShape* shape = make_shape(shapes);
   const double mass = is_static ? 0.0 : link.inertial.mass;
   if (!is_static && mass <= 0) throw UrdfError(model.file.string() + ": object '" + name + "' has no mass");
   btRigidBody::btRigidBodyConstructionInfo info(btScalar(mass), nullptr, shape,

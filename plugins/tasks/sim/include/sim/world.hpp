@@ -164,7 +164,7 @@ class World final {
 
  private:
   friend class ArticulatedBody;
-  btCollisionShape* make_shape(const std::vector<std::pair<Transform, const Shape*>>& shapes, bool is_static);
+  btCollisionShape* make_shape(const std::vector<std::pair<Transform, const Shape*>>& shapes);
   void register_collider(btCollisionObject* collider, const std::string& body, const std::string& link);
 
   WorldOptions options_;
