@@ -87,8 +87,7 @@ int train(const GlobalOptions& options, const TrainOptions& train) {
     ConsoleProgress progress;
     summary = policy->train(data, config, progress);
   } catch (const ConfigError& e) {
-    const bool written = config.contains(e.key()) && config.origin(e.key()) != "default";
-    throw host::ConfigErrors({{written ? config.origin(e.key()) : "--policy " + train.policy, subject + ": " + e.what()}});
+    throw host::located(e, config, "--policy " + train.policy, subject);
   } catch (const std::exception& e) {
     throw std::runtime_error(subject + " train() failed: " + e.what());
   }

@@ -301,6 +301,12 @@ void apply_override(Config& config, const ConfigSchema& schema, const std::strin
   config.set(name, std::move(*converted.value), location);
 }
 
+ConfigErrors located(const ConfigError& error, const Config& config, const std::string& fallback,
+                     const std::string& subject) {
+  const bool written = config.contains(error.key()) && config.origin(error.key()) != "default";
+  return ConfigErrors({{written ? config.origin(error.key()) : fallback, subject + ": " + error.what()}});
+}
+
 void throw_if_any(std::vector<ConfigDiagnostic> diagnostics) {
   if (!diagnostics.empty()) throw ConfigErrors(std::move(diagnostics));
 }

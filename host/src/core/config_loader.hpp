@@ -55,6 +55,11 @@ void apply_override(Config& config, const ConfigSchema& schema, const std::strin
 Config defaults_of(const ConfigSchema& schema, const std::string& location, const std::string& subject,
                    std::vector<ConfigDiagnostic>& diagnostics);
 
+// A plugin's ConfigError (a rule spanning keys) located where the key was written, or
+// at `fallback` when the key still holds its default.
+ConfigErrors located(const ConfigError& error, const Config& config, const std::string& fallback,
+                     const std::string& subject);
+
 // Throws ConfigErrors if diagnostics is not empty.
 void throw_if_any(std::vector<ConfigDiagnostic> diagnostics);
 

@@ -53,10 +53,7 @@ std::shared_ptr<Task> make_task(const PluginRegistry& plugins, const std::string
   try {
     task->configure(config);
   } catch (const ConfigError& e) {
-    // Cite where the key came from, unless it is a default the user never wrote.
-    const bool written = config.contains(e.key()) && config.origin(e.key()) != "default";
-    const std::string origin = written ? config.origin(e.key()) : "--task " + name;
-    throw ConfigErrors({{origin, subject + ": " + e.what()}});
+    throw located(e, config, "--task " + name, subject);
   }
   return task;
 }
