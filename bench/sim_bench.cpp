@@ -2,6 +2,7 @@
 // control period (IK + 100 physics steps at 500 Hz / 5 Hz), and frames at 96x96 and
 // 640x480. Read the ratio controlled/raw from the same run, not against other machines.
 #include <benchmark/benchmark.h>
+#include <chrono>
 
 #include "arm_scene.hpp"
 #include "sim/renderer.hpp"
@@ -30,6 +31,26 @@ void BM_ControlPeriod(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * 100);
 }
 BENCHMARK(BM_ControlPeriod)->Unit(benchmark::kMillisecond);
+
+// Both in one loop, so the ratio compares like with like on this machine right now.
+void BM_ControlledOverRawRatio(benchmark::State& state) {
+  test::ArmScene controlled(true), raw(true);
+  const Mat3d down = test::ArmScene::top_down(0.0);
+  double control_seconds = 0, raw_seconds = 0;
+  int i = 0;
+  for (auto _ : state) {
+    const Vec3d target = (i++ % 2) ? Vec3d(0.3, 0.05, 0.1) : Vec3d(0.25, -0.05, 0.15);
+    const auto t0 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(controlled.controller->apply(target, rotation_vector(down), 1.0, 100));
+    const auto t1 = std::chrono::steady_clock::now();
+    for (int k = 0; k < 100; ++k) raw.world->step();
+    const auto t2 = std::chrono::steady_clock::now();
+    control_seconds += std::chrono::duration<double>(t1 - t0).count();
+    raw_seconds += std::chrono::duration<double>(t2 - t1).count();
+  }
+  state.counters["controlled_over_raw"] = control_seconds / raw_seconds;
+}
+BENCHMARK(BM_ControlledOverRawRatio)->Unit(benchmark::kMillisecond);
 
 void BM_RenderFrame(benchmark::State& state) {
   std::string error;
