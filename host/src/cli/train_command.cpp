@@ -60,13 +60,7 @@ int train(const GlobalOptions& options, const TrainOptions& train) {
   const host::PluginRecord* record = registry.find(PluginKind::policy, train.policy);
   if (record == nullptr) throw host::ConfigErrors({{"--policy " + train.policy, registry.not_found(PluginKind::policy, train.policy).details}});
   const std::string subject = "policy '" + train.policy + "'";
-  std::vector<host::ConfigDiagnostic> diagnostics;
-  Config config = train.config.empty()
-                      ? host::defaults_of(record->schema, "--policy " + train.policy, subject, diagnostics)
-                      : host::validate_table(host::parse_toml_file(train.config), record->schema,
-                                             train.config.string() + ":1:1", subject, diagnostics);
-  for (const auto& assignment : train.overrides) host::apply_override(config, record->schema, assignment, subject, diagnostics);
-  host::throw_if_any(std::move(diagnostics));
+  const Config config = host::build_config(record->schema, train.config, train.overrides, "--policy " + train.policy, subject);
 
   Dataset data;
   for (const auto& file : train.data) {

@@ -301,6 +301,17 @@ void apply_override(Config& config, const ConfigSchema& schema, const std::strin
   config.set(name, std::move(*converted.value), location);
 }
 
+Config build_config(const ConfigSchema& schema, const std::filesystem::path& file,
+                    const std::vector<std::string>& overrides, const std::string& location,
+                    const std::string& subject) {
+  std::vector<ConfigDiagnostic> diagnostics;
+  Config config = file.empty() ? defaults_of(schema, location, subject, diagnostics)
+                               : validate_table(parse_toml_file(file), schema, file.string() + ":1:1", subject, diagnostics);
+  for (const auto& assignment : overrides) apply_override(config, schema, assignment, subject, diagnostics);
+  throw_if_any(std::move(diagnostics));
+  return config;
+}
+
 ConfigErrors located(const ConfigError& error, const Config& config, const std::string& fallback,
                      const std::string& subject) {
   const bool written = config.contains(error.key()) && config.origin(error.key()) != "default";

@@ -55,6 +55,13 @@ void apply_override(Config& config, const ConfigSchema& schema, const std::strin
 Config defaults_of(const ConfigSchema& schema, const std::string& location, const std::string& subject,
                    std::vector<ConfigDiagnostic>& diagnostics);
 
+// A plugin's whole config: the TOML file's table checked against the schema (or the
+// schema's defaults when `file` is empty), then each "key=value" override. Every
+// problem throws together as ConfigErrors; `location` stands for the defaults.
+Config build_config(const ConfigSchema& schema, const std::filesystem::path& file,
+                    const std::vector<std::string>& overrides, const std::string& location,
+                    const std::string& subject);
+
 // A plugin's ConfigError (a rule spanning keys) located where the key was written, or
 // at `fallback` when the key still holds its default.
 ConfigErrors located(const ConfigError& error, const Config& config, const std::string& fallback,

@@ -292,7 +292,6 @@ Dataset read_demo_file(const std::filesystem::path& path) {
       Demo demo;
       demo.task = task;
       demo.instruction = instruction;
-      demo.convention = delta ? ActionConvention::delta : ActionConvention::absolute;
       H5::Group group = reader.file.openGroup(base);
       if (auto spec = reader.string_attribute(group, "episode_spec")) demo.spec = episode_spec_from_json(*spec);
       demo.strategy = reader.string_attribute(group, "strategy").value_or("");
@@ -349,7 +348,7 @@ Dataset read_demo_file(const std::filesystem::path& path) {
         }
         demo.actions.push_back(a);
       }
-      demo.convention = ActionConvention::absolute;  // converted above
+      demo.convention = ActionConvention::absolute;  // delta files are converted above
       dataset.demos.push_back(std::move(demo));
     }
     return dataset;

@@ -42,11 +42,8 @@ std::shared_ptr<Task> make_task(const PluginRegistry& plugins, const std::string
                                 const std::vector<std::string>& overrides) {
   const PluginRecord* record = plugins.find(PluginKind::task, name);
   if (record == nullptr) throw ConfigErrors({{"--task " + name, plugins.not_found(PluginKind::task, name).details}});
-  std::vector<ConfigDiagnostic> diagnostics;
   const std::string subject = "task '" + name + "'";
-  Config config = defaults_of(record->schema, "--task " + name, subject, diagnostics);
-  for (const auto& assignment : overrides) apply_override(config, record->schema, assignment, subject, diagnostics);
-  throw_if_any(std::move(diagnostics));
+  const Config config = build_config(record->schema, {}, overrides, "--task " + name, subject);
   auto created = plugins.create_task(name);
   if (!created.ok()) throw std::runtime_error(created.error().message());
   auto task = std::move(created).value();

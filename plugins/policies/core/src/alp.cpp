@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "chunk_shape.hpp"
+
 #include "policy_core/saf.hpp"
 
 namespace gambench::policy_core {
@@ -10,17 +12,10 @@ namespace {
 using torch::indexing::Ellipsis;
 using torch::indexing::Slice;
 
-void check_chunks(const torch::Tensor& chunks, const char* what) {
-  if (chunks.dim() != 3 || chunks.size(2) != kWaypointDims || chunks.size(1) < 2) {
-    throw std::invalid_argument(std::string(what) + ": expected chunks of shape (B, T>=2, 7), got " +
-                                c10::str(chunks.sizes()));
-  }
-}
-
 }  // namespace
 
 torch::Tensor step_lengths(const torch::Tensor& chunks, const ArcLengthMetric& metric) {
-  check_chunks(chunks, "step_lengths");
+  detail::check_chunks(chunks, "step_lengths", 2);
   const auto delta = chunks.index({Slice(), Slice(1)}) - chunks.index({Slice(), Slice(0, -1)});
   const auto position = delta.index({Ellipsis, Slice(0, 3)}).pow(2).sum(-1);
   const auto rotation = delta.index({Ellipsis, Slice(3, 6)}).pow(2).sum(-1);
@@ -60,8 +55,8 @@ torch::Tensor interpolate_at_arc_length(const torch::Tensor& path, const torch::
 
 torch::Tensor alp_target(const torch::Tensor& ground_truth, const torch::Tensor& predicted,
                          const ArcLengthMetric& metric) {
-  check_chunks(ground_truth, "alp_target (ground truth)");
-  check_chunks(predicted, "alp_target (predicted)");
+  detail::check_chunks(ground_truth, "alp_target (ground truth)", 2);
+  detail::check_chunks(predicted, "alp_target (predicted)", 2);
   if (ground_truth.size(0) != predicted.size(0)) {
     throw std::invalid_argument("alp_target: batch sizes differ: " + c10::str(ground_truth.sizes()) + " vs " +
                                 c10::str(predicted.sizes()));
@@ -72,7 +67,7 @@ torch::Tensor alp_target(const torch::Tensor& ground_truth, const torch::Tensor&
 
 torch::Tensor velocity_loss(const torch::Tensor& predicted, const torch::Tensor& ground_truth,
                             const ArcLengthMetric& metric) {
-  check_chunks(predicted, "velocity_loss (predicted)");
+  detail::check_chunks(predicted, "velocity_loss (predicted)", 2);
   if (predicted.sizes() != ground_truth.sizes()) {
     throw std::invalid_argument("velocity_loss: shapes differ: " + c10::str(predicted.sizes()) + " vs " +
                                 c10::str(ground_truth.sizes()));

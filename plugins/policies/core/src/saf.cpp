@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "chunk_shape.hpp"
+
 #include "policy_core/rotation.hpp"
 
 namespace gambench::policy_core {
@@ -13,13 +15,6 @@ using torch::indexing::Ellipsis;
 using torch::indexing::Slice;
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
-
-void check_chunks(const torch::Tensor& chunks, const char* what) {
-  if (chunks.dim() != 3 || chunks.size(2) != kWaypointDims || chunks.size(1) < 1) {
-    throw std::invalid_argument(std::string(what) + ": expected chunks of shape (B, T, 7), got " +
-                                c10::str(chunks.sizes()));
-  }
-}
 
 // Everything about one chunk the frame rules may use.
 struct ChunkGeometry {
@@ -108,7 +103,7 @@ Mat3 frame_basis(const ChunkGeometry& g, const Mat3& scatter, const SafOptions& 
 }  // namespace
 
 SafFrame saf_frame(const torch::Tensor& chunks, const SafOptions& options) {
-  check_chunks(chunks, "saf_frame");
+  detail::check_chunks(chunks, "saf_frame", 1);
   const auto data = chunks.detach().to(torch::kCPU, torch::kFloat64).contiguous();
   const int64_t batch = data.size(0), steps = data.size(1);
   const auto orientations = rotvec_to_matrix(data.index({Slice(), 0, Slice(3, 6)})).contiguous();
@@ -155,7 +150,7 @@ SafFrame saf_frame(const torch::Tensor& chunks, const SafOptions& options) {
 }
 
 torch::Tensor canonicalize(const torch::Tensor& chunks, const SafFrame& frame) {
-  check_chunks(chunks, "canonicalize");
+  detail::check_chunks(chunks, "canonicalize", 1);
   const auto positions = chunks.index({Ellipsis, Slice(0, 3)});
   const auto rotations = rotvec_to_matrix(chunks.index({Ellipsis, Slice(3, 6)}));
   const auto ut = frame.basis.transpose(1, 2);  // (B, 3, 3)
@@ -167,7 +162,7 @@ torch::Tensor canonicalize(const torch::Tensor& chunks, const SafFrame& frame) {
 }
 
 torch::Tensor decanonicalize(const torch::Tensor& canonical, const SafFrame& frame) {
-  check_chunks(canonical, "decanonicalize");
+  detail::check_chunks(canonical, "decanonicalize", 1);
   const auto positions = canonical.index({Ellipsis, Slice(0, 3)});
   const auto rotations = rotvec_to_matrix(canonical.index({Ellipsis, Slice(3, 6)}));
   const auto world_positions =

@@ -381,7 +381,6 @@ void ArticulatedBody::enable_position_control(const std::string& joint, double k
   motor->setVelocityTarget(0, btScalar(kd));
   world_->world_->addMultiBodyConstraint(motor);
   motors_[joint] = {motor, kp};
-  targets_[joint] = multibody_->getJointPos(link);
 }
 
 void ArticulatedBody::set_position_target(const std::string& joint, double target) {
@@ -394,7 +393,6 @@ void ArticulatedBody::set_position_target(const std::string& joint, double targe
     target = std::clamp(target, spec.lower, spec.upper);
   }
   motor->second.motor->setPositionTarget(btScalar(target), btScalar(motor->second.kp));
-  targets_[joint] = target;
   // Mimic joints follow their master.
   for (const Joint& other : model_.joints) {
     if (other.mimic && other.mimic->joint == joint && motors_.count(other.name)) {

@@ -13,17 +13,22 @@ using torch::indexing::Slice;
 
 double max_abs(const torch::Tensor& t) { return t.abs().max().item<double>(); }
 
+// The corners of a polyline path (1, 5, 7); the gripper closes in place at the fourth.
+torch::Tensor path_corners() {
+  return torch::tensor({{0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0},
+                        {0.1, 0.0, 0.0, 0.0, 0.0, 0.3, 1.0},
+                        {0.1, 0.1, 0.05, 0.2, 0.0, 0.3, 1.0},
+                        {0.1, 0.1, 0.05, 0.2, 0.0, 0.3, -1.0},
+                        {0.0, 0.15, 0.2, 0.2, 0.1, 0.3, -1.0}},
+                       f64())
+      .unsqueeze(0);
+}
+
 // A path with corners (the polyline through `corners`), sampled at arc-length fractions
 // `fractions` (monotone, from 0 to 1). Every sampling that contains the corners traces
 // the same polyline, so the same path at different speeds.
 torch::Tensor sample_path(const torch::Tensor& fractions) {
-  const auto corners = torch::tensor({{0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0},
-                                      {0.1, 0.0, 0.0, 0.0, 0.0, 0.3, 1.0},
-                                      {0.1, 0.1, 0.05, 0.2, 0.0, 0.3, 1.0},
-                                      {0.1, 0.1, 0.05, 0.2, 0.0, 0.3, -1.0},  // gripper closes in place
-                                      {0.0, 0.15, 0.2, 0.2, 0.1, 0.3, -1.0}},
-                                     f64())
-                           .unsqueeze(0);
+  const auto corners = path_corners();
   const auto knots = cumulative_arc_length(corners);
   const auto total = knots[0][-1];
   return interpolate_at_arc_length(corners, knots, (fractions * total).unsqueeze(0));
@@ -31,13 +36,7 @@ torch::Tensor sample_path(const torch::Tensor& fractions) {
 
 // Monotone sample fractions including every corner's own fraction.
 torch::Tensor fractions_with_corners(const torch::Tensor& warped) {
-  const auto corners = torch::tensor({{0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0},
-                                      {0.1, 0.0, 0.0, 0.0, 0.0, 0.3, 1.0},
-                                      {0.1, 0.1, 0.05, 0.2, 0.0, 0.3, 1.0},
-                                      {0.1, 0.1, 0.05, 0.2, 0.0, 0.3, -1.0},
-                                      {0.0, 0.15, 0.2, 0.2, 0.1, 0.3, -1.0}},
-                                     f64())
-                           .unsqueeze(0);
+  const auto corners = path_corners();
   const auto knots = cumulative_arc_length(corners)[0];
   const auto corner_fractions = knots / knots[-1];
   return std::get<0>(at::_unique(torch::cat({warped, corner_fractions}), true, false));

@@ -110,7 +110,6 @@ class ArticulatedBody final {
     double kp = 0;
   };
   std::map<std::string, Motor> motors_;
-  std::map<std::string, double> targets_;
   World* world_ = nullptr;
 };
 
