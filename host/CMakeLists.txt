@@ -31,6 +31,7 @@ add_library(gambench_host STATIC
   src/core/atomic_file.cpp
   src/core/config_loader.cpp
   src/core/demo_file.cpp
+  src/core/evaluation.cpp
   src/core/experiment.cpp
   src/core/plugin_registry.cpp
   src/core/png_file.cpp
@@ -39,6 +40,7 @@ add_library(gambench_host STATIC
   src/core/run_metadata.cpp
   src/core/statistics.cpp
   src/core/suggest.cpp
+  src/core/training_run.cpp
   "${GIT_INFO_CPP}")
 add_dependencies(gambench_host gambench_git_info)
 target_include_directories(gambench_host PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/src")

@@ -1,2 +1,6 @@
 add_subdirectory(core)
+add_subdirectory(gam)
+add_subdirectory(gam_no_saf)
+add_subdirectory(gam_no_alp)
+add_subdirectory(gam_plain)
 add_subdirectory(regression)

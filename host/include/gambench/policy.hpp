@@ -32,6 +32,9 @@ class Policy {
   virtual ActionChunk act(const Observation& observation) = 0;
   // The hidden state that produced the last chunk (GAM: h_intent); empty if none.
   virtual std::vector<float> embedding() const = 0;
+  // The square frame size a trained or loaded policy observes (0: it needs no frame);
+  // the host has the task render observations at this size.
+  virtual int observed_image_size() const { return 0; }
 };
 
 }  // namespace gambench::inline GAMBENCH_ABI_NAMESPACE

@@ -6,9 +6,8 @@
 #include "cli/command.hpp"
 #include "cli/text_columns.hpp"
 #include "core/config_loader.hpp"
-#include "core/demo_file.hpp"
+#include "core/evaluation.hpp"
 #include "core/result_tables.hpp"
-#include "core/rollout.hpp"
 
 namespace gambench::cli {
 namespace {
@@ -20,6 +19,7 @@ struct EvalOptions {
   int noise_seeds = 1;
   std::filesystem::path out;
   std::vector<std::string> task_overrides;
+  std::string shift = "none";
 };
 
 int evaluate(const GlobalOptions& options, const EvalOptions& eval) {
@@ -33,30 +33,36 @@ int evaluate(const GlobalOptions& options, const EvalOptions& eval) {
   } catch (const std::exception& e) {
     throw host::ConfigErrors({{"--checkpoint " + eval.checkpoint.string(), e.what()}});
   }
-  std::vector<std::int64_t> seeds;
-  for (int s = 0; s < eval.noise_seeds; ++s) seeds.push_back(s);
+  host::EvaluationRequest request;
+  request.tasks = eval.tasks;
+  for (std::int64_t s = 0; s < eval.noise_seeds; ++s) request.noise_seeds.push_back(s);
+  try {
+    request.shifts = {host::parse_shift(eval.shift)};
+  } catch (const std::invalid_argument& e) {
+    throw host::ConfigErrors({host::ConfigDiagnostic{"--shift", e.what()}});
+  }
+  request.task_overrides = eval.task_overrides;
+  std::int64_t running_success = 0;
+  const auto records = host::evaluate_policy(
+      registry, *policy, request, [&](const host::EpisodeRecord& record, std::size_t done, std::size_t total) {
+        running_success += record.outcome.success;
+        if (!record.outcome.error.empty()) std::cerr << "\n" << record.task << ": " << record.outcome.error << "\n";
+        std::cerr << "\r" << done << "/" << total << " episodes, " << running_success << " successes" << std::flush;
+      });
+  std::cerr << "\n";
   TextColumns table({"TASK", "SUCCESS", "GRASP", "STRICT", "FAILED EPISODES"});
   nlohmann::json episodes = nlohmann::json::array();
   for (const auto& name : eval.tasks) {
-    auto task = host::make_task(registry, name, eval.task_overrides);
-    const auto specs = host::evaluation_episodes(*task, seeds);
-    std::int64_t success = 0, grasp = 0, strict = 0, errors = 0;
-    for (std::size_t i = 0; i < specs.size(); ++i) {
-      const auto outcome = host::run_policy_episode(*task, *policy, specs[i]);
-      success += outcome.success;
-      grasp += outcome.grasped;
-      strict += outcome.success_strict;
-      errors += !outcome.error.empty();
-      if (!outcome.error.empty()) std::cerr << "\n" << name << " episode " << i << ": " << outcome.error << "\n";
-      std::cerr << "\r" << name << ": " << (i + 1) << "/" << specs.size() << " episodes, " << success << " successes"
-                << std::flush;
-      episodes.push_back({{"task", name}, {"spec", nlohmann::json::parse(host::to_json(specs[i]))},
-                          {"success", outcome.success}, {"success_strict", outcome.success_strict},
-                          {"grasped", outcome.grasped}, {"steps", outcome.steps},
-                          {"failure_reason", outcome.failure_reason}, {"error", outcome.error}});
+    std::int64_t n = 0, success = 0, grasp = 0, strict = 0, errors = 0;
+    for (const auto& record : records) {
+      if (record.task != name) continue;
+      ++n;
+      success += record.outcome.success;
+      grasp += record.outcome.grasped;
+      strict += record.outcome.success_strict;
+      errors += !record.outcome.error.empty();
+      episodes.push_back(host::to_json(record));
     }
-    std::cerr << "\n";
-    const auto n = static_cast<std::int64_t>(specs.size());
     table.add({name, host::format_rate_cell(success, n), host::format_rate_cell(grasp, n),
                host::format_rate_cell(strict, n), std::to_string(errors)});
   }
@@ -66,7 +72,7 @@ int evaluate(const GlobalOptions& options, const EvalOptions& eval) {
   if (!eval.out.empty()) {
     context.end = std::chrono::system_clock::now();
     context.command = "gambench eval --policy " + eval.policy + " --checkpoint " + eval.checkpoint.string();
-    context.seeds = seeds;
+    context.seeds = request.noise_seeds;
     host::write_json_result(eval.out, context, {{"policy", eval.policy}, {"episodes", episodes}});
     std::cout << "wrote " << eval.out.string() << "\n";
   }
@@ -84,6 +90,8 @@ void add_eval_command(CLI::App& app, const GlobalOptions& options, Runner& run) 
   command->add_option("--noise-seeds", eval_options->noise_seeds, "repeat each grid with this many noise seeds")
       ->check(CLI::Range(1, 100));
   command->add_option("--out", eval_options->out, "JSON file for every episode's outcome");
+  command->add_option("--shift", eval_options->shift,
+                      "evaluation shift kind[:magnitude]: none, visual, camera or dynamics (magnitude 0..1, default 1)");
   command->add_option("--set", eval_options->task_overrides, "task config override key=value (repeatable)");
   command->callback([&options, &run, eval_options] { run = [&options, eval_options] { return evaluate(options, *eval_options); }; });
 }

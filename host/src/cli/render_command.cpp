@@ -6,6 +6,8 @@
 #include <optional>
 
 #include "cli/command.hpp"
+#include "core/config_loader.hpp"
+#include "core/evaluation.hpp"
 #include "core/png_file.hpp"
 #include "core/rollout.hpp"
 
@@ -42,30 +44,6 @@ class FrameRecorder final {
   int frames_ = 0;
 };
 
-// "visual", "camera:0.5", "none": a shift kind and magnitude (default 1).
-Shift parse_shift(const std::string& text) {
-  const auto colon = text.find(':');
-  const std::string kind = text.substr(0, colon);
-  Shift shift;
-  if (kind == "none") return shift;
-  if (kind == "visual") shift.kind = ShiftKind::visual;
-  else if (kind == "camera") shift.kind = ShiftKind::camera;
-  else if (kind == "dynamics") shift.kind = ShiftKind::dynamics;
-  else throw std::invalid_argument("--shift '" + text + "': kind must be none, visual, camera or dynamics");
-  shift.magnitude = 1.0;
-  if (colon != std::string::npos) {
-    try {
-      shift.magnitude = std::stod(text.substr(colon + 1));
-    } catch (const std::exception&) {
-      throw std::invalid_argument("--shift '" + text + "': magnitude must be a number in [0, 1]");
-    }
-  }
-  if (!(shift.magnitude >= 0 && shift.magnitude <= 1)) {
-    throw std::invalid_argument("--shift '" + text + "': magnitude must be in [0, 1]");
-  }
-  return shift;
-}
-
 int render(const GlobalOptions& options, const RenderOptions& render) {
   const host::PluginRegistry registry = load_plugins(options);
   auto task = host::make_task(registry, render.task, render.overrides);
@@ -76,7 +54,11 @@ int render(const GlobalOptions& options, const RenderOptions& render) {
   }
   EpisodeSpec spec = grid[static_cast<std::size_t>(render.episode)];
   spec.seed = render.seed;
-  spec.shift = parse_shift(render.shift);
+  try {
+    spec.shift = host::parse_shift(render.shift);
+  } catch (const std::invalid_argument& e) {
+    throw host::ConfigErrors({host::ConfigDiagnostic{"--shift", e.what()}});
+  }
   if (render.out.extension() == ".png") {
     task->reset(spec);
     host::write_png(render.out, task->render(render.width, render.height));

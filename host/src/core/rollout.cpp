@@ -34,6 +34,7 @@ void finish(EpisodeOutcome& outcome, const StepResult& step) {
   outcome.success = step.success;
   outcome.success_strict = step.success_strict;
   outcome.failure_reason = step.failure_reason;
+  outcome.diagnostics = step.diagnostics;
 }
 
 }  // namespace

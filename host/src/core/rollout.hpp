@@ -27,6 +27,7 @@ struct EpisodeOutcome {
   std::string error;           // a plugin failure, if any (then success is false)
   std::string strategy;        // expert episodes
   double speed_scale = 1.0;
+  std::vector<NamedValue> diagnostics;  // the task's, at the final step
 };
 
 // A task plugin instance configured from its schema's defaults plus key=value overrides.

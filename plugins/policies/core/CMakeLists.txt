@@ -1,4 +1,5 @@
-# The shared libtorch library of the policy plugins: rotations, SAF, ALP, losses.
+# The shared libtorch library of the policy plugins: rotations, SAF, ALP, losses, the
+# observation encoder and trunk, the tokenizer, planner and executor, and GamPolicy.
 # Static (and position independent) so each policy plugin carries its own copy and
 # needs no runtime search path.
 find_package(Torch REQUIRED)
@@ -8,9 +9,15 @@ find_package(nlohmann_json REQUIRED)
 add_library(gambench_policy_core STATIC
   src/alp.cpp
   src/checkpoint.cpp
+  src/executor.cpp
+  src/gam_policy.cpp
+  src/observation_encoder.cpp
+  src/planner.cpp
   src/rotation.cpp
   src/saf.cpp
-  src/samples.cpp)
+  src/samples.cpp
+  src/tokenizer.cpp
+  src/training.cpp)
 target_include_directories(gambench_policy_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
 target_link_libraries(gambench_policy_core PUBLIC gambench::sdk ${TORCH_LIBRARIES}
                                            PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json)

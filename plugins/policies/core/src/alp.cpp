@@ -15,11 +15,12 @@ using torch::indexing::Slice;
 }  // namespace
 
 torch::Tensor step_lengths(const torch::Tensor& chunks, const ArcLengthMetric& metric) {
-  detail::check_chunks(chunks, "step_lengths", 2);
+  detail::check_waypoints(chunks, "step_lengths", 2);
+  const int64_t gripper_index = chunks.size(2) - 1;  // rotation fills 3 .. gripper_index
   const auto delta = chunks.index({Slice(), Slice(1)}) - chunks.index({Slice(), Slice(0, -1)});
   const auto position = delta.index({Ellipsis, Slice(0, 3)}).pow(2).sum(-1);
-  const auto rotation = delta.index({Ellipsis, Slice(3, 6)}).pow(2).sum(-1);
-  const auto gripper = delta.index({Ellipsis, 6}).pow(2);
+  const auto rotation = delta.index({Ellipsis, Slice(3, gripper_index)}).pow(2).sum(-1);
+  const auto gripper = delta.index({Ellipsis, gripper_index}).pow(2);
   const double w_rot = metric.rotation_weight * metric.rotation_weight;
   const double w_grip = metric.gripper_weight * metric.gripper_weight;
   return (position + w_rot * rotation + w_grip * gripper + metric.epsilon * metric.epsilon).sqrt();
@@ -46,7 +47,9 @@ torch::Tensor interpolate_at_arc_length(const torch::Tensor& path, const torch::
                      .clamp(0, n - 2);
   const auto u0 = knots.gather(1, k);
   const auto u1 = knots.gather(1, k + 1);
-  const auto alpha = ((s - u0) / (u1 - u0)).unsqueeze(-1);
+  // Knots are strictly increasing in exact arithmetic; the clamp keeps a rounding tie
+  // (held waypoints late in a long path) from dividing by zero.
+  const auto alpha = ((s - u0) / (u1 - u0).clamp_min(1e-30)).unsqueeze(-1);
   const auto index = k.unsqueeze(-1).expand({-1, -1, path.size(2)});
   const auto p0 = path.gather(1, index);
   const auto p1 = path.gather(1, index + 1);
@@ -55,19 +58,21 @@ torch::Tensor interpolate_at_arc_length(const torch::Tensor& path, const torch::
 
 torch::Tensor alp_target(const torch::Tensor& ground_truth, const torch::Tensor& predicted,
                          const ArcLengthMetric& metric) {
-  detail::check_chunks(ground_truth, "alp_target (ground truth)", 2);
-  detail::check_chunks(predicted, "alp_target (predicted)", 2);
+  detail::check_waypoints(ground_truth, "alp_target (ground truth)", 2);
+  detail::check_waypoints(predicted, "alp_target (predicted)", 2);
   if (ground_truth.size(0) != predicted.size(0)) {
     throw std::invalid_argument("alp_target: batch sizes differ: " + c10::str(ground_truth.sizes()) + " vs " +
                                 c10::str(predicted.sizes()));
   }
-  return interpolate_at_arc_length(ground_truth, cumulative_arc_length(ground_truth, metric),
-                                   cumulative_arc_length(predicted, metric));
+  // In double precision: the epsilon steps of held waypoints vanish in float32 sums.
+  const auto truth = ground_truth.to(torch::kFloat64), estimate = predicted.to(torch::kFloat64);
+  return interpolate_at_arc_length(truth, cumulative_arc_length(truth, metric), cumulative_arc_length(estimate, metric))
+      .to(ground_truth.scalar_type());
 }
 
 torch::Tensor velocity_loss(const torch::Tensor& predicted, const torch::Tensor& ground_truth,
                             const ArcLengthMetric& metric) {
-  detail::check_chunks(predicted, "velocity_loss (predicted)", 2);
+  detail::check_waypoints(predicted, "velocity_loss (predicted)", 2);
   if (predicted.sizes() != ground_truth.sizes()) {
     throw std::invalid_argument("velocity_loss: shapes differ: " + c10::str(predicted.sizes()) + " vs " +
                                 c10::str(ground_truth.sizes()));

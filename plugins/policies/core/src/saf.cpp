@@ -171,6 +171,18 @@ torch::Tensor decanonicalize(const torch::Tensor& canonical, const SafFrame& fra
   return torch::cat({world_positions, world_rotations, canonical.index({Ellipsis, Slice(6, 7)})}, -1);
 }
 
+torch::Tensor to_continuous_waypoints(const torch::Tensor& chunks) {
+  return torch::cat({chunks.index({Ellipsis, Slice(0, 3)}), matrix_to_sixd(rotvec_to_matrix(chunks.index({Ellipsis, Slice(3, 6)}))),
+                     chunks.index({Ellipsis, Slice(6, 7)})},
+                    -1);
+}
+
+torch::Tensor from_continuous_waypoints(const torch::Tensor& chunks) {
+  return torch::cat({chunks.index({Ellipsis, Slice(0, 3)}), matrix_to_rotvec(sixd_to_matrix(chunks.index({Ellipsis, Slice(3, 9)}))),
+                     chunks.index({Ellipsis, Slice(9, 10)})},
+                    -1);
+}
+
 SafResult saf(const torch::Tensor& chunks, const SafOptions& options) {
   SafFrame frame = saf_frame(chunks, options);
   auto canonical = canonicalize(chunks, frame);

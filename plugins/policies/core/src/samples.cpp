@@ -1,6 +1,8 @@
 #include "policy_core/samples.hpp"
 
+#include <cctype>
 #include <cmath>
+#include <cstring>
 #include <gambench/speed_jitter.hpp>
 #include <stdexcept>
 
@@ -8,27 +10,92 @@
 
 namespace gambench::policy_core {
 
-torch::Tensor state_features(const Observation& observation) {
-  std::vector<float> f;
-  const auto& ee = observation.proprio.end_effector;
-  for (double v : ee.position) f.push_back(static_cast<float>(v));
-  const auto rotation = matrix_to_sixd(rotvec_to_matrix(
-      torch::tensor({ee.rotation[0], ee.rotation[1], ee.rotation[2]}, torch::kFloat64)));
-  for (int i = 0; i < 6; ++i) f.push_back(static_cast<float>(rotation[i].item<double>()));
-  f.push_back(static_cast<float>(observation.proprio.gripper));
-  for (const auto& object : observation.objects) {
-    for (double v : object.pose.position) f.push_back(static_cast<float>(v));
-    const auto r = rotvec_to_matrix(torch::tensor(
-        {object.pose.rotation[0], object.pose.rotation[1], object.pose.rotation[2]}, torch::kFloat64));
-    const double yaw = std::atan2(r[1][0].item<double>(), r[0][0].item<double>());
-    f.push_back(static_cast<float>(std::cos(yaw)));
-    f.push_back(static_cast<float>(std::sin(yaw)));
+std::vector<int64_t> instruction_tokens(const std::string& instruction) {
+  std::vector<int64_t> tokens;
+  std::string word;
+  auto flush = [&] {
+    if (word.empty() || static_cast<int64_t>(tokens.size()) == kInstructionTokens) return;
+    std::uint64_t hash = 1469598103934665603ull;  // FNV-1a
+    for (unsigned char c : word) hash = (hash ^ c) * 1099511628211ull;
+    tokens.push_back(1 + static_cast<int64_t>(hash % static_cast<std::uint64_t>(kInstructionVocabulary - 1)));
+    word.clear();
+  };
+  for (unsigned char c : instruction) {
+    if (std::isalnum(c)) {
+      word.push_back(static_cast<char>(std::tolower(c)));
+    } else {
+      flush();
+    }
   }
-  return torch::tensor(f, torch::kFloat32);
+  flush();
+  tokens.resize(kInstructionTokens, 0);
+  return tokens;
 }
 
-SampleSet build_samples(const Dataset& data, int horizon, double jitter_delta, std::mt19937_64& rng) {
-  std::vector<torch::Tensor> features, chunks;
+ObservationTensors ObservationTensors::rows(const torch::Tensor& index) const {
+  ObservationTensors out{proprio.index_select(0, index), objects.index_select(0, index),
+                         instruction.index_select(0, index), {}};
+  if (images.defined()) out.images = images.index_select(0, index);
+  return out;
+}
+
+ObservationTensors observation_tensors(const std::vector<const Observation*>& observations, bool with_images) {
+  if (observations.empty()) throw std::invalid_argument("no observations");
+  const auto n = static_cast<int64_t>(observations.size());
+  const auto objects = static_cast<int64_t>(observations.front()->objects.size());
+  std::vector<double> positions, rotations;  // end effector, then every object
+  std::vector<float> gripper;
+  std::vector<int64_t> words;
+  for (const Observation* o : observations) {
+    if (static_cast<int64_t>(o->objects.size()) != objects) {
+      throw std::invalid_argument("observations report " + std::to_string(o->objects.size()) + " and " +
+                                  std::to_string(objects) + " objects; a policy needs a fixed object count");
+    }
+    const auto push = [&](const Pose& pose) {
+      positions.insert(positions.end(), pose.position.begin(), pose.position.end());
+      rotations.insert(rotations.end(), pose.rotation.begin(), pose.rotation.end());
+    };
+    push(o->proprio.end_effector);
+    for (const auto& object : o->objects) push(object.pose);
+    gripper.push_back(static_cast<float>(o->proprio.gripper));
+    const auto tokens = instruction_tokens(o->instruction);
+    words.insert(words.end(), tokens.begin(), tokens.end());
+  }
+  const int64_t poses = 1 + objects;
+  const auto position = torch::tensor(positions, torch::kFloat64).view({n, poses, 3});
+  const auto matrix = rotvec_to_matrix(torch::tensor(rotations, torch::kFloat64).view({n, poses, 3}));
+  ObservationTensors out;
+  out.proprio = torch::cat({position.select(1, 0), matrix_to_sixd(matrix.select(1, 0)),
+                            torch::tensor(gripper, torch::kFloat64).view({n, 1})},
+                           1)
+                    .to(torch::kFloat32);
+  // Objects: position and yaw (the heading of the object's x axis in the table plane).
+  const auto object_matrix = matrix.narrow(1, 1, objects);
+  const auto yaw = torch::atan2(object_matrix.select(-1, 0).select(-1, 1), object_matrix.select(-1, 0).select(-1, 0));
+  out.objects = torch::cat({position.narrow(1, 1, objects), torch::cos(yaw).unsqueeze(-1), torch::sin(yaw).unsqueeze(-1)}, -1)
+                    .to(torch::kFloat32);
+  out.instruction = torch::tensor(words, torch::kInt64).view({n, kInstructionTokens});
+  if (with_images) {
+    const Image& first = observations.front()->rgb;
+    if (first.empty()) throw std::invalid_argument("rgb observations requested but the observation has no frame");
+    out.images = torch::empty({n, first.height, first.width, 3}, torch::kUInt8);
+    for (int64_t i = 0; i < n; ++i) {
+      const Image& image = observations[static_cast<std::size_t>(i)]->rgb;
+      if (image.width != first.width || image.height != first.height || image.empty()) {
+        throw std::invalid_argument("frame " + std::to_string(i) + " is " + std::to_string(image.width) + "x" +
+                                    std::to_string(image.height) + ", expected " + std::to_string(first.width) +
+                                    "x" + std::to_string(first.height));
+      }
+      std::memcpy(out.images[i].data_ptr<std::uint8_t>(), image.rgb.data(), image.rgb.size());
+    }
+  }
+  return out;
+}
+
+SampleSet build_samples(const Dataset& data, int horizon, double jitter_delta, bool with_images,
+                        std::mt19937_64& rng) {
+  std::vector<const Observation*> observations;
+  std::vector<float> values;
   std::uniform_real_distribution<double> beta(-jitter_delta, jitter_delta);
   for (const auto& demo : data.demos) {
     if (demo.actions.size() != demo.observations.size() || demo.actions.empty()) {
@@ -36,33 +103,44 @@ SampleSet build_samples(const Dataset& data, int horizon, double jitter_delta, s
                                   " observations for " + std::to_string(demo.actions.size()) + " actions");
     }
     for (std::size_t t = 0; t < demo.actions.size(); ++t) {
-      features.push_back(state_features(demo.observations[t]));
+      observations.push_back(&demo.observations[t]);
       const double alpha = jitter_delta > 0 ? std::exp(beta(rng)) : 1.0;
-      const ActionChunk chunk = resample_chunk(demo.actions, t, static_cast<std::size_t>(horizon), alpha);
-      std::vector<float> values;
-      for (const auto& a : chunk) {
+      for (const auto& a : resample_chunk(demo.actions, t, static_cast<std::size_t>(horizon), alpha)) {
         for (double v : a.position) values.push_back(static_cast<float>(v));
         for (double v : a.rotation) values.push_back(static_cast<float>(v));
         values.push_back(static_cast<float>(a.gripper));
       }
-      chunks.push_back(torch::tensor(values, torch::kFloat32).view({horizon, 7}));
     }
   }
-  if (features.empty()) throw std::invalid_argument("the dataset has no demonstration steps");
-  const auto width = features.front().size(0);
-  for (const auto& f : features) {
-    if (f.size(0) != width) throw std::invalid_argument("demonstrations observe different numbers of objects");
+  if (observations.empty()) throw std::invalid_argument("the dataset has no demonstration steps");
+  SampleSet out;
+  try {
+    out.observations = observation_tensors(observations, with_images);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("demonstrations: ") + e.what());
   }
-  return {torch::stack(features), torch::stack(chunks)};
+  out.chunks = torch::tensor(values, torch::kFloat32).view({static_cast<int64_t>(observations.size()), horizon, 7});
+  return out;
 }
 
-Normalizer Normalizer::fit(const torch::Tensor& data, int64_t keep_last_dims) {
+Normalizer Normalizer::fit(const torch::Tensor& data, int64_t keep_last_dims, double std_floor) {
   std::vector<int64_t> reduce;
   for (int64_t d = 0; d < data.dim() - keep_last_dims; ++d) reduce.push_back(d);
   Normalizer n;
   n.mean = data.mean(reduce);
-  n.std = data.std(reduce).clamp_min(1e-3);
+  n.std = data.numel() / std::max<int64_t>(n.mean.numel(), 1) > 1 ? data.std(reduce).clamp_min(std_floor)
+                                                                  : torch::full_like(n.mean, 1.0);
   return n;
+}
+
+void Normalizer::write(torch::serialize::OutputArchive& archive, const std::string& name) const {
+  archive.write(name + ".mean", mean);
+  archive.write(name + ".std", std);
+}
+
+void Normalizer::read(torch::serialize::InputArchive& archive, const std::string& name) {
+  archive.read(name + ".mean", mean);
+  archive.read(name + ".std", std);
 }
 
 }  // namespace gambench::policy_core

@@ -8,6 +8,13 @@
 namespace gambench::policy_core {
 
 inline constexpr int64_t kWaypointDims = 7;  // position 3, rotation vector 3, gripper 1
+// The same waypoint with its rotation as the continuous 6-D representation: rotation
+// vectors jump at angle pi, and canonical rotations U^T o R reach any angle.
+inline constexpr int64_t kContinuousWaypointDims = 10;
+
+// (..., 7) <-> (..., 10); the inverse maps any 6-D vector to a proper rotation.
+torch::Tensor to_continuous_waypoints(const torch::Tensor& chunks);
+torch::Tensor from_continuous_waypoints(const torch::Tensor& chunks);
 
 struct SafOptions {
   // Floor of sigma (metres): a stationary chunk (the gripper closing) would divide by 0.

@@ -1,6 +1,7 @@
-// Training samples from demonstrations: for every step, the state observation and
-// the next `horizon` absolute waypoints (held at the demo's end), optionally re-timed
-// by speed jitter (DESIGN 5); and the normalisation statistics saved with a model.
+// Training samples from demonstrations (DESIGN 5, 6): for every step, the observation
+// as tensors (proprio, object states, instruction tokens, and the frame in rgb mode)
+// and the next `horizon` absolute waypoints (held at the demo's end), optionally
+// re-timed by speed jitter; and the normalisation statistics saved with a model.
 #pragma once
 
 #include <gambench/dataset.hpp>
@@ -9,24 +10,54 @@
 
 namespace gambench::policy_core {
 
-// End effector (position 3, rotation 6-D 6), gripper (1), each object (position 3,
-// yaw as cos/sin 2): 10 + 5 per object.
-torch::Tensor state_features(const Observation& observation);  // (F) float32
+inline constexpr int64_t kProprioDims = 10;  // end effector position 3, rotation 6-D 6, gripper 1
+inline constexpr int64_t kObjectDims = 5;    // position 3, yaw as cos/sin 2
+inline constexpr int64_t kInstructionTokens = 12;
+inline constexpr int64_t kInstructionVocabulary = 512;  // hashed word buckets; 0 pads
+
+// Words of an instruction, lower-cased, hashed into [1, vocabulary) and padded with 0:
+// no vocabulary file to ship, and the same instruction always gives the same tokens.
+std::vector<int64_t> instruction_tokens(const std::string& instruction);
+
+struct ObservationTensors {
+  torch::Tensor proprio;      // (N, 10) float32
+  torch::Tensor objects;      // (N, O, 5) float32
+  torch::Tensor instruction;  // (N, 12) int64
+  torch::Tensor images;       // (N, H, W, 3) uint8; undefined in state mode
+
+  int64_t size() const { return proprio.size(0); }
+  ObservationTensors rows(const torch::Tensor& index) const;
+};
+
+// Throws std::invalid_argument when observations disagree on their object count, or
+// when `with_images` and a frame is missing or of another size than the first.
+ObservationTensors observation_tensors(const std::vector<const Observation*>& observations, bool with_images);
 
 struct SampleSet {
-  torch::Tensor features;  // (N, F)
-  torch::Tensor chunks;    // (N, horizon, 7) absolute waypoints
+  ObservationTensors observations;
+  torch::Tensor chunks;  // (N, horizon, 7) absolute waypoints
 };
 
 // Every step of every demo; jitter delta > 0 draws beta ~ U[-delta, delta] per sample
 // and resamples the chunk at alpha = e^beta from `rng`.
-SampleSet build_samples(const Dataset& data, int horizon, double jitter_delta, std::mt19937_64& rng);
+SampleSet build_samples(const Dataset& data, int horizon, double jitter_delta, bool with_images,
+                        std::mt19937_64& rng);
+
+// Features are metres, unit cos/sin and gripper commands in [-1, 1]: 2 cm of spread is
+// the least a feature is scaled up by. A feature that barely varies in the demos (a
+// yaw that is always 0, a height) would otherwise be divided by ~0 and turn the small
+// deviations of a closed-loop rollout into huge, out-of-distribution inputs.
+inline constexpr double kInputStdFloor = 0.02;
+// Targets: the floor only bounds the weight a constant output gets in the loss.
+inline constexpr double kOutputStdFloor = 1e-3;
 
 struct Normalizer {
   torch::Tensor mean, std;  // broadcastable to the data; std floored
-  static Normalizer fit(const torch::Tensor& data, int64_t keep_last_dims);
+  static Normalizer fit(const torch::Tensor& data, int64_t keep_last_dims, double std_floor);
   torch::Tensor apply(const torch::Tensor& x) const { return (x - mean) / std; }
   torch::Tensor invert(const torch::Tensor& x) const { return x * std + mean; }
+  void write(torch::serialize::OutputArchive& archive, const std::string& name) const;
+  void read(torch::serialize::InputArchive& archive, const std::string& name);
 };
 
 }  // namespace gambench::policy_core

@@ -1,0 +1,42 @@
+// A trained policy evaluated on tasks: each task's grid x noise seeds x shifts, the
+// same episode specs for every policy, so rows of a table can be paired episode by
+// episode (McNemar).
+#pragma once
+
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "core/plugin_registry.hpp"
+#include "core/rollout.hpp"
+
+namespace gambench::host {
+
+// "none", "visual", "camera:0.5": a shift kind and magnitude (default 1). Throws
+// std::invalid_argument naming the text.
+Shift parse_shift(const std::string& text);
+std::string shift_name(const Shift& shift);  // inverse of parse_shift
+
+struct EvaluationRequest {
+  std::vector<std::string> tasks;
+  std::vector<std::int64_t> noise_seeds;
+  std::vector<Shift> shifts{Shift{}};
+  std::vector<std::string> task_overrides;  // key=value for every task
+};
+
+struct EpisodeRecord {
+  std::string task;
+  EpisodeOutcome outcome;  // outcome.spec carries the seed and shift
+};
+
+// Every episode of the request in a fixed order (task, shift, noise seed, grid index).
+// The task renders frames at the policy's observed_image_size(). on_episode sees each
+// finished episode with the count done so far and the total.
+std::vector<EpisodeRecord> evaluate_policy(
+    const PluginRegistry& plugins, Policy& policy, const EvaluationRequest& request,
+    const std::function<void(const EpisodeRecord&, std::size_t done, std::size_t total)>& on_episode = {});
+
+nlohmann::json to_json(const EpisodeRecord& record);
+
+}  // namespace gambench::host

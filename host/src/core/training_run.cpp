@@ -1,0 +1,107 @@
+#include "core/training_run.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <unistd.h>
+
+#include "core/atomic_file.hpp"
+#include "core/config_loader.hpp"
+#include "core/demo_file.hpp"
+#include "core/run_metadata.hpp"
+
+namespace gambench::host {
+
+std::string file_content_key(const std::vector<std::filesystem::path>& files) {
+  std::uint64_t hash = 1469598103934665603ULL;
+  for (const auto& file : files) {
+    std::ifstream in(file, std::ios::binary);
+    char buffer[65536];
+    while (in.read(buffer, sizeof(buffer)) || in.gcount() > 0) {
+      for (std::streamsize i = 0; i < in.gcount(); ++i) hash = (hash ^ static_cast<unsigned char>(buffer[i])) * 1099511628211ULL;
+    }
+  }
+  char text[17];
+  std::snprintf(text, sizeof(text), "%016llx", static_cast<unsigned long long>(hash));
+  return text;
+}
+
+Dataset read_demo_files(const std::vector<std::filesystem::path>& files) {
+  Dataset data;
+  for (const auto& file : files) {
+    Dataset part = read_demo_file(file);
+    for (auto& demo : part.demos) data.demos.push_back(std::move(demo));
+  }
+  data.key = file_content_key(files);
+  return data;
+}
+
+void ConsoleProgress::report(const ProgressUpdate& update) {
+  if (update.stage != stage_) {
+    if (!stage_.empty()) std::cerr << "\n";
+    stage_ = update.stage;
+    start_ = std::chrono::steady_clock::now();
+  }
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  const double eta = update.step > 0 ? elapsed * static_cast<double>(update.total - update.step) / update.step : 0;
+  // On a terminal the line updates in place; in a log file each report is a line.
+  std::cerr << (isatty(STDERR_FILENO) ? "\r" : "") << update.stage << " " << update.step << "/" << update.total;
+  for (const auto& metric : update.metrics) std::cerr << " " << metric.name << " " << metric.value;
+  std::cerr << " | " << static_cast<long long>(update.samples_per_second) << " samples/s, eta " << static_cast<int>(eta)
+            << " s" << (isatty(STDERR_FILENO) ? "   " : "\n") << std::flush;
+}
+
+ConsoleProgress::~ConsoleProgress() {
+  if (!stage_.empty() && isatty(STDERR_FILENO)) std::cerr << "\n";
+}
+
+TrainedCheckpoint train_checkpoint(const PluginRegistry& plugins, const std::string& policy_name, const Config& config,
+                                   const std::vector<std::filesystem::path>& files, const std::filesystem::path& out,
+                                   const std::string& command, Progress& progress) {
+  RunContext context;
+  const std::string subject = "policy '" + policy_name + "'";
+  const Dataset data = read_demo_files(files);
+  std::size_t steps = 0;
+  for (const auto& demo : data.demos) steps += demo.actions.size();
+  std::cerr << "training " << policy_name << " on " << data.demos.size() << " demos (" << steps << " steps) from "
+            << files.size() << " file(s)\n";
+  auto created = plugins.create_policy(policy_name);
+  if (!created.ok()) throw std::runtime_error(created.error().message());
+  auto policy = std::move(created).value();
+  TrainedCheckpoint result;
+  try {
+    result.summary = policy->train(data, config, progress);
+  } catch (const ConfigError& e) {
+    throw located(e, config, "--policy " + policy_name, subject);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(subject + " train() failed: " + e.what());
+  }
+  const std::filesystem::path temporary = out.string() + ".tmp" + std::to_string(::getpid());
+  std::filesystem::remove_all(temporary);
+  std::filesystem::create_directories(temporary);
+  try {
+    policy->save(temporary.string());
+  } catch (const std::exception& e) {
+    std::filesystem::remove_all(temporary);
+    throw std::runtime_error(subject + " save() failed: " + e.what());
+  }
+  context.end = std::chrono::system_clock::now();
+  context.command = command;
+  context.config = to_json(config);
+  nlohmann::json file_names = nlohmann::json::array();
+  for (const auto& f : files) file_names.push_back(f.string());
+  nlohmann::json metrics = nlohmann::json::object();
+  for (const auto& m : result.summary.metrics) metrics[m.name] = m.value;
+  write_file_atomically(temporary / "host.json",
+                        nlohmann::json{{"context", context_block(context)},
+                                       {"data", {{"files", file_names}, {"key", data.key}, {"demos", data.demos.size()}}},
+                                       {"metrics", metrics}}
+                            .dump(2));
+  std::filesystem::remove_all(out);
+  std::filesystem::rename(temporary, out);
+  result.seconds = std::chrono::duration<double>(context.end - context.start).count();
+  return result;
+}
+
+}  // namespace gambench::host

@@ -1,0 +1,47 @@
+// A policy trained on demonstration files and saved as a checkpoint directory, with
+// the host's own record beside the plugin's (commit, fingerprint, data, config, wall
+// time). Shared by `gambench train` and the cells of `gambench run`.
+#pragma once
+
+#include <chrono>
+#include <filesystem>
+#include <gambench/policy.hpp>
+#include <string>
+#include <vector>
+
+#include "core/plugin_registry.hpp"
+
+namespace gambench::host {
+
+// FNV-1a over the files' bytes, 16 hex digits: the data key a checkpoint records.
+std::string file_content_key(const std::vector<std::filesystem::path>& files);
+
+// Every demo of every file, keyed by file_content_key.
+Dataset read_demo_files(const std::vector<std::filesystem::path>& files);
+
+// Prints one updating line on stderr: stage, step, loss terms, samples/s, ETA.
+class ConsoleProgress final : public Progress {
+ public:
+  void report(const ProgressUpdate& update) override;
+  bool stop_requested() const override { return false; }
+  ~ConsoleProgress() override;
+
+ private:
+  std::string stage_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+struct TrainedCheckpoint {
+  TrainSummary summary;
+  double seconds = 0;
+};
+
+// Trains `policy_name` with `config` on the files and saves to `out` through a
+// temporary sibling renamed into place, so a killed run leaves no half checkpoint.
+// Plugin ConfigErrors are located against `config`; other plugin failures name the
+// call (train() or save()).
+TrainedCheckpoint train_checkpoint(const PluginRegistry& plugins, const std::string& policy_name, const Config& config,
+                                   const std::vector<std::filesystem::path>& files, const std::filesystem::path& out,
+                                   const std::string& command, Progress& progress);
+
+}  // namespace gambench::host

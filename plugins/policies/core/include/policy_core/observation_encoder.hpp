@@ -1,0 +1,43 @@
+// The observation encoder shared by GAM's planner and the regression baseline: each
+// observation becomes a sequence of width-D tokens, one for proprioception, one per
+// object (state mode) or a 4x4 grid of CNN features of the frame (rgb mode), and one
+// per instruction word. Input normalisation lives in buffers, so it is saved with the
+// weights.
+#pragma once
+
+#include <torch/torch.h>
+
+#include "policy_core/samples.hpp"
+
+namespace gambench::policy_core {
+
+struct ObservationEncoderImpl : torch::nn::Module {
+  ObservationEncoderImpl(int64_t width, bool rgb);
+
+  // Statistics of proprio and object features from the training observations.
+  void fit_normalization(const ObservationTensors& observations);
+  torch::Tensor forward(const ObservationTensors& observations);  // (B, S, width)
+
+  bool rgb;
+  torch::nn::Linear proprio{nullptr}, object{nullptr}, image_projection{nullptr};
+  torch::nn::Sequential cnn{nullptr};
+  torch::nn::Embedding words{nullptr}, kinds{nullptr};
+  torch::Tensor image_positions, word_positions;
+  torch::Tensor proprio_mean, proprio_std, object_mean, object_std;
+};
+TORCH_MODULE(ObservationEncoder);
+
+// A stack of transformer encoder layers on batch-first sequences.
+struct TrunkImpl : torch::nn::Module {
+  TrunkImpl(int64_t width, int64_t heads, int64_t layers);
+  // x (B, S, width); mask (S, S) additive (0 or -inf), or undefined for full attention.
+  torch::Tensor forward(const torch::Tensor& x, const torch::Tensor& mask = {});
+  torch::nn::TransformerEncoder encoder{nullptr};
+};
+TORCH_MODULE(Trunk);
+
+// Positions [0, prefix) attend to each other; every later position attends to the
+// prefix and to the later positions up to itself (causal decoding after a context).
+torch::Tensor prefix_causal_mask(int64_t prefix, int64_t length);
+
+}  // namespace gambench::policy_core

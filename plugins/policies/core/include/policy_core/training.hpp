@@ -1,0 +1,54 @@
+// What the policy plugins share around their models: the config keys every policy
+// has, the learning-rate schedule, the effective config read back from a checkpoint,
+// and turning a predicted chunk into the actions to execute.
+#pragma once
+
+#include <chrono>
+#include <gambench/config.hpp>
+#include <gambench/progress.hpp>
+#include <gambench/types.hpp>
+#include <torch/torch.h>
+
+#include "policy_core/checkpoint.hpp"
+
+namespace gambench::policy_core {
+
+// horizon, execute_steps, observation, model.width, model.heads, model.trunk_layers,
+// train.{steps, batch_size, warmup, cosine_floor, weight_decay, speed_jitter,
+// threads, seed}, with the paper's defaults scaled to a CPU.
+void add_common_keys(ConfigSchema& schema, int64_t default_steps, int64_t default_batch);
+
+// Rules across keys (execute_steps <= horizon); throws ConfigError naming the key.
+void check_common_keys(const Config& config);
+
+// Linear warm-up to 1, then cosine decay to `floor` (fractions of the peak rate).
+double learning_rate_factor(int64_t step, int64_t steps, int64_t warmup, double floor);
+// Sets every parameter group's rate: group i gets peaks[i] * factor.
+void set_learning_rates(torch::optim::AdamW& optimizer, const std::vector<double>& peaks, double factor);
+
+// The effective config a checkpoint was trained with, typed by `schema`. A missing or
+// mistyped key means the checkpoint comes from another build or policy: refused with
+// the directory and the key named.
+Config manifest_config(const ConfigSchema& schema, const CheckpointManifest& manifest, const std::string& directory);
+CheckpointManifest make_manifest(const std::string& variant, const std::string& data_key, const Config& config,
+                                 const std::vector<NamedValue>& metrics);
+
+// The first `count` waypoints of a (T, 7) chunk as actions.
+ActionChunk to_actions(const torch::Tensor& chunk, int64_t count);
+
+// Samples/s and step reports of a training loop.
+class TrainingMeter {
+ public:
+  TrainingMeter(Progress& progress, std::string stage, int64_t steps, int64_t batch)
+      : progress_(progress), stage_(std::move(stage)), steps_(steps), batch_(batch) {}
+  void step(int64_t step, std::vector<NamedValue> metrics);
+  double seconds() const;
+
+ private:
+  Progress& progress_;
+  std::string stage_;
+  int64_t steps_, batch_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace gambench::policy_core

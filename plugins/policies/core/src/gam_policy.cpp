@@ -1,0 +1,287 @@
+#include "policy_core/gam_policy.hpp"
+
+#include <filesystem>
+#include <random>
+
+#include "policy_core/alp.hpp"
+#include "policy_core/executor.hpp"
+#include "policy_core/planner.hpp"
+#include "policy_core/saf.hpp"
+#include "policy_core/samples.hpp"
+#include "policy_core/tokenizer.hpp"
+#include "policy_core/training.hpp"
+
+namespace gambench::policy_core {
+
+struct GamPolicy::Model {
+  Config config;
+  std::string data_key;
+  std::vector<NamedValue> metrics;
+  RvqVae tokenizer{nullptr};
+  Planner planner{nullptr};
+  Executor executor{nullptr};
+  Normalizer shape, z_pose, z_time;
+  int64_t image_size = 0;
+  at::Generator noise = at::detail::createCPUGenerator(0);
+  std::vector<float> h_intent;
+
+  Model(const Config& c, bool rgb) : config(c) {
+    const int64_t width = c.integer("model.width");
+    tokenizer = RvqVae(TokenizerOptions{.horizon = c.integer("horizon"),
+                                        .waypoint_dims = kContinuousWaypointDims,
+                                        .levels = c.integer("tokenizer.levels"),
+                                        .codebook_size = c.integer("tokenizer.codebook_size"),
+                                        .latent_dim = c.integer("tokenizer.latent_dim"),
+                                        .hidden = c.integer("tokenizer.hidden"),
+                                        .beta = c.real("tokenizer.beta"),
+                                        .steps = c.integer("tokenizer.steps"),
+                                        .batch_size = c.integer("tokenizer.batch_size"),
+                                        .learning_rate = c.real("tokenizer.learning_rate")});
+    planner = Planner(PlannerOptions{width, c.integer("model.heads"), c.integer("model.trunk_layers"),
+                                     c.integer("tokenizer.levels"), c.integer("tokenizer.codebook_size"), rgb});
+    executor = Executor(ExecutorOptions{c.integer("horizon"), width, c.integer("model.heads"),
+                                        c.integer("model.executor_blocks"), width});
+  }
+};
+
+namespace {
+
+// Shapes the tokenizer and executor see: SAF canonical shapes, or the raw chunks, in
+// the continuous 10-D waypoint form (rotation vectors of canonical rotations reach
+// angle pi, where they jump).
+struct Shapes {
+  torch::Tensor shapes;  // (N, T, 10)
+  torch::Tensor z_pose;  // (N, 10), undefined without SAF
+};
+
+Shapes shapes_of(const torch::Tensor& chunks, bool use_saf) {
+  if (!use_saf) return {to_continuous_waypoints(chunks.to(torch::kFloat64)).to(torch::kFloat32), {}};
+  const SafResult result = saf(chunks.to(torch::kFloat64));
+  return {to_continuous_waypoints(result.canonical).to(torch::kFloat32),
+          frame_to_zpose(result.frame).to(torch::kFloat32)};
+}
+
+}  // namespace
+
+GamPolicy::GamPolicy(GamVariant variant) : variant_(std::move(variant)) {}
+GamPolicy::~GamPolicy() = default;
+
+ConfigSchema GamPolicy::config_schema() const {
+  ConfigSchema schema;
+  add_common_keys(schema, 3000, 64);
+  schema.integer("model.executor_blocks", 3, 1.0, 32.0, "DiT blocks of the executor");
+  schema.integer("tokenizer.codebook_size", 1024, 2.0, 65536.0, "codebook size K of every RVQ level");
+  schema.integer("tokenizer.levels", 3, 1.0, 8.0, "residual quantisation levels (schema tokens per chunk)");
+  schema.integer("tokenizer.latent_dim", 256, 2.0, 4096.0, "RVQ latent dimension");
+  schema.integer("tokenizer.hidden", 256, 8.0, 8192.0, "RVQ-VAE encoder and decoder width");
+  schema.real("tokenizer.beta", 1.0, 0.0, 1000.0, "commitment weight beta");
+  schema.integer("tokenizer.steps", 1500, 1.0, 10000000.0, "tokenizer (stage 1) optimiser steps");
+  schema.integer("tokenizer.batch_size", 256, 1.0, 65536.0, "tokenizer samples per step");
+  schema.real("tokenizer.learning_rate", 1e-3, 0.0, 1.0, "tokenizer Adam learning rate");
+  schema.boolean("loss.plan", true, "L_plan: the planner's token cross-entropy (the z_pose/z_time heads always train)");
+  schema.boolean("loss.vel", true, "L_vel: the velocity-profile loss");
+  schema.real("loss.lambda_vel", 2.0, 0.0, 1000.0, "weight lambda of L_vel");
+  schema.real("loss.lambda_cls", 1.0, 0.0, 1000.0, "weight of the token cross-entropy");
+  schema.real("loss.lambda_reg", 1.0, 0.0, 1000.0, "weight of the z_pose and z_time regression");
+  schema.real("train.trunk_learning_rate", 3e-4, 0.0, 1.0, "peak AdamW rate of the encoder, trunk and heads");
+  schema.real("train.executor_learning_rate", 3e-4, 0.0, 1.0, "peak AdamW rate of the executor");
+  schema.integer("inference.flow_steps", 10, 1.0, 1000.0, "Euler steps of the flow at inference");
+  return schema;
+}
+
+TrainSummary GamPolicy::train(const Dataset& data, const Config& config, Progress& progress) {
+  check_common_keys(config);
+  const bool rgb = config.string("observation") == "rgb";
+  torch::set_num_threads(static_cast<int>(config.integer("train.threads")));
+  const auto seed = static_cast<std::uint64_t>(config.integer("train.seed"));
+  torch::manual_seed(seed);
+  std::mt19937_64 rng(seed);
+  const auto horizon = config.integer("horizon");
+  SampleSet samples;
+  try {
+    samples = build_samples(data, static_cast<int>(horizon), config.real("train.speed_jitter"), rgb, rng);
+  } catch (const std::invalid_argument& e) {
+    if (rgb) throw ConfigError("observation", std::string("rgb observations need frames in every demo: ") + e.what());
+    throw;
+  }
+  auto model = std::make_unique<Model>(config, rgb);
+  model->data_key = data.key;
+  if (rgb) model->image_size = samples.observations.images.size(1);
+  model->planner->encoder->fit_normalization(samples.observations);
+
+  const Shapes shapes = shapes_of(samples.chunks, variant_.saf);
+  model->shape = Normalizer::fit(shapes.shapes, 1, kOutputStdFloor);
+  const auto x1_all = model->shape.apply(shapes.shapes);
+  torch::Tensor z_pose_all;
+  if (variant_.saf) {
+    model->z_pose = Normalizer::fit(shapes.z_pose, 1, kOutputStdFloor);
+    z_pose_all = model->z_pose.apply(shapes.z_pose);
+  }
+  const auto arc = cumulative_arc_length(samples.chunks.to(torch::kFloat64)).select(1, horizon - 1).unsqueeze(1).to(torch::kFloat32);
+  model->z_time = Normalizer::fit(arc, 1, kOutputStdFloor);
+  const auto z_time_all = model->z_time.apply(arc);
+
+  // Stage 1: the tokenizer, whose codes label every sample.
+  const TokenizerMetrics tokens = train_tokenizer(model->tokenizer, x1_all, seed, progress);
+  const auto codes_all = model->tokenizer->codes(x1_all);
+
+  // Stage 2: planner and executor, jointly.
+  std::vector<torch::Tensor> trunk_parameters = model->planner->parameters();
+  torch::optim::AdamW optimizer({torch::optim::OptimizerParamGroup(trunk_parameters),
+                                 torch::optim::OptimizerParamGroup(model->executor->parameters())},
+                                torch::optim::AdamWOptions(config.real("train.trunk_learning_rate"))
+                                    .betas({0.9, 0.95})
+                                    .weight_decay(config.real("train.weight_decay")));
+  const std::vector<double> peaks{config.real("train.trunk_learning_rate"), config.real("train.executor_learning_rate")};
+  const int64_t steps = config.integer("train.steps"), batch = config.integer("train.batch_size");
+  const int64_t k = config.integer("tokenizer.codebook_size");
+  const bool plan_loss = config.boolean("loss.plan"), vel_loss = config.boolean("loss.vel");
+  const double lambda_vel = config.real("loss.lambda_vel"), lambda_cls = config.real("loss.lambda_cls"),
+               lambda_reg = config.real("loss.lambda_reg");
+  auto generator = at::detail::createCPUGenerator(seed + 1);
+  TrainingMeter meter(progress, "policy", steps, batch);
+  double cls_value = 0, reg_value = 0, flow_value = 0, vel_value = 0;
+  model->planner->train();
+  model->executor->train();
+  for (int64_t step = 1; step <= steps && !progress.stop_requested(); ++step) {
+    set_learning_rates(optimizer, peaks,
+                       learning_rate_factor(step, steps, config.integer("train.warmup"), config.real("train.cosine_floor")));
+    const auto index = torch::randint(samples.observations.size(), {batch}, generator, torch::kLong);
+    const auto codes = codes_all.index_select(0, index);
+    const auto x1 = x1_all.index_select(0, index);
+    const PlannerOutput plan = model->planner->forward(samples.observations.rows(index), codes);
+    auto loss = torch::zeros({});
+    if (plan_loss) {
+      const auto cls = torch::nn::functional::cross_entropy(plan.logits.reshape({-1, k}), codes.reshape({-1}));
+      loss = loss + lambda_cls * cls;
+      cls_value = cls.item<double>();
+    }
+    auto reg = torch::mse_loss(plan.z_time, z_time_all.index_select(0, index));
+    if (variant_.saf) reg = reg + torch::mse_loss(plan.z_pose, z_pose_all.index_select(0, index));
+    loss = loss + lambda_reg * reg;
+
+    const auto t = torch::rand({batch}, generator, torch::kFloat32);
+    const auto x0 = torch::randn(x1.sizes(), generator, torch::kFloat32);
+    const auto tt = t.view({batch, 1, 1});
+    const auto x_t = (1 - tt) * x0 + tt * x1;
+    const auto velocity = model->executor->forward(x_t, t, plan.h_intent);
+    const auto estimate = x_t + (1 - tt) * velocity;  // the executor's current x1
+    const auto target = variant_.alp ? alp_target(x1, estimate) : x1;
+    const auto flow = torch::mse_loss(velocity, target - x0);
+    loss = loss + flow;
+    if (vel_loss) {
+      const auto vel = velocity_loss(estimate, x1);
+      loss = loss + lambda_vel * vel;
+      vel_value = vel.item<double>();
+    }
+    optimizer.zero_grad();
+    loss.backward();
+    optimizer.step();
+    reg_value = reg.item<double>();
+    flow_value = flow.item<double>();
+    meter.step(step, {{"cls", cls_value}, {"reg", reg_value}, {"flow", flow_value}, {"vel", vel_value}});
+  }
+  model->planner->eval();
+  model->executor->eval();
+  torch::NoGradGuard no_grad;
+  const auto planned = model->planner->plan(samples.observations.rows(torch::arange(std::min<int64_t>(samples.observations.size(), 512))));
+  const double token_accuracy =
+      planned.logits.argmax(2).eq(codes_all.narrow(0, 0, planned.logits.size(0))).to(torch::kFloat64).mean().item<double>();
+  model->metrics = {{"samples", static_cast<double>(samples.observations.size())},
+                    {"tokenizer_mae", tokens.reconstruction_mae},
+                    {"compression_ratio", tokens.compression_ratio},
+                    {"restarted_codes", static_cast<double>(tokens.restarted_codes)},
+                    {"final_cls", cls_value},
+                    {"final_reg", reg_value},
+                    {"final_flow", flow_value},
+                    {"final_vel", vel_value},
+                    {"token_accuracy_greedy", token_accuracy},
+                    {"train_seconds", meter.seconds()},
+                    {"image_size", static_cast<double>(model->image_size)},
+                    {"z_pose_dims", variant_.saf ? 10.0 : 0.0}};
+  for (std::size_t level = 0; level < tokens.perplexity.size(); ++level) {
+    model->metrics.push_back({"perplexity_level" + std::to_string(level + 1), tokens.perplexity[level]});
+  }
+  model_ = std::move(model);
+  return {model_->metrics};
+}
+
+void GamPolicy::save(const std::string& directory) const {
+  if (!model_) throw std::runtime_error(variant_.name + ": save() before train() or load()");
+  const std::filesystem::path dir(directory);
+  std::filesystem::create_directories(dir);
+  torch::serialize::OutputArchive archive, tokenizer, planner, executor;
+  model_->tokenizer->save(tokenizer);
+  model_->planner->save(planner);
+  model_->executor->save(executor);
+  archive.write("tokenizer", tokenizer);
+  archive.write("planner", planner);
+  archive.write("executor", executor);
+  model_->shape.write(archive, "shape");
+  model_->z_time.write(archive, "z_time");
+  if (variant_.saf) model_->z_pose.write(archive, "z_pose");
+  archive.save_to((dir / "weights.pt").string());
+  write_manifest(dir, make_manifest(variant_.name, model_->data_key, model_->config, model_->metrics));
+}
+
+void GamPolicy::load(const std::string& directory) {
+  const CheckpointManifest manifest = read_manifest(directory, variant_.name);
+  const Config config = manifest_config(config_schema(), manifest, directory);
+  auto model = std::make_unique<Model>(config, config.string("observation") == "rgb");
+  model->data_key = manifest.data_key;
+  for (const auto& [name, value] : manifest.metrics) {
+    model->metrics.push_back({name, value});
+    if (name == "image_size") model->image_size = static_cast<int64_t>(value);
+  }
+  torch::serialize::InputArchive archive, tokenizer, planner, executor;
+  archive.load_from((std::filesystem::path(directory) / "weights.pt").string());
+  archive.read("tokenizer", tokenizer);
+  archive.read("planner", planner);
+  archive.read("executor", executor);
+  model->tokenizer->load(tokenizer);
+  model->planner->load(planner);
+  model->executor->load(executor);
+  model->shape.read(archive, "shape");
+  model->z_time.read(archive, "z_time");
+  if (variant_.saf) model->z_pose.read(archive, "z_pose");
+  model->planner->eval();
+  model->executor->eval();
+  torch::set_num_threads(static_cast<int>(config.integer("train.threads")));
+  model_ = std::move(model);
+}
+
+void GamPolicy::reset(const EpisodeInfo& episode) {
+  if (!model_) throw std::runtime_error(variant_.name + ": reset() before train() or load()");
+  // The flow's noise comes from the episode seed alone: the same episode gives the same actions.
+  model_->noise = at::detail::createCPUGenerator(episode.seed * 0x9E3779B97F4A7C15ull + 0x5EEDull);
+  model_->h_intent.clear();
+}
+
+ActionChunk GamPolicy::act(const Observation& observation) {
+  if (!model_) throw std::runtime_error(variant_.name + ": act() before train() or load()");
+  torch::NoGradGuard no_grad;
+  const bool rgb = model_->config.string("observation") == "rgb";
+  if (rgb && (observation.rgb.width != model_->image_size || observation.rgb.height != model_->image_size)) {
+    throw std::invalid_argument(variant_.name + " was trained on " + std::to_string(model_->image_size) + "x" +
+                                std::to_string(model_->image_size) + " frames, the observation has " +
+                                std::to_string(observation.rgb.width) + "x" + std::to_string(observation.rgb.height));
+  }
+  const PlannerOutput plan = model_->planner->plan(observation_tensors({&observation}, rgb));
+  const int64_t horizon = model_->config.integer("horizon");
+  const auto noise = torch::randn({1, horizon, kContinuousWaypointDims}, model_->noise, torch::kFloat32);
+  const auto x1 = model_->executor->sample(noise, plan.h_intent, model_->config.integer("inference.flow_steps"));
+  auto chunk = from_continuous_waypoints(model_->shape.invert(x1).to(torch::kFloat64));
+  if (variant_.saf) {
+    const auto z_pose = model_->z_pose.invert(plan.z_pose);
+    chunk = decanonicalize(chunk, zpose_to_frame(z_pose.to(torch::kFloat64)));
+  }
+  const auto h = plan.h_intent.contiguous();
+  model_->h_intent.assign(h.data_ptr<float>(), h.data_ptr<float>() + h.numel());
+  return to_actions(chunk[0], model_->config.integer("execute_steps"));
+}
+
+std::vector<float> GamPolicy::embedding() const { return model_ ? model_->h_intent : std::vector<float>{}; }
+
+int GamPolicy::observed_image_size() const { return model_ ? static_cast<int>(model_->image_size) : 0; }
+
+}  // namespace gambench::policy_core

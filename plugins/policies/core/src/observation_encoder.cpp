@@ -1,0 +1,88 @@
+#include "policy_core/observation_encoder.hpp"
+
+#include <limits>
+
+namespace gambench::policy_core {
+namespace {
+
+constexpr int64_t kImageGrid = 4;  // the frame becomes kImageGrid^2 tokens
+enum TokenKind : int64_t { kProprioToken = 0, kObjectToken = 1, kImageToken = 2, kWordToken = 3 };
+
+}  // namespace
+
+ObservationEncoderImpl::ObservationEncoderImpl(int64_t width, bool rgb_mode) : rgb(rgb_mode) {
+  proprio = register_module("proprio", torch::nn::Linear(kProprioDims, width));
+  words = register_module("words", torch::nn::Embedding(kInstructionVocabulary, width));
+  kinds = register_module("kinds", torch::nn::Embedding(4, width));
+  word_positions = register_parameter("word_positions", 0.02 * torch::randn({kInstructionTokens, width}));
+  if (rgb) {
+    using torch::nn::Conv2dOptions;
+    cnn = register_module("cnn", torch::nn::Sequential(
+                                     torch::nn::Conv2d(Conv2dOptions(3, 32, 5).stride(2).padding(2)), torch::nn::ReLU(),
+                                     torch::nn::Conv2d(Conv2dOptions(32, 64, 3).stride(2).padding(1)), torch::nn::ReLU(),
+                                     torch::nn::Conv2d(Conv2dOptions(64, 64, 3).stride(2).padding(1)), torch::nn::ReLU(),
+                                     torch::nn::Conv2d(Conv2dOptions(64, 128, 3).stride(2).padding(1)), torch::nn::ReLU(),
+                                     torch::nn::AdaptiveAvgPool2d(torch::nn::AdaptiveAvgPool2dOptions(kImageGrid))));
+    image_projection = register_module("image_projection", torch::nn::Linear(128, width));
+    image_positions = register_parameter("image_positions", 0.02 * torch::randn({kImageGrid * kImageGrid, width}));
+  } else {
+    object = register_module("object", torch::nn::Linear(kObjectDims, width));
+  }
+  proprio_mean = register_buffer("proprio_mean", torch::zeros({kProprioDims}));
+  proprio_std = register_buffer("proprio_std", torch::ones({kProprioDims}));
+  object_mean = register_buffer("object_mean", torch::zeros({kObjectDims}));
+  object_std = register_buffer("object_std", torch::ones({kObjectDims}));
+}
+
+void ObservationEncoderImpl::fit_normalization(const ObservationTensors& observations) {
+  torch::NoGradGuard no_grad;
+  const Normalizer p = Normalizer::fit(observations.proprio, 1, kInputStdFloor);
+  const Normalizer o = Normalizer::fit(observations.objects.reshape({-1, kObjectDims}), 1, kInputStdFloor);
+  proprio_mean.copy_(p.mean);
+  proprio_std.copy_(p.std);
+  object_mean.copy_(o.mean);
+  object_std.copy_(o.std);
+}
+
+torch::Tensor ObservationEncoderImpl::forward(const ObservationTensors& observations) {
+  const int64_t batch = observations.size();
+  std::vector<torch::Tensor> tokens;
+  tokens.push_back((proprio->forward((observations.proprio - proprio_mean) / proprio_std) +
+                    kinds->weight[kProprioToken])
+                       .unsqueeze(1));
+  if (rgb) {
+    if (!observations.images.defined()) throw std::invalid_argument("rgb policy given an observation without a frame");
+    const auto pixels = observations.images.permute({0, 3, 1, 2}).to(torch::kFloat32) / 255.0 - 0.5;
+    const auto features = cnn->forward(pixels).flatten(2).transpose(1, 2);  // (B, 16, 128)
+    tokens.push_back(image_projection->forward(features) + image_positions + kinds->weight[kImageToken]);
+  } else {
+    tokens.push_back(object->forward((observations.objects - object_mean) / object_std) + kinds->weight[kObjectToken]);
+  }
+  tokens.push_back(words->forward(observations.instruction) + word_positions + kinds->weight[kWordToken]);
+  auto out = torch::cat(tokens, 1);
+  TORCH_CHECK(out.size(0) == batch, "encoder batch mismatch");
+  return out;
+}
+
+TrunkImpl::TrunkImpl(int64_t width, int64_t heads, int64_t layers) {
+  auto layer = torch::nn::TransformerEncoderLayerOptions(width, heads).dim_feedforward(2 * width).dropout(0.0);
+  encoder = register_module("encoder", torch::nn::TransformerEncoder(torch::nn::TransformerEncoderOptions(layer, layers)));
+}
+
+torch::Tensor TrunkImpl::forward(const torch::Tensor& x, const torch::Tensor& mask) {
+  // libtorch 1.13's transformer layers are sequence-first.
+  const auto y = mask.defined() ? encoder->forward(x.transpose(0, 1), mask) : encoder->forward(x.transpose(0, 1));
+  return y.transpose(0, 1);
+}
+
+torch::Tensor prefix_causal_mask(int64_t prefix, int64_t length) {
+  auto mask = torch::zeros({length, length});
+  auto m = mask.accessor<float, 2>();
+  const float blocked = -std::numeric_limits<float>::infinity();
+  for (int64_t i = 0; i < length; ++i) {
+    for (int64_t j = std::max(prefix, i + 1); j < length; ++j) m[i][j] = blocked;
+  }
+  return mask;
+}
+
+}  // namespace gambench::policy_core

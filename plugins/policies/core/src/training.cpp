@@ -1,0 +1,108 @@
+#include "policy_core/training.hpp"
+
+#include <cmath>
+#include <gambench/fingerprint.hpp>
+#include <nlohmann/json.hpp>
+
+namespace gambench::policy_core {
+
+void add_common_keys(ConfigSchema& schema, int64_t default_steps, int64_t default_batch) {
+  schema.integer("horizon", 30, 2.0, 200.0, "waypoints per predicted chunk (T)");
+  schema.integer("execute_steps", 5, 1.0, 200.0, "actions executed from each chunk before replanning");
+  schema.choice("observation", "state", {"state", "rgb"},
+                "what the policy observes: object poses, or the rendered frame (plus proprio and instruction)");
+  schema.integer("model.width", 64, 16.0, 4096.0, "token width of the encoder and trunk");
+  schema.integer("model.heads", 4, 1.0, 64.0, "attention heads");
+  schema.integer("model.trunk_layers", 2, 1.0, 32.0, "transformer layers over the observation tokens");
+  schema.integer("train.steps", default_steps, 1.0, 10000000.0, "optimiser steps");
+  schema.integer("train.batch_size", default_batch, 1.0, 65536.0, "samples per step");
+  schema.integer("train.warmup", 200, 0.0, 1000000.0, "linear warm-up steps");
+  schema.real("train.cosine_floor", 0.05, 0.0, 1.0, "final learning rate as a fraction of the peak");
+  schema.real("train.weight_decay", 0.1, 0.0, 10.0, "AdamW weight decay");
+  schema.real("train.speed_jitter", 0.0, 0.0, 3.0, "speed jitter delta: alpha = e^U[-delta, delta] (0: none)");
+  schema.integer("train.threads", 2, 1.0, 256.0, "CPU threads for libtorch (training and inference)");
+  schema.integer("train.seed", 0, 0.0, {}, "initialisation, batch, noise and jitter seed");
+}
+
+void check_common_keys(const Config& config) {
+  if (config.integer("execute_steps") > config.integer("horizon")) {
+    throw ConfigError("execute_steps", "execute_steps (" + std::to_string(config.integer("execute_steps")) +
+                                           ") must not exceed horizon (" + std::to_string(config.integer("horizon")) +
+                                           ")");
+  }
+  if (config.integer("model.width") % config.integer("model.heads") != 0) {
+    throw ConfigError("model.heads", "model.width (" + std::to_string(config.integer("model.width")) +
+                                         ") must be a multiple of model.heads (" +
+                                         std::to_string(config.integer("model.heads")) + ")");
+  }
+}
+
+double learning_rate_factor(int64_t step, int64_t steps, int64_t warmup, double floor) {
+  if (step <= warmup) return static_cast<double>(step) / static_cast<double>(std::max<int64_t>(warmup, 1));
+  const double progress = static_cast<double>(step - warmup) / static_cast<double>(std::max<int64_t>(steps - warmup, 1));
+  return floor + 0.5 * (1.0 - floor) * (1.0 + std::cos(M_PI * std::min(progress, 1.0)));
+}
+
+void set_learning_rates(torch::optim::AdamW& optimizer, const std::vector<double>& peaks, double factor) {
+  auto& groups = optimizer.param_groups();
+  for (std::size_t i = 0; i < groups.size(); ++i) {
+    static_cast<torch::optim::AdamWOptions&>(groups[i].options()).lr(peaks.at(i) * factor);
+  }
+}
+
+Config manifest_config(const ConfigSchema& schema, const CheckpointManifest& manifest, const std::string& directory) {
+  Config config;
+  for (const ConfigKeySpec& key : schema.keys()) {
+    const std::string* text = nullptr;
+    for (const auto& [name, value] : manifest.config) {
+      if (name == key.name) text = &value;
+    }
+    const std::string where = directory + ": checkpoint config key '" + key.name + "'";
+    if (text == nullptr) throw std::runtime_error(where + " is missing; it was written by another policy or build");
+    const auto json = nlohmann::json::parse(*text);
+    try {
+      switch (key.kind) {
+        case ValueKind::boolean: config.set(key.name, json.get<bool>(), "checkpoint"); break;
+        case ValueKind::integer: config.set(key.name, json.get<std::int64_t>(), "checkpoint"); break;
+        case ValueKind::real: config.set(key.name, json.get<double>(), "checkpoint"); break;
+        case ValueKind::string: config.set(key.name, json.get<std::string>(), "checkpoint"); break;
+        case ValueKind::integer_list: config.set(key.name, json.get<std::vector<std::int64_t>>(), "checkpoint"); break;
+        case ValueKind::real_list: config.set(key.name, json.get<std::vector<double>>(), "checkpoint"); break;
+        case ValueKind::string_list: config.set(key.name, json.get<std::vector<std::string>>(), "checkpoint"); break;
+      }
+    } catch (const nlohmann::json::exception&) {
+      throw std::runtime_error(where + " has value " + *text + " of the wrong type");
+    }
+  }
+  return config;
+}
+
+CheckpointManifest make_manifest(const std::string& variant, const std::string& data_key, const Config& config,
+                                 const std::vector<NamedValue>& metrics) {
+  CheckpointManifest manifest{variant, GAMBENCH_BUILD_FINGERPRINT, data_key, {}, {}};
+  for (const auto& entry : config.entries()) manifest.config.emplace_back(entry.name, config_value_text(entry.value));
+  for (const auto& metric : metrics) manifest.metrics.emplace_back(metric.name, metric.value);
+  return manifest;
+}
+
+ActionChunk to_actions(const torch::Tensor& chunk, int64_t count) {
+  const auto values = chunk.to(torch::kFloat64).contiguous();
+  auto a = values.accessor<double, 2>();
+  ActionChunk out;
+  for (int64_t t = 0; t < std::min(count, values.size(0)); ++t) {
+    out.push_back({{a[t][0], a[t][1], a[t][2]}, {a[t][3], a[t][4], a[t][5]}, a[t][6]});
+  }
+  return out;
+}
+
+void TrainingMeter::step(int64_t step, std::vector<NamedValue> metrics) {
+  if (step % 25 != 0 && step != steps_) return;
+  progress_.report({stage_, step, steps_, static_cast<double>(step * batch_) / std::max(seconds(), 1e-9),
+                    std::move(metrics)});
+}
+
+double TrainingMeter::seconds() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+}
+
+}  // namespace gambench::policy_core

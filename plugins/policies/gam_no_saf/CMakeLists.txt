@@ -1,0 +1,2 @@
+gambench_add_plugin(gam_no_saf SOURCES register.cpp LINK gambench_policy_core)
+gambench_reuse_torch_pch(gam_no_saf)
