@@ -33,8 +33,11 @@ add_library(gambench_host STATIC
   src/core/demo_file.cpp
   src/core/evaluation.cpp
   src/core/experiment.cpp
+  src/core/job_pool.cpp
+  src/core/pipeline.cpp
   src/core/plugin_registry.cpp
   src/core/png_file.cpp
+  src/core/report.cpp
   src/core/result_tables.cpp
   src/core/rollout.cpp
   src/core/run_metadata.cpp
@@ -57,6 +60,7 @@ add_executable(gambench
   src/cli/eval_command.cpp
   src/cli/expert_command.cpp
   src/cli/render_command.cpp
+  src/cli/run_command.cpp
   src/cli/plugins_command.cpp
   src/cli/saf_command.cpp
   src/cli/text_columns.cpp

@@ -30,5 +30,6 @@ void add_collect_command(CLI::App& app, const GlobalOptions& options, Runner& ru
 void add_render_command(CLI::App& app, const GlobalOptions& options, Runner& run);
 void add_train_command(CLI::App& app, const GlobalOptions& options, Runner& run);
 void add_eval_command(CLI::App& app, const GlobalOptions& options, Runner& run);
+void add_pipeline_commands(CLI::App& app, const GlobalOptions& options, Runner& run);
 
 }  // namespace gambench::cli

@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
   add_render_command(app, options, run);
   add_train_command(app, options, run);
   add_eval_command(app, options, run);
+  add_pipeline_commands(app, options, run);
 
   try {
     app.parse(argc, argv);

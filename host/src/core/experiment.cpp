@@ -3,6 +3,7 @@
 #include <set>
 
 #include "core/config_loader.hpp"
+#include "core/evaluation.hpp"
 #include "core/suggest.hpp"
 
 namespace gambench::host {
@@ -19,6 +20,8 @@ ConfigSchema experiment_schema() {
               "one cell per variant and training seed"});
   schema.add({"noise_seeds", ValueKind::integer_list, ConfigValue{std::vector<std::int64_t>{0, 1, 2}}, 0.0, {}, {},
               "evaluation repeats each task's grid once per noise seed"});
+  schema.add({"shifts", ValueKind::string_list, ConfigValue{std::vector<std::string>{"none"}}, {}, {}, {},
+              "evaluation shifts, kind[:magnitude]: none, visual, camera, dynamics"});
   return schema;
 }
 
@@ -26,6 +29,7 @@ ConfigSchema data_schema() {
   ConfigSchema schema;
   schema.integer("demos_per_task", 50, 1.0, {}, "expert demonstrations collected per task");
   schema.integer("seed", 1000, 0.0, {}, "seed of the demonstration episodes");
+  schema.integer("image_size", 0, 0.0, 1024.0, "square frames recorded in the demos (needed for rgb)");
   return schema;
 }
 
@@ -123,8 +127,21 @@ Experiment load_experiment(const std::filesystem::path& path, const PluginRegist
   experiment.observation = meta.string("observation");
   experiment.training_seeds = meta.integer_list("training_seeds");
   experiment.noise_seeds = meta.integer_list("noise_seeds");
+  experiment.shifts = meta.string_list("shifts");
   experiment.demos_per_task = data.integer("demos_per_task");
   experiment.data_seed = data.integer("seed");
+  experiment.image_size = data.integer("image_size");
+  for (std::size_t i = 0; i < experiment.shifts.size(); ++i) {
+    try {
+      parse_shift(experiment.shifts[i]);
+    } catch (const std::invalid_argument& e) {
+      diagnostics.push_back({location_of(*root.at_path("experiment.shifts").as_array()->get(i)), e.what()});
+    }
+  }
+  if (experiment.shifts.empty()) diagnostics.push_back({file_location, "'shifts' lists no shift (use [\"none\"])"});
+  if (experiment.observation == "rgb" && experiment.image_size == 0) {
+    diagnostics.push_back({file_location, "rgb experiments need [data] image_size > 0 (frames to record)"});
+  }
   if (smoke) {
     experiment.training_seeds = smoke_config.integer_list("training_seeds");
     experiment.noise_seeds = smoke_config.integer_list("noise_seeds");
@@ -152,7 +169,7 @@ Experiment load_experiment(const std::filesystem::path& path, const PluginRegist
     throw_if_any(std::move(diagnostics));
   }
 
-  std::set<std::string> ids;
+  std::set<std::string> ids, smoke_keys_used;
   for (const toml::node& element : *variants) {
     const toml::table& table = *element.as_table();
     const std::string where = location_of(table);
@@ -183,8 +200,17 @@ Experiment load_experiment(const std::filesystem::path& path, const PluginRegist
       }
     }
     variant.config = validate_table(config_table, record->schema, where, subject, diagnostics);
+    if (record->schema.find("observation") != nullptr) {
+      apply_override(variant.config, record->schema, "observation=" + experiment.observation,
+                     subject + " from [experiment] observation", diagnostics);
+    }
     if (smoke) {
+      // A [smoke] key applies to the variants whose policy has it (GAM's tokenizer
+      // keys are not the baseline's); a key no variant has is reported below.
       for (const auto& assignment : smoke_config.string_list("set")) {
+        const std::string key = assignment.substr(0, assignment.find('='));
+        if (record->schema.find(key) == nullptr) continue;
+        smoke_keys_used.insert(key);
         apply_override(variant.config, record->schema, assignment, subject + " from [smoke] set", diagnostics);
       }
     }
@@ -192,6 +218,15 @@ Experiment load_experiment(const std::filesystem::path& path, const PluginRegist
       apply_override(variant.config, record->schema, assignment, subject, diagnostics);
     }
     experiment.variants.push_back(std::move(variant));
+  }
+  if (smoke) {
+    for (const auto& assignment : smoke_config.string_list("set")) {
+      const std::string key = assignment.substr(0, assignment.find('='));
+      if (!smoke_keys_used.contains(key)) {
+        diagnostics.push_back({location_of(*root.at_path("smoke.set").node()),
+                               "[smoke] set '" + assignment + "': no variant's policy has the key '" + key + "'"});
+      }
+    }
   }
   if (!ids.empty() && !ids.contains(experiment.reference)) {
     std::vector<std::string> known(ids.begin(), ids.end());

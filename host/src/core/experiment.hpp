@@ -30,14 +30,17 @@ struct Experiment {
   std::string observation;  // "rgb" or "state"
   std::vector<std::int64_t> training_seeds;
   std::vector<std::int64_t> noise_seeds;
+  std::vector<std::string> shifts;  // "none", "visual", "camera:0.5", ...
   std::int64_t demos_per_task = 0;
   std::int64_t data_seed = 0;
+  std::int64_t image_size = 0;  // frames recorded in the demos (rgb experiments)
   std::vector<ExperimentVariant> variants;
 };
 
 // Parses and checks an experiment file against the loaded plugins. `overrides` are
 // "key=value" assignments applied to every variant's config after the file's own
-// (and, with smoke, after the file's [smoke] set). Throws ConfigErrors listing every
+// (and, with smoke, after the file's [smoke] set); the experiment's observation mode is
+// set in every variant whose policy has an "observation" key. Throws ConfigErrors listing every
 // problem with file:line:column.
 Experiment load_experiment(const std::filesystem::path& path, const PluginRegistry& plugins, bool smoke,
                            const std::vector<std::string>& overrides);

@@ -1,0 +1,96 @@
+#include "core/job_pool.hpp"
+
+#include <chrono>
+#include <deque>
+#include <fcntl.h>
+#include <fstream>
+#include <map>
+#include <stdexcept>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+
+namespace gambench::host {
+namespace {
+
+pid_t start(const Job& job) {
+  std::filesystem::create_directories(job.log.parent_path());
+  const pid_t pid = ::fork();
+  if (pid < 0) throw std::runtime_error("fork failed for job " + job.name);
+  if (pid == 0) {
+    const int fd = ::open(job.log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd >= 0) {
+      ::dup2(fd, STDOUT_FILENO);
+      ::dup2(fd, STDERR_FILENO);
+      ::close(fd);
+    }
+    std::vector<char*> argv;
+    for (const auto& a : job.argv) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    ::execv(argv[0], argv.data());
+    ::_exit(127);
+  }
+  return pid;
+}
+
+}  // namespace
+
+std::vector<JobResult> run_jobs(const std::vector<Job>& jobs, int parallel,
+                                const std::function<void(const std::vector<JobResult>&,
+                                                         const std::vector<std::string>&)>& status) {
+  std::deque<const Job*> waiting;
+  for (const auto& job : jobs) waiting.push_back(&job);
+  struct Running {
+    const Job* job;
+    std::chrono::steady_clock::time_point start;
+  };
+  std::map<pid_t, Running> running;
+  std::vector<JobResult> finished;
+  auto report = [&] {
+    if (!status) return;
+    std::vector<std::string> names;
+    for (const auto& [pid, r] : running) names.push_back(r.job->name);
+    status(finished, names);
+  };
+  auto last_report = std::chrono::steady_clock::now();
+  while (!waiting.empty() || !running.empty()) {
+    bool changed = false;
+    while (!waiting.empty() && static_cast<int>(running.size()) < std::max(parallel, 1)) {
+      const Job* job = waiting.front();
+      waiting.pop_front();
+      running[start(*job)] = {job, std::chrono::steady_clock::now()};
+      changed = true;
+    }
+    int wstatus = 0;
+    const pid_t pid = ::waitpid(-1, &wstatus, WNOHANG);
+    if (pid > 0 && running.contains(pid)) {
+      const Running r = running[pid];
+      running.erase(pid);
+      const int code = WIFEXITED(wstatus) ? WEXITSTATUS(wstatus) : WIFSIGNALED(wstatus) ? -WTERMSIG(wstatus) : 1;
+      finished.push_back({r.job->name, code,
+                          std::chrono::duration<double>(std::chrono::steady_clock::now() - r.start).count()});
+      changed = true;
+    } else {
+      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    }
+    if (changed || std::chrono::steady_clock::now() - last_report > std::chrono::seconds(10)) {
+      report();
+      last_report = std::chrono::steady_clock::now();
+    }
+  }
+  return finished;
+}
+
+std::string tail_of(const std::filesystem::path& file, int lines) {
+  std::ifstream in(file);
+  std::deque<std::string> last;
+  for (std::string line; std::getline(in, line);) {
+    last.push_back(line);
+    if (static_cast<int>(last.size()) > lines) last.pop_front();
+  }
+  std::string out;
+  for (const auto& line : last) out += "    " + line + "\n";
+  return out;
+}
+
+}  // namespace gambench::host

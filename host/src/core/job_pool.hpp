@@ -1,0 +1,34 @@
+// Child processes run N at a time: a job that crashes or fails fails alone, and its
+// output goes to its own log file.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace gambench::host {
+
+struct Job {
+  std::string name;                // shown in progress, e.g. "gam/seed0"
+  std::vector<std::string> argv;   // argv[0] is the executable path
+  std::filesystem::path log;       // stdout and stderr of the child
+};
+
+struct JobResult {
+  std::string name;
+  int exit_code = 0;    // -signal when killed by a signal
+  double seconds = 0;
+  bool ok() const { return exit_code == 0; }
+};
+
+// Runs every job with at most `parallel` at once. `status` is called whenever a job
+// starts or ends and every few seconds, with the finished results and running names.
+std::vector<JobResult> run_jobs(const std::vector<Job>& jobs, int parallel,
+                                const std::function<void(const std::vector<JobResult>& finished,
+                                                         const std::vector<std::string>& running)>& status);
+
+// The last `lines` lines of a text file (for a failed job's log).
+std::string tail_of(const std::filesystem::path& file, int lines);
+
+}  // namespace gambench::host

@@ -1,0 +1,190 @@
+#include "core/pipeline.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+#include "core/evaluation.hpp"
+#include "core/result_tables.hpp"
+#include "core/run_metadata.hpp"
+#include "core/training_run.hpp"
+
+namespace gambench::host {
+
+std::string content_key(const nlohmann::json& description) {
+  std::uint64_t hash = 1469598103934665603ULL;
+  for (unsigned char c : description.dump()) hash = (hash ^ c) * 1099511628211ULL;
+  char text[17];
+  std::snprintf(text, sizeof(text), "%016llx", static_cast<unsigned long long>(hash));
+  return text;
+}
+
+PipelinePlan plan_pipeline(const Experiment& experiment, const PluginRegistry& plugins,
+                           const std::filesystem::path& cache, const std::filesystem::path& results_root) {
+  PipelinePlan plan;
+  plan.experiment = experiment;
+  plan.cache = cache;
+  plan.results = results_root / (experiment.name + (experiment.smoke ? "-smoke" : ""));
+  nlohmann::json data_keys = nlohmann::json::array();
+  for (const auto& task : experiment.tasks) {
+    const PluginRecord* record = plugins.find(PluginKind::task, task);
+    DemoSet demos;
+    demos.task = task;
+    demos.description = {{"task", task},
+                         {"fingerprint", record->fingerprint},
+                         {"episodes", experiment.demos_per_task},
+                         {"seed", experiment.data_seed},
+                         {"image_size", experiment.image_size}};
+    demos.key = content_key(demos.description);
+    demos.path = cache / "demos" / (task + "-" + demos.key + ".hdf5");
+    data_keys.push_back(demos.key);
+    plan.demos.push_back(std::move(demos));
+  }
+  const nlohmann::json evaluation = {{"tasks", experiment.tasks},
+                                     {"noise_seeds", experiment.noise_seeds},
+                                     {"shifts", experiment.shifts}};
+  for (const auto& variant : experiment.variants) {
+    const PluginRecord* record = plugins.find(PluginKind::policy, variant.policy);
+    for (std::int64_t seed : experiment.training_seeds) {
+      CellPlan cell;
+      cell.variant = variant.id;
+      cell.label = variant.label;
+      cell.policy = variant.policy;
+      cell.training_seed = seed;
+      cell.config = variant.config;
+      if (record->schema.find("train.seed") != nullptr) cell.config.set("train.seed", seed, "training seed of the cell");
+      cell.checkpoint_key = content_key({{"policy", variant.policy},
+                                         {"fingerprint", record->fingerprint},
+                                         {"config", to_json(cell.config)},
+                                         {"data", data_keys}});
+      cell.cell_key = content_key({{"checkpoint", cell.checkpoint_key}, {"evaluation", evaluation}});
+      const std::string stem = variant.id + "-s" + std::to_string(seed) + "-" + cell.cell_key;
+      cell.checkpoint = cache / "checkpoints" / (variant.policy + "-" + cell.checkpoint_key);
+      cell.result = cache / "cells" / (stem + ".json");
+      cell.log = cache / "logs" / (stem + ".log");
+      plan.cells.push_back(std::move(cell));
+    }
+  }
+  return plan;
+}
+
+const CellPlan& find_cell(const PipelinePlan& plan, const std::string& variant, std::int64_t training_seed) {
+  std::string known;
+  for (const auto& cell : plan.cells) {
+    if (cell.variant == variant && cell.training_seed == training_seed) return cell;
+    known += (known.empty() ? "" : ", ") + cell.name();
+  }
+  throw std::invalid_argument("experiment '" + plan.experiment.name + "' has no cell " + variant + "/seed" +
+                              std::to_string(training_seed) + " (cells: " + known + ")");
+}
+
+void run_cell(const PipelinePlan& plan, const CellPlan& cell, const PluginRegistry& plugins,
+              const std::string& command) {
+  RunContext context;
+  context.command = command;
+  context.config = to_json(cell.config);
+  context.seeds = {{"training", cell.training_seed}, {"noise", plan.experiment.noise_seeds}};
+  std::vector<std::filesystem::path> files;
+  for (const auto& demos : plan.demos) {
+    if (!std::filesystem::exists(demos.path)) {
+      throw std::runtime_error("cell " + cell.name() + ": demo set " + demos.path.string() +
+                               " does not exist; 'gambench run' collects it first");
+    }
+    files.push_back(demos.path);
+  }
+  nlohmann::json train = {{"checkpoint_key", cell.checkpoint_key}};
+  if (std::filesystem::exists(cell.checkpoint / "manifest.json")) {
+    train["reused"] = true;
+    std::cerr << "cell " << cell.name() << ": reusing checkpoint " << cell.checkpoint.string() << "\n";
+  } else {
+    std::filesystem::create_directories(cell.checkpoint.parent_path());
+    ConsoleProgress progress;
+    const TrainedCheckpoint trained =
+        train_checkpoint(plugins, cell.policy, cell.config, files, cell.checkpoint, command, progress);
+    train["reused"] = false;
+    train["seconds"] = trained.seconds;
+  }
+  {
+    std::ifstream in(cell.checkpoint / "host.json");
+    nlohmann::json host_record = nlohmann::json::parse(in, nullptr, false);
+    if (!host_record.is_discarded()) {
+      train["metrics"] = host_record.value("metrics", nlohmann::json::object());
+      train["train_wall_seconds"] = host_record["context"].value("wall_seconds", 0.0);
+    }
+  }
+  auto created = plugins.create_policy(cell.policy);
+  if (!created.ok()) throw std::runtime_error(created.error().message());
+  auto policy = std::move(created).value();
+  try {
+    policy->load(cell.checkpoint.string());
+  } catch (const std::exception& e) {
+    throw std::runtime_error("policy '" + cell.policy + "' load() of " + cell.checkpoint.string() + ": " + e.what());
+  }
+  EvaluationRequest request;
+  request.tasks = plan.experiment.tasks;
+  request.noise_seeds = plan.experiment.noise_seeds;
+  request.shifts.clear();
+  for (const auto& shift : plan.experiment.shifts) request.shifts.push_back(parse_shift(shift));
+  const auto start = std::chrono::steady_clock::now();
+  std::int64_t successes = 0;
+  const auto records = evaluate_policy(plugins, *policy, request,
+                                       [&](const EpisodeRecord& record, std::size_t done, std::size_t total) {
+                                         successes += record.outcome.success;
+                                         if (done % 24 == 0 || done == total) {
+                                           std::cerr << "evaluate " << done << "/" << total << " episodes, "
+                                                     << successes << " successes\n";
+                                         }
+                                       });
+  nlohmann::json episodes = nlohmann::json::array();
+  for (const auto& record : records) episodes.push_back(to_json(record));
+  context.end = std::chrono::system_clock::now();
+  std::filesystem::create_directories(cell.result.parent_path());
+  write_json_result(cell.result, context,
+                    {{"experiment", plan.experiment.name},
+                     {"smoke", plan.experiment.smoke},
+                     {"cell",
+                      {{"variant", cell.variant},
+                       {"label", cell.label},
+                       {"policy", cell.policy},
+                       {"training_seed", cell.training_seed},
+                       {"cell_key", cell.cell_key}}},
+                     {"train", train},
+                     {"evaluation_seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()},
+                     {"episodes", episodes}});
+}
+
+nlohmann::json experiment_description(const PipelinePlan& plan) {
+  const Experiment& e = plan.experiment;
+  nlohmann::json rows = nlohmann::json::array();
+  for (const auto& v : e.variants) {
+    rows.push_back({{"id", v.id}, {"label", v.label}, {"policy", v.policy}, {"config", to_json(v.config)}});
+  }
+  nlohmann::json cells = nlohmann::json::array();
+  for (const auto& c : plan.cells) {
+    cells.push_back({{"variant", c.variant},
+                     {"training_seed", c.training_seed},
+                     {"cell_key", c.cell_key},
+                     {"file", "cells/" + c.result.filename().string()},
+                     {"finished", std::filesystem::exists(c.result)}});
+  }
+  nlohmann::json demos = nlohmann::json::array();
+  for (const auto& d : plan.demos) demos.push_back({{"key", d.key}, {"description", d.description}});
+  return {{"name", e.name},
+          {"title", e.title},
+          {"source", e.source.string()},
+          {"smoke", e.smoke},
+          {"tasks", e.tasks},
+          {"shifts", e.shifts},
+          {"reference", e.reference},
+          {"observation", e.observation},
+          {"training_seeds", e.training_seeds},
+          {"noise_seeds", e.noise_seeds},
+          {"demos_per_task", e.demos_per_task},
+          {"data_seed", e.data_seed},
+          {"demos", demos},
+          {"rows", rows},
+          {"cells", cells}};
+}
+
+}  // namespace gambench::host

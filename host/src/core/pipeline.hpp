@@ -1,0 +1,64 @@
+// The experiment pipeline of DESIGN 3: an experiment expands to demo sets and cells
+// (variant x training seed); each artefact lives in the cache under a key that hashes
+// everything that determines it, so a finished artefact is never recomputed and
+// artefacts of different configs never mix.
+#pragma once
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "core/experiment.hpp"
+#include "core/plugin_registry.hpp"
+
+namespace gambench::host {
+
+// 16 hex digits of FNV-1a over the JSON's canonical text (keys sorted).
+std::string content_key(const nlohmann::json& description);
+
+struct DemoSet {
+  std::string task;
+  std::string key;
+  std::filesystem::path path;  // <cache>/demos/<task>-<key>.hdf5
+  nlohmann::json description;  // what the key hashes
+};
+
+struct CellPlan {
+  std::string variant;  // variant id
+  std::string label;
+  std::string policy;
+  std::int64_t training_seed = 0;
+  Config config;  // the variant's config with train.seed = training_seed
+  std::string checkpoint_key, cell_key;
+  std::filesystem::path checkpoint;  // <cache>/checkpoints/<policy>-<key>/
+  std::filesystem::path result;      // <cache>/cells/<variant>-s<seed>-<key>.json
+  std::filesystem::path log;         // <cache>/logs/<variant>-s<seed>-<key>.log
+  std::string name() const { return variant + "/seed" + std::to_string(training_seed); }
+};
+
+struct PipelinePlan {
+  Experiment experiment;
+  std::filesystem::path cache;
+  std::vector<DemoSet> demos;  // one per task, in the experiment's task order
+  std::vector<CellPlan> cells;  // variant-major, then training seed
+  std::filesystem::path results;  // results/<name>/ (results/<name>-smoke/ at --smoke)
+};
+
+PipelinePlan plan_pipeline(const Experiment& experiment, const PluginRegistry& plugins,
+                           const std::filesystem::path& cache, const std::filesystem::path& results_root);
+
+// Throws std::invalid_argument naming the known cells when none matches.
+const CellPlan& find_cell(const PipelinePlan& plan, const std::string& variant, std::int64_t training_seed);
+
+// One cell in this process: trains (or reuses) the checkpoint, evaluates it on every
+// task x shift x noise seed, and writes the cell result JSON atomically. Every demo
+// set must exist. Throws with the failing step named.
+void run_cell(const PipelinePlan& plan, const CellPlan& cell, const PluginRegistry& plugins,
+              const std::string& command);
+
+// The experiment's description written beside its tables: rows, columns, seeds,
+// data, and each cell's key and status; `report` needs nothing else.
+nlohmann::json experiment_description(const PipelinePlan& plan);
+
+}  // namespace gambench::host

@@ -1,0 +1,286 @@
+#include "core/report.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <tuple>
+
+#include "core/atomic_file.hpp"
+#include "core/result_tables.hpp"
+#include "core/run_metadata.hpp"
+#include "core/statistics.hpp"
+
+namespace gambench::host {
+namespace {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+json read_json(const fs::path& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path.string() + ": cannot be read");
+  json j = json::parse(in, nullptr, false);
+  if (j.is_discarded()) throw std::runtime_error(path.string() + ": not valid JSON");
+  return j;
+}
+
+struct Column {
+  std::string task, shift, header;
+};
+
+struct Counts {
+  std::int64_t n = 0, success = 0, grasp = 0, strict = 0;
+};
+
+// The same episode in two rows: training seed, column, noise seed and grid index.
+using EpisodeKey = std::tuple<std::int64_t, std::size_t, std::uint64_t, std::uint64_t>;
+
+struct Row {
+  std::string id, label;
+  std::vector<Counts> counts;  // per column
+  std::map<EpisodeKey, bool> success;
+  double train_seconds = 0, eval_seconds = 0;
+  int cells = 0;
+};
+
+std::string fixed(double value, int digits) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.*f", digits, value);
+  return text;
+}
+
+std::string p_value(double p) {
+  char text[32];
+  std::snprintf(text, sizeof(text), p < 0.001 ? "%.1e" : "%.3f", p);
+  return text;
+}
+
+// Success (or grasp) table: the best row of a column is bold only where its Wilson
+// interval lies wholly above the runner-up's.
+TextTable rate_table(const std::vector<Row>& rows, const std::vector<Column>& columns,
+                     std::int64_t Counts::*measure) {
+  TextTable table;
+  table.header.push_back("Variant");
+  for (const auto& c : columns) table.header.push_back(c.header);
+  table.header.push_back("Average");
+  const std::size_t width = columns.size() + 1;
+  std::vector<std::vector<Counts>> cells(rows.size(), std::vector<Counts>(width));
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+      cells[r][c] = rows[r].counts[c];
+      cells[r][columns.size()].n += rows[r].counts[c].n;
+      cells[r][columns.size()].success += rows[r].counts[c].success;
+      cells[r][columns.size()].grasp += rows[r].counts[c].grasp;
+      cells[r][columns.size()].strict += rows[r].counts[c].strict;
+    }
+  }
+  std::vector<std::vector<bool>> bold(rows.size(), std::vector<bool>(width, false));
+  for (std::size_t c = 0; c < width; ++c) {
+    std::vector<std::pair<double, std::size_t>> order;
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      if (cells[r][c].n > 0) order.emplace_back(static_cast<double>(cells[r][c].*measure) / cells[r][c].n, r);
+    }
+    std::sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    if (order.size() >= 2) {
+      const Counts& best = cells[order[0].second][c];
+      const Counts& next = cells[order[1].second][c];
+      bold[order[0].second][c] = wilson_interval(best.*measure, best.n).low > wilson_interval(next.*measure, next.n).high;
+    }
+  }
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    std::vector<std::string> line{rows[r].label};
+    for (std::size_t c = 0; c < width; ++c) {
+      const Counts& k = cells[r][c];
+      const std::string text = k.n > 0 ? format_rate_cell(k.*measure, k.n) : "missing";
+      line.push_back(bold[r][c] ? "**" + text + "**" : text);
+    }
+    table.rows.push_back(line);
+  }
+  return table;
+}
+
+}  // namespace
+
+ReportSummary write_report(const fs::path& results_dir, const std::string& command) {
+  RunContext context;
+  context.command = command;
+  const json experiment = read_json(results_dir / "experiment.json");
+  const std::vector<std::string> tasks = experiment.at("tasks");
+  const std::vector<std::string> shifts = experiment.at("shifts");
+  const bool nominal_only = shifts.size() == 1 && shifts[0] == "none";
+  std::vector<Column> columns;
+  for (const auto& task : tasks) {
+    for (const auto& shift : shifts) {
+      columns.push_back({task, shift, nominal_only ? task : task + " (" + (shift == "none" ? "nominal" : shift) + ")"});
+    }
+  }
+  auto column_of = [&](const std::string& task, const std::string& shift) -> std::size_t {
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+      if (columns[c].task == task && columns[c].shift == shift) return c;
+    }
+    throw std::runtime_error("episode of task '" + task + "' under shift '" + shift + "' is not a column of " +
+                             (results_dir / "experiment.json").string());
+  };
+
+  std::vector<Row> rows;
+  std::map<std::string, std::size_t> row_index;
+  for (const auto& r : experiment.at("rows")) {
+    row_index[r.at("id")] = rows.size();
+    rows.push_back({r.at("id"), r.at("label"), std::vector<Counts>(columns.size()), {}, 0, 0, 0});
+  }
+  std::string episodes_text;
+  std::vector<std::string> missing;
+  json cell_summaries = json::array();
+  ReportSummary summary;
+  for (const auto& cell : experiment.at("cells")) {
+    ++summary.cells_expected;
+    const fs::path file = results_dir / cell.at("file").get<std::string>();
+    const std::string name = cell.at("variant").get<std::string>() + "/seed" + std::to_string(cell.at("training_seed").get<std::int64_t>());
+    if (!fs::exists(file)) {
+      missing.push_back(name);
+      continue;
+    }
+    ++summary.cells_found;
+    const json result = read_json(file);
+    const json& data = result.at("data");
+    Row& row = rows.at(row_index.at(cell.at("variant")));
+    const std::int64_t seed = cell.at("training_seed");
+    ++row.cells;
+    row.train_seconds += data.at("train").value("train_wall_seconds", 0.0);
+    row.eval_seconds += data.value("evaluation_seconds", 0.0);
+    cell_summaries.push_back({{"cell", name}, {"file", cell.at("file")}, {"train", data.at("train")},
+                              {"evaluation_seconds", data.value("evaluation_seconds", 0.0)},
+                              {"context", result.at("context")}});
+    for (const auto& episode : data.at("episodes")) {
+      const std::size_t c = column_of(episode.at("task"), episode.at("shift"));
+      Counts& k = row.counts[c];
+      ++k.n;
+      k.success += episode.at("success").get<bool>();
+      k.grasp += episode.at("grasped").get<bool>();
+      k.strict += episode.at("success_strict").get<bool>();
+      row.success[{seed, c, episode.at("seed").get<std::uint64_t>(), episode.at("index").get<std::uint64_t>()}] =
+          episode.at("success").get<bool>();
+      json line = episode;
+      line["variant"] = row.id;
+      line["training_seed"] = seed;
+      line["cell_key"] = cell.at("cell_key");
+      episodes_text += line.dump() + "\n";
+    }
+  }
+
+  // Paired exact McNemar of each row against the reference, per column.
+  const std::string reference = experiment.at("reference");
+  const Row& ref = rows.at(row_index.at(reference));
+  TextTable mcnemar;
+  mcnemar.header.push_back("Variant vs " + ref.label);
+  for (const auto& c : columns) mcnemar.header.push_back(c.header);
+  std::vector<std::vector<json>> p_values(rows.size(), std::vector<json>(columns.size()));
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    if (rows[r].id == reference) continue;
+    std::vector<std::string> line{rows[r].label};
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+      std::int64_t only_row = 0, only_ref = 0, pairs = 0;
+      for (const auto& [key, solved] : rows[r].success) {
+        if (std::get<1>(key) != c) continue;
+        const auto other = ref.success.find(key);
+        if (other == ref.success.end()) continue;
+        ++pairs;
+        only_row += solved && !other->second;
+        only_ref += !solved && other->second;
+      }
+      if (pairs == 0) {
+        line.push_back("no pairs");
+        continue;
+      }
+      const double p = mcnemar_exact_p(only_row, only_ref);
+      p_values[r][c] = {{"p", p}, {"only_row", only_row}, {"only_reference", only_ref}, {"pairs", pairs}};
+      line.push_back(p_value(p) + " (" + std::to_string(only_row) + "/" + std::to_string(only_ref) + ")");
+    }
+    mcnemar.rows.push_back(line);
+  }
+
+  TextTable timing;
+  timing.header = {"Variant", "cells", "train wall s (mean)", "eval wall s (mean)"};
+  for (const auto& row : rows) {
+    timing.rows.push_back({row.label, std::to_string(row.cells),
+                           row.cells ? fixed(row.train_seconds / row.cells, 0) : "-",
+                           row.cells ? fixed(row.eval_seconds / row.cells, 0) : "-"});
+  }
+
+  std::ostringstream md;
+  const bool smoke = experiment.at("smoke");
+  md << "# " << (experiment.value("title", "").empty() ? experiment.at("name").get<std::string>() : experiment.value("title", ""))
+     << (smoke ? " — SMOKE RUN" : "") << "\n\n";
+  if (smoke) {
+    md << "**Smoke run**: reduced demonstrations, steps and seeds to check the pipeline end to end. "
+          "These numbers are not results.\n\n";
+  }
+  auto list = [](const json& values) {
+    std::string text;
+    for (const auto& v : values) text += (text.empty() ? "" : ", ") + v.dump();
+    return text;
+  };
+  md << "Success rate in % with its Wilson 95% interval and the number of episodes, pooled over training seeds ["
+     << list(experiment.at("training_seeds")) << "]; each task runs its 24-configuration grid once per noise seed ["
+     << list(experiment.at("noise_seeds")) << "]. Policies observe `" << experiment.value("observation", "state")
+     << "`; trained on " << experiment.at("demos_per_task") << " expert demonstrations per task. "
+     << "Bold: best in its column, where its interval does not overlap the runner-up's.\n\n";
+  md << render_markdown(rate_table(rows, columns, &Counts::success)) << "\n";
+  md << "## Grasp rate\n\n" << render_markdown(rate_table(rows, columns, &Counts::grasp)) << "\n";
+  md << "## Strict success (released and resting on the target)\n\n"
+     << render_markdown(rate_table(rows, columns, &Counts::strict)) << "\n";
+  md << "## Paired exact McNemar p-value against " << ref.label << "\n\n"
+     << "Same episodes (training seed, grid index, noise seed) in both rows; in brackets the discordant pairs "
+        "(solved by this row only / by the reference only).\n\n"
+     << render_markdown(mcnemar) << "\n";
+  md << "## Wall time\n\n" << render_markdown(timing) << "\n";
+  if (!missing.empty()) {
+    md << "**Missing cells** (not finished or failed; see the run's log):";
+    for (const auto& m : missing) md << " " << m;
+    md << "\n\n";
+  }
+  context.end = std::chrono::system_clock::now();
+  const json block = context_block(context);
+  md << "Commit `" << block.value("git_commit", "") << "`" << (block.value("git_dirty", false) ? " (dirty)" : "")
+     << ", build `" << block.value("build_fingerprint", "") << "`. Generated by `" << command << "` at "
+     << block.value("end_time", "") << " from " << summary.cells_found << "/" << summary.cells_expected << " cells.\n";
+  summary.markdown = md.str();
+
+  TextTable csv;
+  csv.header = {"variant", "label",   "task",        "shift",       "n",      "success", "success_rate",
+                "success_low", "success_high", "grasp", "grasp_rate", "strict", "mcnemar_p"};
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+      const Counts& k = rows[r].counts[c];
+      const Interval w = wilson_interval(k.success, k.n);
+      csv.rows.push_back({rows[r].id, rows[r].label, columns[c].task, columns[c].shift, std::to_string(k.n),
+                          std::to_string(k.success), k.n ? fixed(100.0 * k.success / k.n, 2) : "",
+                          k.n ? fixed(100.0 * w.low, 2) : "", k.n ? fixed(100.0 * w.high, 2) : "",
+                          std::to_string(k.grasp), k.n ? fixed(100.0 * k.grasp / k.n, 2) : "",
+                          std::to_string(k.strict),
+                          p_values[r][c].is_null() ? "" : fixed(p_values[r][c]["p"].get<double>(), 6)});
+    }
+  }
+  write_file_atomically(results_dir / "table.md", summary.markdown);
+  write_file_atomically(results_dir / "table.csv", render_csv(csv));
+  write_file_atomically(results_dir / "episodes.jsonl", episodes_text);
+  json counts = json::array();
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+      const Counts& k = rows[r].counts[c];
+      counts.push_back({{"variant", rows[r].id}, {"task", columns[c].task}, {"shift", columns[c].shift}, {"n", k.n},
+                        {"success", k.success}, {"grasp", k.grasp}, {"strict", k.strict},
+                        {"mcnemar", p_values[r][c]}});
+    }
+  }
+  write_file_atomically(results_dir / "report.json",
+                        json{{"context", block},
+                             {"data", {{"experiment", experiment}, {"counts", counts}, {"missing_cells", missing},
+                                       {"cells", cell_summaries}}}}
+                                .dump(2) + "\n");
+  return summary;
+}
+
+}  // namespace gambench::host
