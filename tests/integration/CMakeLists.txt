@@ -15,6 +15,22 @@ gtest_discover_tests(host_integration_tests PROPERTIES LABELS integration)
 
 # The SDK installed to a scratch prefix, the example plugin built against it with
 # find_package(gambench), and loaded by the installed host.
+add_test(NAME ablation_smoke_pipeline
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/pipeline_smoke.sh" "$<TARGET_FILE:gambench>"
+          "${PROJECT_SOURCE_DIR}/experiments/ablation.toml")
+set_tests_properties(ablation_smoke_pipeline PROPERTIES LABELS integration TIMEOUT 900)
+
+# Every experiment file of experiments/ parses against the real plugins, at full and
+# smoke scale.
+file(GLOB experiment_files "${PROJECT_SOURCE_DIR}/experiments/*.toml")
+foreach(experiment_file IN LISTS experiment_files)
+  get_filename_component(experiment_name "${experiment_file}" NAME_WE)
+  add_test(NAME experiment_file_${experiment_name}
+    COMMAND bash -c "\"$1\" check \"$2\" >/dev/null && \"$1\" check --smoke \"$2\" >/dev/null"
+            _ "$<TARGET_FILE:gambench>" "${experiment_file}")
+  set_tests_properties(experiment_file_${experiment_name} PROPERTIES LABELS integration)
+endforeach()
+
 add_test(NAME out_of_tree_example_plugin
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree_example.sh"
           "${CMAKE_BINARY_DIR}" "${PROJECT_SOURCE_DIR}/examples/nearest_neighbour_policy" "${CMAKE_BUILD_TYPE}")
@@ -37,10 +53,12 @@ gambench_set_warnings(task_plugin_tests)
 gtest_discover_tests(task_plugin_tests PROPERTIES LABELS integration)
 
 if(TARGET regression)
-  add_executable(policy_plugin_tests policies/regression_policy_test.cpp)
+  add_executable(policy_plugin_tests policies/regression_policy_test.cpp policies/gam_policy_test.cpp)
   target_link_libraries(policy_plugin_tests PRIVATE gambench_host GTest::gtest_main)
   target_compile_definitions(policy_plugin_tests PRIVATE "GAMBENCH_BUILD_PLUGIN_DIR=\"${GAMBENCH_PLUGIN_OUTPUT_DIR}\"")
-  add_dependencies(policy_plugin_tests regression stack_block)
+  find_package(nlohmann_json REQUIRED)
+  target_link_libraries(policy_plugin_tests PRIVATE nlohmann_json::nlohmann_json)
+  add_dependencies(policy_plugin_tests regression gam gam_no_saf gam_no_alp gam_plain stack_block)
   gambench_set_warnings(policy_plugin_tests)
   gtest_discover_tests(policy_plugin_tests PROPERTIES LABELS integration)
 endif()

@@ -6,7 +6,8 @@ add_executable(host_unit_tests
   host/fingerprint_test.cpp
   host/png_file_test.cpp
   host/demo_file_test.cpp
-  host/speed_jitter_test.cpp)
+  host/speed_jitter_test.cpp
+  host/report_test.cpp)
 target_link_libraries(host_unit_tests PRIVATE gambench_host GTest::gtest_main)
 gambench_set_warnings(host_unit_tests)
 gtest_discover_tests(host_unit_tests PROPERTIES LABELS unit)
@@ -14,7 +15,8 @@ gtest_discover_tests(host_unit_tests PROPERTIES LABELS unit)
 add_executable(policy_core_unit_tests
   policies/core/rotation_test.cpp
   policies/core/saf_test.cpp
-  policies/core/alp_test.cpp)
+  policies/core/alp_test.cpp
+  policies/core/gam_models_test.cpp)
 target_link_libraries(policy_core_unit_tests PRIVATE gambench_policy_core GTest::gtest_main)
 gambench_reuse_torch_pch(policy_core_unit_tests)
 gambench_set_warnings(policy_core_unit_tests)

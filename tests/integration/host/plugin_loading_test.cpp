@@ -36,7 +36,7 @@ TEST_F(BrokenPlugins, MissingManifestIsRefusedAtMissingSymbol) {
 TEST_F(BrokenPlugins, WrongAbiVersionIsRefusedWithBothVersions) {
   const LoadError& e = refused("broken_wrong_abi_version");
   EXPECT_EQ(e.stage, LoadStage::abi_mismatch);
-  EXPECT_NE(e.details.find("plugin ABI version 999, host supports 1"), std::string::npos) << e.details;
+  EXPECT_NE(e.details.find("plugin ABI version 1000, host supports 2"), std::string::npos) << e.details;
 }
 
 TEST_F(BrokenPlugins, WrongStructSizeIsRefusedAsAbiMismatch) {

@@ -59,7 +59,7 @@ Dataset RegressionPolicy::data_;
 TEST_F(RegressionPolicy, TrainingLowersTheLoss) {
   double few = 0, many = 0;
   trained({"train.steps=2", "train.warmup=0"}, &few);
-  trained({"train.steps=300", "train.warmup=10"}, &many);
+  trained({"train.steps=150", "train.warmup=10", "train.learning_rate=0.001"}, &many);
   EXPECT_LT(many, 0.5 * few);
 }
 
@@ -102,7 +102,7 @@ TEST_F(RegressionPolicy, CheckpointOfAnotherVariantIsRefusedNamingBoth) {
   fs::remove_all(dir);
 }
 
-TEST_F(RegressionPolicy, RgbModeIsRefusedNotFaked) {
+TEST_F(RegressionPolicy, RgbModeWithoutFramesInTheDemosIsAConfigError) {
   auto policy = std::move(registry_.create_policy("regression")).value();
   Silent progress;
   try {

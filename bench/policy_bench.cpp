@@ -1,0 +1,86 @@
+// Training throughput (samples/s) and inference latency per chunk (batch 1) of the
+// `gam` and `regression` plugins, state and rgb observations, on 3 real stack_block
+// demos with 96x96 frames. Run: bench_policy --benchmark_counters_tabular=true
+#include <benchmark/benchmark.h>
+
+#include "core/config_loader.hpp"
+#include "core/rollout.hpp"
+
+namespace {
+
+using namespace gambench;
+
+constexpr std::int64_t kTrainSteps = 30;
+constexpr std::int64_t kBatch = 64;
+
+struct Fixture {
+  host::PluginRegistry registry;
+  Dataset data;
+  Fixture() {
+    registry.scan({GAMBENCH_BUILD_PLUGIN_DIR});
+    auto task = host::make_task(registry, "stack_block", {"image_size=96"});
+    for (std::uint64_t seed = 0; seed < 3; ++seed) {
+      Demo demo;
+      host::run_expert_episode(*task, task->random_episode(seed), seed, &demo);
+      data.demos.push_back(demo);
+    }
+  }
+};
+
+Fixture& fixture() {
+  static Fixture f;
+  return f;
+}
+
+struct Silent final : Progress {
+  void report(const ProgressUpdate&) override {}
+  bool stop_requested() const override { return false; }
+};
+
+std::shared_ptr<Policy> trained(const std::string& policy, const std::string& observation, double* seconds) {
+  Fixture& f = fixture();
+  const host::PluginRecord* record = f.registry.find(PluginKind::policy, policy);
+  std::vector<std::string> overrides{"observation=" + observation, "train.steps=" + std::to_string(kTrainSteps),
+                                     "train.batch_size=" + std::to_string(kBatch), "train.threads=1"};
+  if (record->schema.find("tokenizer.steps") != nullptr) overrides.push_back("tokenizer.steps=5");
+  const Config config = host::build_config(record->schema, {}, overrides, "bench", policy);
+  auto p = std::move(f.registry.create_policy(policy)).value();
+  Silent progress;
+  const TrainSummary summary = p->train(f.data, config, progress);
+  for (const auto& m : summary.metrics) {
+    if (m.name == "train_seconds" && seconds != nullptr) *seconds = m.value;
+  }
+  return p;
+}
+
+// Stage-2 optimiser steps of kBatch samples (the tokenizer stage is excluded).
+void BM_TrainSamplesPerSecond(benchmark::State& state, const std::string& policy, const std::string& observation) {
+  for (auto _ : state) {
+    double seconds = 0;
+    trained(policy, observation, &seconds);
+    state.SetIterationTime(seconds);
+  }
+  state.counters["samples_per_s"] =
+      benchmark::Counter(static_cast<double>(kTrainSteps * kBatch), benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void BM_ActLatency(benchmark::State& state, const std::string& policy, const std::string& observation) {
+  auto p = trained(policy, observation, nullptr);
+  const Observation& observation_in = fixture().data.demos[0].observations[3];
+  p->reset({"stack_block", observation_in.instruction, 0, 5.0, 60});
+  for (auto _ : state) benchmark::DoNotOptimize(p->act(observation_in));
+  state.counters["chunks_per_s"] = benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+BENCHMARK_CAPTURE(BM_TrainSamplesPerSecond, gam_state, "gam", "state")->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_TrainSamplesPerSecond, gam_rgb, "gam", "rgb")->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_TrainSamplesPerSecond, regression_state, "regression", "state")->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_TrainSamplesPerSecond, regression_rgb, "regression", "rgb")->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ActLatency, gam_state, "gam", "state")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ActLatency, gam_rgb, "gam", "rgb")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ActLatency, regression_state, "regression", "state")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ActLatency, regression_rgb, "regression", "rgb")->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

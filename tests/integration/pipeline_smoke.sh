@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# ablation.toml --smoke end to end, as CI runs it on a fresh machine: demos, five
+# cells, the tables; then a second call served entirely from the cache.
+set -euo pipefail
+gambench="$1"
+experiment="$2"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+
+"$gambench" run "$experiment" --smoke --jobs 2 --cache "$work/cache" --results "$work/results" \
+  > "$work/first.out" 2> "$work/first.err" || { cat "$work/first.err"; exit 1; }
+table="$work/results/ablation-smoke/table.md"
+test -f "$table" || { echo "no $table"; exit 1; }
+for f in table.csv episodes.jsonl report.json experiment.json; do
+  test -s "$work/results/ablation-smoke/$f" || { echo "missing $f"; exit 1; }
+done
+grep -q "SMOKE RUN" "$table" || { echo "table does not say it is a smoke run"; exit 1; }
+
+# Structure: header with the four tasks and Average, five rows, every cell with n > 0.
+header="$(grep -m1 '^| Variant |' "$table")"
+[ "$header" = "| Variant | put_spoon | put_carrot | stack_block | put_eggplant | Average |" ] ||
+  { echo "unexpected header: $header"; exit 1; }
+rows="$(awk '/^\| Variant \|/{n++} n==1 && /^\| /' "$table" | grep -v -e '^| Variant' -e '^| ---')"
+[ "$(echo "$rows" | wc -l)" = 5 ] || { echo "expected 5 rows:"; echo "$rows"; exit 1; }
+for label in "GAM (SAF + ALP)" "w/o SAF" "w/o ALP" "w/o SAF, w/o ALP" "Raw regression"; do
+  echo "$rows" | grep -qF "| $label |" || { echo "row $label missing"; exit 1; }
+done
+if echo "$rows" | grep -qE '\((0)\)|missing'; then echo "a cell has n = 0:"; echo "$rows"; exit 1; fi
+[ "$(echo "$rows" | grep -oE '\([0-9]+\)' | wc -l)" = 25 ] || { echo "expected 25 cells with a trial count"; exit 1; }
+grep -q "Paired exact McNemar" "$table" || { echo "no McNemar table"; exit 1; }
+
+# Second call: every cell comes from the cache, nothing is trained or collected.
+"$gambench" run "$experiment" --smoke --jobs 2 --cache "$work/cache" --results "$work/results" \
+  > "$work/second.out" 2> "$work/second.err"
+grep -q "5/5 cells already finished (cache)" "$work/second.err" || { cat "$work/second.err"; exit 1; }
+if grep -q "collecting" "$work/second.err"; then echo "second run collected demos again"; exit 1; fi
+cmp <(sed '/^Commit/d' "$table") <(sed '/^Commit/d' "$work/results/ablation-smoke/table.md")
+
+# report rebuilds the same table from the results directory alone.
+cp "$table" "$work/table.before"
+rm -rf "$work/cache"
+"$gambench" report "$work/results/ablation-smoke" > /dev/null
+cmp <(sed '/^Commit/d' "$work/table.before") <(sed '/^Commit/d' "$table")
+echo "pipeline smoke ok"

@@ -1,0 +1,203 @@
+// The GAM variant plugins as the host drives them: they load and differ only where
+// they should, train on demos, keep their actions through save/load and seeds, expose
+// h_intent, refuse foreign checkpoints, and observe rgb frames.
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "core/config_loader.hpp"
+#include "core/rollout.hpp"
+
+namespace gambench::host {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::vector<std::string> kTiny = {"train.steps=8",          "train.warmup=2",         "tokenizer.steps=8",
+                                        "tokenizer.codebook_size=16", "tokenizer.latent_dim=16", "tokenizer.hidden=32",
+                                        "model.width=32",         "train.batch_size=16",    "execute_steps=4"};
+
+class GamPolicies : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    registry_.scan({GAMBENCH_BUILD_PLUGIN_DIR});
+    auto task = make_task(registry_, "stack_block", {"image_size=32"});
+    for (std::uint64_t seed = 0; seed < 2; ++seed) {
+      Demo demo;
+      run_expert_episode(*task, task->random_episode(seed), seed, &demo);
+      data_.demos.push_back(demo);
+    }
+    data_.key = "test";
+  }
+  struct Silent final : Progress {
+    void report(const ProgressUpdate&) override {}
+    bool stop_requested() const override { return false; }
+  };
+  static Config config(const std::string& policy, std::vector<std::string> overrides) {
+    std::vector<ConfigDiagnostic> diagnostics;
+    const PluginRecord* record = registry_.find(PluginKind::policy, policy);
+    Config c = defaults_of(record->schema, "test", policy, diagnostics);
+    for (const auto& o : overrides) apply_override(c, record->schema, o, policy, diagnostics);
+    throw_if_any(diagnostics);
+    return c;
+  }
+  static std::shared_ptr<Policy> trained(const std::string& policy, std::vector<std::string> extra = {},
+                                         TrainSummary* summary = nullptr) {
+    auto p = std::move(registry_.create_policy(policy)).value();
+    std::vector<std::string> overrides = kTiny;
+    overrides.insert(overrides.end(), extra.begin(), extra.end());
+    Silent progress;
+    const TrainSummary s = p->train(data_, config(policy, overrides), progress);
+    if (summary != nullptr) *summary = s;
+    return p;
+  }
+  static double metric(const TrainSummary& s, const std::string& name) {
+    for (const auto& m : s.metrics) {
+      if (m.name == name) return m.value;
+    }
+    ADD_FAILURE() << "no metric " << name;
+    return -1;
+  }
+  static void expect_same(const ActionChunk& a, const ActionChunk& b) {
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      EXPECT_EQ(a[i].position, b[i].position);
+      EXPECT_EQ(a[i].rotation, b[i].rotation);
+      EXPECT_EQ(a[i].gripper, b[i].gripper);
+    }
+  }
+  static ActionChunk act(Policy& policy, std::uint64_t episode_seed) {
+    policy.reset({"stack_block", data_.demos[0].instruction, episode_seed, 5.0, 60});
+    return policy.act(data_.demos[0].observations[2]);
+  }
+  static PluginRegistry registry_;
+  static Dataset data_;
+};
+PluginRegistry GamPolicies::registry_;
+Dataset GamPolicies::data_;
+
+TEST_F(GamPolicies, FiveVariantsLoadWithTheSameKeysAndOnlyGamVariantsHaveTokenizerKeys) {
+  const ConfigSchema& gam = registry_.find(PluginKind::policy, "gam")->schema;
+  for (const char* name : {"gam_no_saf", "gam_no_alp", "gam_plain"}) {
+    const PluginRecord* record = registry_.find(PluginKind::policy, name);
+    ASSERT_NE(record, nullptr) << name;
+    ASSERT_EQ(record->schema.keys().size(), gam.keys().size()) << name;
+    for (std::size_t i = 0; i < gam.keys().size(); ++i) EXPECT_EQ(record->schema.keys()[i].name, gam.keys()[i].name);
+  }
+  const PluginRecord* regression = registry_.find(PluginKind::policy, "regression");
+  ASSERT_NE(regression, nullptr);
+  EXPECT_EQ(regression->schema.find("tokenizer.codebook_size"), nullptr);
+  EXPECT_NE(regression->schema.find("model.trunk_layers"), nullptr);  // the shared trunk
+}
+
+TEST_F(GamPolicies, OnlyVariantsWithSafPredictZPose) {
+  TrainSummary with_saf, without_saf;
+  trained("gam", {}, &with_saf);
+  trained("gam_no_saf", {}, &without_saf);
+  EXPECT_EQ(metric(with_saf, "z_pose_dims"), 10.0);
+  EXPECT_EQ(metric(without_saf, "z_pose_dims"), 0.0);
+  EXPECT_EQ(metric(with_saf, "compression_ratio"), 30.0 * 7.0 / 3.0);
+  EXPECT_GT(metric(with_saf, "perplexity_level1"), 1.0);
+}
+
+TEST_F(GamPolicies, SameSeedsGiveIdenticalActionsAndSaveLoadKeepsThem) {
+  auto a = trained("gam");
+  auto b = trained("gam");
+  const ActionChunk chunk = act(*a, 7);
+  ASSERT_EQ(chunk.size(), 4u);
+  expect_same(chunk, act(*b, 7));
+  expect_same(chunk, act(*a, 7));  // reset() restarts the episode's noise
+
+  const fs::path dir = fs::temp_directory_path() / "gambench_gam_ckpt";
+  fs::remove_all(dir);
+  a->save(dir.string());
+  auto loaded = std::move(registry_.create_policy("gam")).value();
+  loaded->load(dir.string());
+  expect_same(chunk, act(*loaded, 7));
+  fs::remove_all(dir);
+}
+
+TEST_F(GamPolicies, EpisodeSeedDrivesTheFlowNoise) {
+  auto policy = trained("gam_plain");
+  const ActionChunk one = act(*policy, 1), two = act(*policy, 2);
+  bool differ = false;
+  for (std::size_t i = 0; i < one.size(); ++i) differ = differ || one[i].position != two[i].position;
+  EXPECT_TRUE(differ);
+}
+
+TEST_F(GamPolicies, EmbeddingIsHIntentOfTheLastAct) {
+  auto policy = trained("gam_no_alp");
+  policy->reset({"stack_block", "", 0, 5.0, 60});
+  EXPECT_TRUE(policy->embedding().empty());
+  policy->act(data_.demos[0].observations[0]);
+  const auto first = policy->embedding();
+  EXPECT_EQ(first.size(), 32u);  // model.width
+  policy->act(data_.demos[0].observations[10]);
+  EXPECT_NE(first, policy->embedding());
+}
+
+TEST_F(GamPolicies, CheckpointOfAnotherVariantIsRefusedNamingBoth) {
+  const fs::path dir = fs::temp_directory_path() / "gambench_gam_foreign";
+  fs::remove_all(dir);
+  trained("gam_no_saf")->save(dir.string());
+  auto policy = std::move(registry_.create_policy("gam")).value();
+  try {
+    policy->load(dir.string());
+    FAIL() << "expected a refusal";
+  } catch (const std::exception& e) {
+    EXPECT_EQ(std::string(e.what()), dir.string() + ": checkpoint of policy 'gam_no_saf', cannot be loaded by 'gam'");
+  }
+  fs::remove_all(dir);
+}
+
+TEST_F(GamPolicies, CheckpointMissingAConfigKeyIsRefusedNamingIt) {
+  const fs::path dir = fs::temp_directory_path() / "gambench_gam_oldconfig";
+  fs::remove_all(dir);
+  trained("gam")->save(dir.string());
+  nlohmann::json manifest;
+  std::ifstream(dir / "manifest.json") >> manifest;
+  manifest["config"].erase("tokenizer.levels");
+  std::ofstream(dir / "manifest.json") << manifest.dump();
+  auto policy = std::move(registry_.create_policy("gam")).value();
+  try {
+    policy->load(dir.string());
+    FAIL() << "expected a refusal";
+  } catch (const std::exception& e) {
+    EXPECT_EQ(std::string(e.what()), dir.string() + ": checkpoint config key 'tokenizer.levels' is missing; it was "
+                                                    "written by another policy or build");
+  }
+  fs::remove_all(dir);
+}
+
+TEST_F(GamPolicies, RgbPoliciesTrainOnFramesAndAskForThem) {
+  for (const char* name : {"gam", "regression"}) {
+    std::vector<std::string> overrides{"observation=rgb"};
+    if (std::string(name) == "regression") {
+      auto p = std::move(registry_.create_policy(name)).value();
+      Silent progress;
+      p->train(data_, config(name, {"observation=rgb", "train.steps=4", "model.width=32", "execute_steps=4"}), progress);
+      EXPECT_EQ(p->observed_image_size(), 32);
+      EXPECT_EQ(p->act(data_.demos[0].observations[1]).size(), 4u);
+      continue;
+    }
+    auto policy = trained(name, overrides);
+    EXPECT_EQ(policy->observed_image_size(), 32) << name;
+    Observation without_frame = data_.demos[0].observations[1];
+    without_frame.rgb = {};
+    policy->reset({"stack_block", "", 0, 5.0, 60});
+    EXPECT_THROW(policy->act(without_frame), std::invalid_argument);
+    EXPECT_EQ(policy->act(data_.demos[0].observations[1]).size(), 4u);
+  }
+}
+
+TEST_F(GamPolicies, PolicyEpisodeRunsToTheEndWithFiniteActions) {
+  auto policy = trained("gam");
+  auto task = make_task(registry_, "stack_block", {});
+  const EpisodeOutcome outcome = run_policy_episode(*task, *policy, task->episodes()[0]);
+  EXPECT_TRUE(outcome.error.empty()) << outcome.error;
+  EXPECT_EQ(outcome.steps, 60);
+}
+
+}  // namespace
+}  // namespace gambench::host

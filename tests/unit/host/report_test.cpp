@@ -1,0 +1,98 @@
+// Tables rebuilt from a results directory: pooled rates, the bold rule, paired
+// McNemar, missing cells, and the files written.
+#include "core/report.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "core/statistics.hpp"
+
+namespace gambench::host {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+// A cell whose first `solved` of `n` grid episodes on task "a" succeed.
+json cell(const std::string& variant, int solved, int n) {
+  json episodes = json::array();
+  for (int i = 0; i < n; ++i) {
+    episodes.push_back({{"task", "a"}, {"shift", "none"}, {"seed", 0}, {"index", i}, {"success", i < solved},
+                        {"grasped", true}, {"success_strict", false}});
+  }
+  return {{"context", {{"git_commit", "x"}}},
+          {"data", {{"cell", {{"variant", variant}}}, {"train", {{"train_wall_seconds", 2.0}}},
+                    {"evaluation_seconds", 1.0}, {"episodes", episodes}}}};
+}
+
+class Report : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / "gambench_report_test";
+    fs::remove_all(dir_);
+    fs::create_directories(dir_ / "cells");
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  void write(const fs::path& name, const json& j) { std::ofstream(dir_ / name) << j.dump(); }
+  json experiment(bool with_missing) {
+    json cells = json::array({{{"variant", "ref"}, {"training_seed", 0}, {"cell_key", "k1"}, {"file", "cells/ref.json"}},
+                              {{"variant", "weak"}, {"training_seed", 0}, {"cell_key", "k2"}, {"file", "cells/weak.json"}}});
+    if (with_missing) {
+      cells.push_back({{"variant", "weak"}, {"training_seed", 1}, {"cell_key", "k3"}, {"file", "cells/gone.json"}});
+    }
+    return {{"name", "t"}, {"title", "Test table"}, {"smoke", true}, {"tasks", {"a"}}, {"shifts", {"none"}},
+            {"reference", "ref"}, {"observation", "state"}, {"training_seeds", {0}}, {"noise_seeds", {0}},
+            {"demos_per_task", 3},
+            {"rows", {{{"id", "ref"}, {"label", "Reference"}}, {{"id", "weak"}, {"label", "Weak"}}}},
+            {"cells", cells}};
+  }
+  fs::path dir_;
+};
+
+TEST_F(Report, BoldsOnlyASeparatedBestAndPairsEpisodesForMcNemar) {
+  write("experiment.json", experiment(false));
+  write("cells/ref.json", cell("ref", 20, 24));
+  write("cells/weak.json", cell("weak", 2, 24));
+  const ReportSummary summary = write_report(dir_, "test");
+  EXPECT_EQ(summary.cells_found, 2u);
+  EXPECT_NE(summary.markdown.find("SMOKE RUN"), std::string::npos);
+  EXPECT_NE(summary.markdown.find("| Reference | **83.3 [64.1, 93.3] (24)** |"), std::string::npos) << summary.markdown;
+  EXPECT_NE(summary.markdown.find("| Weak | 8.3 [2.3, 25.8] (24) |"), std::string::npos) << summary.markdown;
+  // Discordant pairs: 18 solved by the reference only, none by the weak row only.
+  char p[32];
+  std::snprintf(p, sizeof(p), "%.1e", mcnemar_exact_p(0, 18));
+  EXPECT_NE(summary.markdown.find(std::string(p) + " (0/18)"), std::string::npos) << summary.markdown;
+  for (const char* file : {"table.md", "table.csv", "episodes.jsonl", "report.json"}) {
+    EXPECT_TRUE(fs::exists(dir_ / file)) << file;
+  }
+  std::ifstream csv(dir_ / "table.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header, "variant,label,task,shift,n,success,success_rate,success_low,success_high,grasp,grasp_rate,strict,mcnemar_p");
+}
+
+TEST_F(Report, OverlappingIntervalsAreNotBoldAndMissingCellsAreListed) {
+  write("experiment.json", experiment(true));
+  write("cells/ref.json", cell("ref", 12, 24));
+  write("cells/weak.json", cell("weak", 10, 24));
+  const ReportSummary summary = write_report(dir_, "test");
+  EXPECT_EQ(summary.cells_found, 2u);
+  EXPECT_EQ(summary.cells_expected, 3u);
+  EXPECT_EQ(summary.markdown.find("**50.0"), std::string::npos) << summary.markdown;
+  EXPECT_NE(summary.markdown.find("**Missing cells**"), std::string::npos);
+  EXPECT_NE(summary.markdown.find("weak/seed1"), std::string::npos);
+}
+
+TEST_F(Report, MissingExperimentFileIsNamed) {
+  try {
+    write_report(dir_, "test");
+    FAIL() << "expected an error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), (dir_ / "experiment.json").string() + ": cannot be read");
+  }
+}
+
+}  // namespace
+}  // namespace gambench::host

@@ -1,0 +1,175 @@
+// GAM's learned parts on small fixed data: each loss falls under training, the
+// tokenizer overfits a handful of shapes, masks and tokens behave as specified.
+#include <gtest/gtest.h>
+
+#include "policy_core/alp.hpp"
+#include "policy_core/executor.hpp"
+#include "policy_core/observation_encoder.hpp"
+#include "policy_core/planner.hpp"
+#include "policy_core/saf.hpp"
+#include "policy_core/samples.hpp"
+#include "policy_core/tokenizer.hpp"
+
+namespace gambench::policy_core {
+namespace {
+
+struct Silent final : Progress {
+  void report(const ProgressUpdate&) override {}
+  bool stop_requested() const override { return false; }
+};
+
+// Eight smooth, distinct chunks of 10 continuous waypoints.
+torch::Tensor fixed_shapes() {
+  torch::manual_seed(3);
+  const auto t = torch::linspace(0, 1, 10).view({1, 10, 1});
+  const auto direction = torch::randn({8, 1, 10});
+  return torch::sin(3 * t * direction) + 0.5 * direction;
+}
+
+ObservationTensors fixed_observations(int64_t n) {
+  torch::manual_seed(4);
+  ObservationTensors o;
+  o.proprio = torch::randn({n, kProprioDims});
+  o.objects = torch::randn({n, 2, kObjectDims});
+  o.instruction = torch::randint(1, kInstructionVocabulary, {n, kInstructionTokens}, torch::kLong);
+  return o;
+}
+
+TEST(Tokenizer, OverfitsASmallSetOfShapesBelowAStatedError) {
+  RvqVae model(TokenizerOptions{.horizon = 10, .waypoint_dims = 10, .levels = 3, .codebook_size = 16,
+                                .latent_dim = 32, .hidden = 64, .beta = 0.25, .steps = 600, .batch_size = 8,
+                                .learning_rate = 2e-3, .restart_every = 50});
+  Silent progress;
+  const auto shapes = fixed_shapes();
+  const TokenizerMetrics before = evaluate_tokenizer(model, shapes);
+  const TokenizerMetrics after = train_tokenizer(model, shapes, 0, progress);
+  EXPECT_LT(after.reconstruction_mae, 0.05) << "before training: " << before.reconstruction_mae;
+  ASSERT_EQ(after.perplexity.size(), 3u);
+  EXPECT_GT(after.perplexity[0], 1.5);  // more than one code in use
+  EXPECT_DOUBLE_EQ(after.compression_ratio, 10.0 * 7.0 / 3.0);
+  const auto codes = model->codes(shapes);
+  EXPECT_EQ(codes.sizes(), (std::vector<int64_t>{8, 3}));
+  EXPECT_TRUE(torch::allclose(model->decode_codes(codes), model->forward(shapes).reconstruction.detach(), 1e-5, 1e-5));
+}
+
+TEST(Planner, TrainingStepsLowerTheTokenAndHeadLossesOnAFixedBatch) {
+  torch::manual_seed(0);
+  Planner planner(PlannerOptions{32, 4, 1, 3, 16, false});
+  const auto observations = fixed_observations(16);
+  planner->encoder->fit_normalization(observations);
+  const auto codes = torch::randint(16, {16, 3}, torch::kLong);
+  const auto z_pose = torch::randn({16, 10});
+  torch::optim::Adam optimizer(planner->parameters(), torch::optim::AdamOptions(3e-3));
+  auto losses = [&] {
+    const PlannerOutput out = planner->forward(observations, codes);
+    return std::pair{torch::nn::functional::cross_entropy(out.logits.reshape({-1, 16}), codes.reshape({-1})),
+                     torch::mse_loss(out.z_pose, z_pose)};
+  };
+  const auto [ce0, reg0] = losses();
+  for (int step = 0; step < 60; ++step) {
+    const auto [ce, reg] = losses();
+    optimizer.zero_grad();
+    (ce + reg).backward();
+    optimizer.step();
+  }
+  const auto [ce1, reg1] = losses();
+  EXPECT_LT(ce1.item<double>(), 0.5 * ce0.item<double>());
+  EXPECT_LT(reg1.item<double>(), 0.5 * reg0.item<double>());
+  // Greedy decoding returns codes of the right shape and an h_intent of the model width.
+  const PlannerOutput planned = planner->plan(observations.rows(torch::arange(2)));
+  EXPECT_EQ(planned.logits.sizes(), (std::vector<int64_t>{2, 3, 16}));
+  EXPECT_EQ(planned.h_intent.sizes(), (std::vector<int64_t>{2, 32}));
+}
+
+TEST(Planner, ASchemaPositionDoesNotSeeLaterCodes) {
+  torch::manual_seed(1);
+  Planner planner(PlannerOptions{32, 4, 2, 3, 16, false});
+  planner->eval();
+  const auto observations = fixed_observations(1);
+  auto a = torch::tensor({{1, 2, 3}}, torch::kLong), b = torch::tensor({{1, 2, 9}}, torch::kLong);
+  torch::NoGradGuard no_grad;
+  const auto la = planner->forward(observations, a).logits, lb = planner->forward(observations, b).logits;
+  // Levels 1 and 2 are predicted before code 3 is known; h_intent sees it.
+  EXPECT_TRUE(torch::allclose(la.narrow(1, 0, 3), lb.narrow(1, 0, 3)));
+  EXPECT_FALSE(torch::allclose(planner->forward(observations, a).h_intent, planner->forward(observations, b).h_intent));
+}
+
+TEST(Executor, FlowMatchingStepsLowerTheLossAndWithAlpStayFinite) {
+  torch::manual_seed(2);
+  Executor executor(ExecutorOptions{10, 32, 4, 2, 8, 10});
+  const auto x1 = fixed_shapes();
+  const auto condition = torch::randn({8, 8});
+  torch::optim::Adam optimizer(executor->parameters(), torch::optim::AdamOptions(3e-3));
+  auto generator = at::detail::createCPUGenerator(5);
+  const auto t = torch::rand({8}, generator, torch::kFloat32);
+  const auto x0 = torch::randn(x1.sizes(), generator, torch::kFloat32);
+  const auto tt = t.view({8, 1, 1});
+  const auto x_t = (1 - tt) * x0 + tt * x1;
+  auto loss_of = [&] {
+    const auto v = executor->forward(x_t, t, condition);
+    const auto estimate = x_t + (1 - tt) * v;
+    return torch::mse_loss(v, alp_target(x1, estimate) - x0) + velocity_loss(estimate, x1);
+  };
+  const double first = loss_of().item<double>();
+  for (int step = 0; step < 80; ++step) {
+    const auto loss = loss_of();
+    optimizer.zero_grad();
+    loss.backward();
+    for (const auto& p : executor->parameters()) {
+      if (p.grad().defined()) {
+        ASSERT_TRUE(torch::isfinite(p.grad()).all().item<bool>());
+      }
+    }
+    optimizer.step();
+  }
+  EXPECT_LT(loss_of().item<double>(), 0.5 * first);
+  const auto sampled = executor->sample(torch::randn({2, 10, 10}), condition.narrow(0, 0, 2), 10);
+  EXPECT_TRUE(torch::isfinite(sampled).all().item<bool>());
+}
+
+TEST(Alp, Float32ChunksWithAHeldTailGiveFiniteTargetsAndGradients) {
+  // The end of a demo holds its last waypoint: epsilon-long steps that a float32
+  // cumulative sum cannot resolve.
+  auto truth = torch::zeros({1, 30, 7});
+  truth.index_put_({0, torch::indexing::Slice(0, 10), 0}, torch::linspace(0, 1, 10));
+  truth.index_put_({0, torch::indexing::Slice(10), 0}, 1.0);
+  const auto predicted = (truth + 0.01 * torch::randn({1, 30, 7})).requires_grad_(true);
+  const auto target = alp_target(truth, predicted);
+  EXPECT_EQ(target.scalar_type(), torch::kFloat32);
+  EXPECT_TRUE(torch::isfinite(target).all().item<bool>());
+  target.sum().backward();
+  EXPECT_TRUE(torch::isfinite(predicted.grad()).all().item<bool>());
+}
+
+TEST(ContinuousWaypoints, RoundTripKeepsPositionsGripperAndRotations) {
+  torch::manual_seed(6);
+  auto chunks = torch::randn({4, 5, 7}, torch::kFloat64);
+  chunks.index_put_({torch::indexing::Ellipsis, torch::indexing::Slice(3, 6)},
+                    chunks.index({torch::indexing::Ellipsis, torch::indexing::Slice(3, 6)}).clamp(-1.5, 1.5));
+  const auto continuous = to_continuous_waypoints(chunks);
+  EXPECT_EQ(continuous.size(2), kContinuousWaypointDims);
+  EXPECT_TRUE(torch::allclose(from_continuous_waypoints(continuous), chunks, 1e-9, 1e-9));
+}
+
+TEST(Masks, PrefixAttendsToItselfAndLaterPositionsAreCausal) {
+  const auto mask = prefix_causal_mask(2, 4);
+  const float blocked = -std::numeric_limits<float>::infinity();
+  EXPECT_EQ(mask[0][1].item<float>(), 0.0f);
+  EXPECT_EQ(mask[1][2].item<float>(), blocked);
+  EXPECT_EQ(mask[2][1].item<float>(), 0.0f);
+  EXPECT_EQ(mask[2][3].item<float>(), blocked);
+  EXPECT_EQ(mask[3][2].item<float>(), 0.0f);
+}
+
+TEST(InstructionTokens, AreDeterministicCaseBlindAndPadded) {
+  const auto a = instruction_tokens("Put the spoon on the towel");
+  EXPECT_EQ(a, instruction_tokens("put THE spoon, on the towel."));
+  ASSERT_EQ(static_cast<int64_t>(a.size()), kInstructionTokens);
+  EXPECT_EQ(a[1], a[4]);  // "the" twice
+  EXPECT_NE(a[0], 0);
+  EXPECT_EQ(a[6], 0);     // padding after six words
+  EXPECT_NE(a, instruction_tokens("put the carrot on the plate"));
+}
+
+}  // namespace
+}  // namespace gambench::policy_core
