@@ -32,6 +32,7 @@ struct PipelineOptions {
   // says so in its tables, which print the demos and seeds used.
   std::int64_t demos_per_task = 0;
   std::vector<std::int64_t> training_seeds, noise_seeds;
+  bool from_cache = false;  // write the tables from finished cells only; run nothing
 };
 
 fs::path self_executable() { return fs::read_symlink("/proc/self/exe"); }
@@ -101,7 +102,7 @@ int run_pipeline(const GlobalOptions& global, const PipelineOptions& options) {
   // 1. Demo sets, one child `gambench collect` per missing task.
   std::vector<host::Job> collect;
   for (const auto& demos : plan.demos) {
-    if (fs::exists(demos.path)) continue;
+    if (fs::exists(demos.path) || options.from_cache) continue;
     auto argv = child_prefix(global);
     for (const std::string& a :
          {std::string("collect"), std::string("--task"), demos.task, std::string("--episodes"),
@@ -134,6 +135,7 @@ int run_pipeline(const GlobalOptions& global, const PipelineOptions& options) {
       ++cached;
       continue;
     }
+    if (options.from_cache) continue;
     auto argv = child_prefix(global);
     for (const std::string& a : {std::string("cell"), fs::absolute(options.file).string(), std::string("--variant"),
                                  cell.variant, std::string("--training-seed"), std::to_string(cell.training_seed),
@@ -246,6 +248,8 @@ void add_pipeline_commands(CLI::App& app, const GlobalOptions& options, Runner& 
   run_command->add_option("--jobs", run_options->jobs, "cells run at once as child processes (default: cores)")
       ->check(CLI::Range(1, 256));
   run_command->add_option("--results", run_options->results, "where results/<experiment>/ goes (default results)");
+  run_command->add_flag("--from-cache", run_options->from_cache,
+                        "write the tables from the cells already finished; run nothing (unfinished cells show as missing)");
   run_command->callback([&options, &run, run_options] {
     run = [&options, run_options] { return run_pipeline(options, *run_options); };
   });
