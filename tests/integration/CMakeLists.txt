@@ -1,6 +1,7 @@
 add_executable(host_integration_tests
   host/plugin_loading_test.cpp
   host/experiment_file_test.cpp
+  host/pipeline_plan_test.cpp
   host/cli_test.cpp)
 target_link_libraries(host_integration_tests PRIVATE gambench_host GTest::gtest_main)
 target_compile_definitions(host_integration_tests PRIVATE

@@ -1,11 +1,14 @@
 // gambench eval: a trained policy on a task's evaluation grid x noise seeds; prints
 // success, grasp and strict success with Wilson intervals and, with --out, writes every
 // episode's outcome with the run's context block.
+#include <algorithm>
+#include <cmath>
 #include <iostream>
 
 #include "cli/command.hpp"
 #include "cli/text_columns.hpp"
 #include "core/config_loader.hpp"
+#include "core/demo_file.hpp"
 #include "core/evaluation.hpp"
 #include "core/result_tables.hpp"
 
@@ -20,7 +23,58 @@ struct EvalOptions {
   std::filesystem::path out;
   std::vector<std::string> task_overrides;
   std::string shift = "none";
+  std::filesystem::path offline;
 };
+
+// Rotation angle between two rotation vectors, in degrees.
+double angle_between(const Vec3& a, const Vec3& b) {
+  auto matrix = [](const Vec3& r) {
+    const double angle = std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+    std::array<double, 9> m{1, 0, 0, 0, 1, 0, 0, 0, 1};
+    if (angle < 1e-12) return m;
+    const double x = r[0] / angle, y = r[1] / angle, z = r[2] / angle, c = std::cos(angle), s = std::sin(angle),
+                 t = 1 - c;
+    return std::array<double, 9>{t * x * x + c,     t * x * y - s * z, t * x * z + s * y,
+                                 t * x * y + s * z, t * y * y + c,     t * y * z - s * x,
+                                 t * x * z - s * y, t * y * z + s * x, t * z * z + c};
+  };
+  const auto ma = matrix(a), mb = matrix(b);
+  double trace = 0;  // trace(A^T B)
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) trace += ma[3 * j + i] * mb[3 * j + i];
+  }
+  return std::acos(std::clamp((trace - 1) / 2, -1.0, 1.0)) * 180.0 / M_PI;
+}
+
+// Open loop on demonstrations: the policy's chunk at every 5th demo step against the
+// demo's own next actions. A policy that cannot reproduce its training data here will
+// not do so in closed loop either.
+int offline(Policy& policy, const EvalOptions& eval) {
+  const Dataset data = host::read_demo_file(eval.offline);
+  double position = 0, rotation = 0, gripper = 0;
+  std::int64_t count = 0;
+  for (const auto& demo : data.demos) {
+    policy.reset({demo.task, demo.instruction, demo.spec.seed, demo.control_hz, 0});
+    for (std::size_t t = 0; t < demo.observations.size(); t += 5) {
+      const ActionChunk chunk = policy.act(demo.observations[t]);
+      for (std::size_t i = 0; i < chunk.size() && t + i < demo.actions.size(); ++i) {
+        const Action& a = chunk[i];
+        const Action& d = demo.actions[t + i];
+        position += std::sqrt(std::pow(a.position[0] - d.position[0], 2) + std::pow(a.position[1] - d.position[1], 2) +
+                              std::pow(a.position[2] - d.position[2], 2));
+        rotation += angle_between(a.rotation, d.rotation);
+        gripper += std::abs(a.gripper - d.gripper);
+        ++count;
+      }
+    }
+  }
+  if (count == 0) throw std::runtime_error(eval.offline.string() + ": no demonstration steps");
+  std::cout << "Policy '" << eval.policy << "' open loop on " << data.demos.size() << " demos of "
+            << eval.offline.string() << " (" << count << " actions): mean position error "
+            << 100.0 * position / count << " cm, rotation error " << rotation / count << " deg, gripper error "
+            << gripper / count << "\n";
+  return kExitOk;
+}
 
 int evaluate(const GlobalOptions& options, const EvalOptions& eval) {
   host::RunContext context;
@@ -33,6 +87,8 @@ int evaluate(const GlobalOptions& options, const EvalOptions& eval) {
   } catch (const std::exception& e) {
     throw host::ConfigErrors({{"--checkpoint " + eval.checkpoint.string(), e.what()}});
   }
+  if (!eval.offline.empty()) return offline(*policy, eval);
+  if (eval.tasks.empty()) throw host::ConfigErrors({host::ConfigDiagnostic{"gambench eval", "give --task T (repeatable) or --offline DEMOS.hdf5"}});
   host::EvaluationRequest request;
   request.tasks = eval.tasks;
   for (std::int64_t s = 0; s < eval.noise_seeds; ++s) request.noise_seeds.push_back(s);
@@ -86,7 +142,11 @@ void add_eval_command(CLI::App& app, const GlobalOptions& options, Runner& run) 
   auto eval_options = std::make_shared<EvalOptions>();
   command->add_option("--policy", eval_options->policy, "policy plugin name")->required();
   command->add_option("--checkpoint", eval_options->checkpoint, "checkpoint directory from 'gambench train'")->required();
-  command->add_option("--task", eval_options->tasks, "task plugin name (repeatable)")->required();
+  auto* tasks = command->add_option("--task", eval_options->tasks, "task plugin name (repeatable)");
+  command->add_option("--offline", eval_options->offline,
+                      "instead of rollouts: open-loop action errors on the demos of this HDF5 file")
+      ->check(CLI::ExistingFile)
+      ->excludes(tasks);
   command->add_option("--noise-seeds", eval_options->noise_seeds, "repeat each grid with this many noise seeds")
       ->check(CLI::Range(1, 100));
   command->add_option("--out", eval_options->out, "JSON file for every episode's outcome");

@@ -33,6 +33,7 @@ PipelinePlan plan_pipeline(const Experiment& experiment, const PluginRegistry& p
     demos.task = task;
     demos.description = {{"task", task},
                          {"fingerprint", record->fingerprint},
+                         {"library", file_content_key({record->path})},
                          {"episodes", experiment.demos_per_task},
                          {"seed", experiment.data_seed},
                          {"image_size", experiment.image_size}};
@@ -46,6 +47,7 @@ PipelinePlan plan_pipeline(const Experiment& experiment, const PluginRegistry& p
                                      {"shifts", experiment.shifts}};
   for (const auto& variant : experiment.variants) {
     const PluginRecord* record = plugins.find(PluginKind::policy, variant.policy);
+    const std::string library = file_content_key({record->path});
     for (std::int64_t seed : experiment.training_seeds) {
       CellPlan cell;
       cell.variant = variant.id;
@@ -56,6 +58,8 @@ PipelinePlan plan_pipeline(const Experiment& experiment, const PluginRegistry& p
       if (record->schema.find("train.seed") != nullptr) cell.config.set("train.seed", seed, "training seed of the cell");
       cell.checkpoint_key = content_key({{"policy", variant.policy},
                                          {"fingerprint", record->fingerprint},
+                                         {"library", library},
+                                         {"training_seed", seed},
                                          {"config", to_json(cell.config)},
                                          {"data", data_keys}});
       cell.cell_key = content_key({{"checkpoint", cell.checkpoint_key}, {"evaluation", evaluation}});

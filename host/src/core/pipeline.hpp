@@ -1,7 +1,8 @@
 // The experiment pipeline of DESIGN 3: an experiment expands to demo sets and cells
 // (variant x training seed); each artefact lives in the cache under a key that hashes
-// everything that determines it, so a finished artefact is never recomputed and
-// artefacts of different configs never mix.
+// everything that determines it (plugin name, build fingerprint and the plugin
+// library's bytes, config, seeds, data keys), so a finished artefact is never
+// recomputed, and a rebuilt plugin or another config never reuses a stale one.
 #pragma once
 
 #include <filesystem>
