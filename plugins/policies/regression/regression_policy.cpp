@@ -42,7 +42,7 @@ class RegressionPolicy final : public Policy {
   ConfigSchema config_schema() const override {
     ConfigSchema schema;
     add_common_keys(schema, 3000, 64);
-    schema.real("train.learning_rate", 3e-4, 0.0, 1.0, "peak AdamW learning rate");
+    schema.real("train.learning_rate", 1e-3, 0.0, 1.0, "peak AdamW learning rate");
     return schema;
   }
 

@@ -83,8 +83,8 @@ ConfigSchema GamPolicy::config_schema() const {
   schema.real("loss.lambda_vel", 2.0, 0.0, 1000.0, "weight lambda of L_vel");
   schema.real("loss.lambda_cls", 1.0, 0.0, 1000.0, "weight of the token cross-entropy");
   schema.real("loss.lambda_reg", 1.0, 0.0, 1000.0, "weight of the z_pose and z_time regression");
-  schema.real("train.trunk_learning_rate", 3e-4, 0.0, 1.0, "peak AdamW rate of the encoder, trunk and heads");
-  schema.real("train.executor_learning_rate", 3e-4, 0.0, 1.0, "peak AdamW rate of the executor");
+  schema.real("train.trunk_learning_rate", 1e-3, 0.0, 1.0, "peak AdamW rate of the encoder, trunk and heads");
+  schema.real("train.executor_learning_rate", 1e-3, 0.0, 1.0, "peak AdamW rate of the executor");
   schema.integer("inference.flow_steps", 10, 1.0, 1000.0, "Euler steps of the flow at inference");
   return schema;
 }

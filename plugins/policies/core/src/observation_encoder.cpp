@@ -6,6 +6,7 @@ namespace gambench::policy_core {
 namespace {
 
 constexpr int64_t kImageGrid = 4;  // the frame becomes kImageGrid^2 tokens
+constexpr int64_t kMaxObjects = 8;
 enum TokenKind : int64_t { kProprioToken = 0, kObjectToken = 1, kImageToken = 2, kWordToken = 3 };
 
 }  // namespace
@@ -27,6 +28,9 @@ ObservationEncoderImpl::ObservationEncoderImpl(int64_t width, bool rgb_mode) : r
     image_positions = register_parameter("image_positions", 0.02 * torch::randn({kImageGrid * kImageGrid, width}));
   } else {
     object = register_module("object", torch::nn::Linear(kObjectDims, width));
+    // Attention is blind to order: without a slot per object the policy could not
+    // tell the object to move (first) from the one to move it to.
+    object_slots = register_parameter("object_slots", 0.02 * torch::randn({kMaxObjects, width}));
   }
   proprio_mean = register_buffer("proprio_mean", torch::zeros({kProprioDims}));
   proprio_std = register_buffer("proprio_std", torch::ones({kProprioDims}));
@@ -56,7 +60,13 @@ torch::Tensor ObservationEncoderImpl::forward(const ObservationTensors& observat
     const auto features = cnn->forward(pixels).flatten(2).transpose(1, 2);  // (B, 16, 128)
     tokens.push_back(image_projection->forward(features) + image_positions + kinds->weight[kImageToken]);
   } else {
-    tokens.push_back(object->forward((observations.objects - object_mean) / object_std) + kinds->weight[kObjectToken]);
+    const int64_t objects = observations.objects.size(1);
+    if (objects > kMaxObjects) {
+      throw std::invalid_argument("observations have " + std::to_string(objects) + " objects; the encoder takes at most " +
+                                  std::to_string(kMaxObjects));
+    }
+    tokens.push_back(object->forward((observations.objects - object_mean) / object_std) +
+                     object_slots.narrow(0, 0, objects) + kinds->weight[kObjectToken]);
   }
   tokens.push_back(words->forward(observations.instruction) + word_positions + kinds->weight[kWordToken]);
   auto out = torch::cat(tokens, 1);

@@ -1,6 +1,6 @@
 // The observation encoder shared by GAM's planner and the regression baseline: each
 // observation becomes a sequence of width-D tokens, one for proprioception, one per
-// object (state mode) or a 4x4 grid of CNN features of the frame (rgb mode), and one
+// object (state mode, each with its own slot embedding) or a 4x4 grid of CNN features of the frame (rgb mode), and one
 // per instruction word. Input normalisation lives in buffers, so it is saved with the
 // weights.
 #pragma once
@@ -22,7 +22,7 @@ struct ObservationEncoderImpl : torch::nn::Module {
   torch::nn::Linear proprio{nullptr}, object{nullptr}, image_projection{nullptr};
   torch::nn::Sequential cnn{nullptr};
   torch::nn::Embedding words{nullptr}, kinds{nullptr};
-  torch::Tensor image_positions, word_positions;
+  torch::Tensor image_positions, word_positions, object_slots;
   torch::Tensor proprio_mean, proprio_std, object_mean, object_std;
 };
 TORCH_MODULE(ObservationEncoder);
