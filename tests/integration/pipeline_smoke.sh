@@ -7,8 +7,24 @@ experiment="$2"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 
+# Killing a run stops its cells too, and keeps what was finished (the demo sets).
+"$gambench" run "$experiment" --smoke --jobs 2 --cache "$work/cache" --results "$work/results" \
+  > /dev/null 2> "$work/killed.err" &
+parent=$!
+for _ in $(seq 1 600); do
+  pgrep -f "cell .*--cache $work/cache" > /dev/null && break
+  sleep 0.2
+done
+pgrep -f "cell .*--cache $work/cache" > /dev/null || { echo "no cell started"; cat "$work/killed.err"; exit 1; }
+kill -TERM "$parent"
+wait "$parent" || true
+sleep 1
+if pgrep -f "cell .*--cache $work/cache" > /dev/null; then echo "cells outlived the killed run"; exit 1; fi
+[ "$(ls "$work/cache/demos" | wc -l)" = 4 ] || { echo "demo sets lost"; exit 1; }
+
 "$gambench" run "$experiment" --smoke --jobs 2 --cache "$work/cache" --results "$work/results" \
   > "$work/first.out" 2> "$work/first.err" || { cat "$work/first.err"; exit 1; }
+if grep -q "collecting" "$work/first.err"; then echo "the resumed run collected demos again"; exit 1; fi
 table="$work/results/ablation-smoke/table.md"
 test -f "$table" || { echo "no $table"; exit 1; }
 for f in table.csv episodes.jsonl report.json experiment.json; do

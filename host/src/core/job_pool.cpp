@@ -1,6 +1,7 @@
 #include "core/job_pool.hpp"
 
 #include <chrono>
+#include <csignal>
 #include <deque>
 #include <fcntl.h>
 #include <fstream>
@@ -12,6 +13,11 @@
 
 namespace gambench::host {
 namespace {
+
+// Set by SIGINT/SIGTERM while jobs run: the pool stops its children, then the signal
+// takes its default course, so killing `gambench run` never leaves cells running.
+volatile std::sig_atomic_t g_signal = 0;
+void remember_signal(int signal) { g_signal = signal; }
 
 pid_t start(const Job& job) {
   std::filesystem::create_directories(job.log.parent_path());
@@ -53,7 +59,21 @@ std::vector<JobResult> run_jobs(const std::vector<Job>& jobs, int parallel,
     status(finished, names);
   };
   auto last_report = std::chrono::steady_clock::now();
+  struct sigaction handler {}, old_int {}, old_term {};
+  handler.sa_handler = remember_signal;
+  sigemptyset(&handler.sa_mask);
+  ::sigaction(SIGINT, &handler, &old_int);
+  ::sigaction(SIGTERM, &handler, &old_term);
+  g_signal = 0;
   while (!waiting.empty() || !running.empty()) {
+    if (g_signal != 0) {
+      for (const auto& [child, r] : running) ::kill(child, SIGTERM);
+      for (const auto& [child, r] : running) ::waitpid(child, nullptr, 0);
+      ::sigaction(SIGINT, &old_int, nullptr);
+      ::sigaction(SIGTERM, &old_term, nullptr);
+      ::raise(g_signal);
+      throw std::runtime_error("interrupted");
+    }
     bool changed = false;
     while (!waiting.empty() && static_cast<int>(running.size()) < std::max(parallel, 1)) {
       const Job* job = waiting.front();
@@ -78,6 +98,8 @@ std::vector<JobResult> run_jobs(const std::vector<Job>& jobs, int parallel,
       last_report = std::chrono::steady_clock::now();
     }
   }
+  ::sigaction(SIGINT, &old_int, nullptr);
+  ::sigaction(SIGTERM, &old_term, nullptr);
   return finished;
 }
 
