@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <map>
 
 #include "core/evaluation.hpp"
 #include "core/result_tables.hpp"
@@ -22,6 +23,14 @@ std::string content_key(const nlohmann::json& description) {
 
 PipelinePlan plan_pipeline(const Experiment& experiment, const PluginRegistry& plugins,
                            const std::filesystem::path& cache, const std::filesystem::path& results_root) {
+  // Library bytes are hashed once per file: variants often share one policy plugin,
+  // and every cell child plans the whole experiment again.
+  std::map<std::filesystem::path, std::string> library_keys;
+  auto library_key = [&](const std::filesystem::path& path) -> const std::string& {
+    auto found = library_keys.find(path);
+    if (found == library_keys.end()) found = library_keys.emplace(path, file_content_key({path})).first;
+    return found->second;
+  };
   PipelinePlan plan;
   plan.experiment = experiment;
   plan.cache = cache;
@@ -33,7 +42,7 @@ PipelinePlan plan_pipeline(const Experiment& experiment, const PluginRegistry& p
     demos.task = task;
     demos.description = {{"task", task},
                          {"fingerprint", record->fingerprint},
-                         {"library", file_content_key({record->path})},
+                         {"library", library_key(record->path)},
                          {"episodes", experiment.demos_per_task},
                          {"seed", experiment.data_seed},
                          {"image_size", experiment.image_size}};
@@ -47,7 +56,7 @@ PipelinePlan plan_pipeline(const Experiment& experiment, const PluginRegistry& p
                                      {"shifts", experiment.shifts}};
   for (const auto& variant : experiment.variants) {
     const PluginRecord* record = plugins.find(PluginKind::policy, variant.policy);
-    const std::string library = file_content_key({record->path});
+    const std::string library = library_key(record->path);
     for (std::int64_t seed : experiment.training_seeds) {
       CellPlan cell;
       cell.variant = variant.id;
