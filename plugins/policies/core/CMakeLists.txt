@@ -8,6 +8,7 @@ find_package(nlohmann_json REQUIRED)
 
 add_library(gambench_policy_core STATIC
   src/alp.cpp
+  src/anchor.cpp
   src/checkpoint.cpp
   src/executor.cpp
   src/gam_policy.cpp

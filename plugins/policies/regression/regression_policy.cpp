@@ -41,7 +41,7 @@ class RegressionPolicy final : public Policy {
  public:
   ConfigSchema config_schema() const override {
     ConfigSchema schema;
-    add_common_keys(schema, 3000, 64);
+    add_common_keys(schema, 10000, 64);
     schema.real("train.learning_rate", 1e-3, 0.0, 1.0, "peak AdamW learning rate");
     return schema;
   }
@@ -55,7 +55,11 @@ class RegressionPolicy final : public Policy {
     std::mt19937_64 rng(seed);
     SampleSet samples;
     try {
-      samples = build_samples(data, static_cast<int>(config.integer("horizon")), config.real("train.speed_jitter"), rgb, rng);
+      samples = build_samples(data,
+                              {.horizon = static_cast<int>(config.integer("horizon")),
+                               .jitter_delta = config.real("train.speed_jitter"),
+                               .with_images = rgb},
+                              rng);
     } catch (const std::invalid_argument& e) {
       if (rgb) throw ConfigError("observation", std::string("rgb observations need frames in every demo: ") + e.what());
       throw;

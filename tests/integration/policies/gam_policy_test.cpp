@@ -1,6 +1,7 @@
 // The GAM variant plugins as the host drives them: they load and differ only where
 // they should, train on demos, keep their actions through save/load and seeds, expose
 // h_intent, refuse foreign checkpoints, and observe rgb frames.
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
@@ -78,12 +79,22 @@ PluginRegistry GamPolicies::registry_;
 Dataset GamPolicies::data_;
 
 TEST_F(GamPolicies, FiveVariantsLoadWithTheSameKeysAndOnlyGamVariantsHaveTokenizerKeys) {
+  // The GAM variants share every key but the SAF decoding switch, which only variants
+  // with SAF have.
+  const auto names_without_saf_keys = [](const ConfigSchema& schema) {
+    std::vector<std::string> names;
+    for (const auto& key : schema.keys()) {
+      if (key.name.rfind("saf.", 0) != 0) names.push_back(key.name);
+    }
+    return names;
+  };
   const ConfigSchema& gam = registry_.find(PluginKind::policy, "gam")->schema;
-  for (const char* name : {"gam_no_saf", "gam_no_alp", "gam_plain"}) {
+  for (const char* name : {"gam", "gam_no_saf", "gam_no_alp", "gam_plain"}) {
     const PluginRecord* record = registry_.find(PluginKind::policy, name);
     ASSERT_NE(record, nullptr) << name;
-    ASSERT_EQ(record->schema.keys().size(), gam.keys().size()) << name;
-    for (std::size_t i = 0; i < gam.keys().size(); ++i) EXPECT_EQ(record->schema.keys()[i].name, gam.keys()[i].name);
+    EXPECT_EQ(names_without_saf_keys(record->schema), names_without_saf_keys(gam)) << name;
+    const bool saf = std::string(name) == "gam" || std::string(name) == "gam_no_alp";
+    EXPECT_EQ(record->schema.find("saf.anchor") != nullptr, saf) << name;
   }
   const PluginRecord* regression = registry_.find(PluginKind::policy, "regression");
   ASSERT_NE(regression, nullptr);
@@ -99,6 +110,19 @@ TEST_F(GamPolicies, OnlyVariantsWithSafPredictZPose) {
   EXPECT_EQ(metric(without_saf, "z_pose_dims"), 0.0);
   EXPECT_EQ(metric(with_saf, "compression_ratio"), 30.0 * 7.0 / 3.0);
   EXPECT_GT(metric(with_saf, "perplexity_level1"), 1.0);
+}
+
+TEST_F(GamPolicies, BothSafDecodingsGiveFiniteChunksOfTheSameLength) {
+  // Anchored, the executor's chunk has one waypoint more (the observed pose), which is
+  // not an action; decoded with the regressed frame, it has the horizon's.
+  auto anchored = trained("gam");
+  auto regressed = trained("gam", {"saf.anchor=false"});
+  const ActionChunk a = act(*anchored, 3), b = act(*regressed, 3);
+  ASSERT_EQ(a.size(), b.size());
+  for (const Action& action : a) {
+    for (double v : action.position) EXPECT_TRUE(std::isfinite(v));
+  }
+  EXPECT_NE(a[0].position, b[0].position);
 }
 
 TEST_F(GamPolicies, SameSeedsGiveIdenticalActionsAndSaveLoadKeepsThem) {

@@ -4,6 +4,7 @@
 #include <random>
 
 #include "policy_core/alp.hpp"
+#include "policy_core/anchor.hpp"
 #include "policy_core/executor.hpp"
 #include "policy_core/planner.hpp"
 #include "policy_core/saf.hpp"
@@ -25,9 +26,14 @@ struct GamPolicy::Model {
   at::Generator noise = at::detail::createCPUGenerator(0);
   std::vector<float> h_intent;
 
-  Model(const Config& c, bool rgb) : config(c) {
+  bool anchored;  // SAF frame from the observed pose: chunks start with that pose
+
+  // Waypoints per chunk: the horizon, after the observed pose when anchored.
+  int64_t chunk_length() const { return config.integer("horizon") + (anchored ? 1 : 0); }
+
+  Model(const Config& c, bool rgb, bool saf) : config(c), anchored(saf && c.boolean("saf.anchor")) {
     const int64_t width = c.integer("model.width");
-    tokenizer = RvqVae(TokenizerOptions{.horizon = c.integer("horizon"),
+    tokenizer = RvqVae(TokenizerOptions{.horizon = chunk_length(),
                                         .waypoint_dims = kContinuousWaypointDims,
                                         .levels = c.integer("tokenizer.levels"),
                                         .codebook_size = c.integer("tokenizer.codebook_size"),
@@ -39,7 +45,7 @@ struct GamPolicy::Model {
                                         .learning_rate = c.real("tokenizer.learning_rate")});
     planner = Planner(PlannerOptions{width, c.integer("model.heads"), c.integer("model.trunk_layers"),
                                      c.integer("tokenizer.levels"), c.integer("tokenizer.codebook_size"), rgb});
-    executor = Executor(ExecutorOptions{c.integer("horizon"), width, c.integer("model.heads"),
+    executor = Executor(ExecutorOptions{chunk_length(), width, c.integer("model.heads"),
                                         c.integer("model.executor_blocks"), width});
   }
 };
@@ -68,7 +74,7 @@ GamPolicy::~GamPolicy() = default;
 
 ConfigSchema GamPolicy::config_schema() const {
   ConfigSchema schema;
-  add_common_keys(schema, 3000, 64);
+  add_common_keys(schema, 10000, 64);
   schema.integer("model.executor_blocks", 3, 1.0, 32.0, "DiT blocks of the executor");
   schema.integer("tokenizer.codebook_size", 1024, 2.0, 65536.0, "codebook size K of every RVQ level");
   schema.integer("tokenizer.levels", 3, 1.0, 8.0, "residual quantisation levels (schema tokens per chunk)");
@@ -86,6 +92,14 @@ ConfigSchema GamPolicy::config_schema() const {
   schema.real("train.trunk_learning_rate", 1e-3, 0.0, 1.0, "peak AdamW rate of the encoder, trunk and heads");
   schema.real("train.executor_learning_rate", 1e-3, 0.0, 1.0, "peak AdamW rate of the executor");
   schema.integer("inference.flow_steps", 10, 1.0, 1000.0, "Euler steps of the flow at inference");
+  schema.real("train.planned_code_rate", 0.5, 0.0, 1.0,
+              "fraction of samples whose schema prefix is the planner's own greedy codes instead of the "
+              "tokenizer's (scheduled sampling: at inference the executor is conditioned on planned codes)");
+  if (variant_.saf) {
+    schema.boolean("saf.anchor", true,
+                   "decode with the SAF frame that puts the chunk's waypoint 0 on the observed end-effector pose "
+                   "(chunks then start with that pose) instead of the frame regressed by the Modulation head");
+  }
   return schema;
 }
 
@@ -99,12 +113,17 @@ TrainSummary GamPolicy::train(const Dataset& data, const Config& config, Progres
   const auto horizon = config.integer("horizon");
   SampleSet samples;
   try {
-    samples = build_samples(data, static_cast<int>(horizon), config.real("train.speed_jitter"), rgb, rng);
+    samples = build_samples(data,
+                            {.horizon = static_cast<int>(horizon),
+                             .jitter_delta = config.real("train.speed_jitter"),
+                             .with_images = rgb,
+                             .start_at_observed_pose = variant_.saf && config.boolean("saf.anchor")},
+                            rng);
   } catch (const std::invalid_argument& e) {
     if (rgb) throw ConfigError("observation", std::string("rgb observations need frames in every demo: ") + e.what());
     throw;
   }
-  auto model = std::make_unique<Model>(config, rgb);
+  auto model = std::make_unique<Model>(config, rgb, variant_.saf);
   model->data_key = data.key;
   if (rgb) model->image_size = samples.observations.images.size(1);
   model->planner->encoder->fit_normalization(samples.observations);
@@ -117,7 +136,7 @@ TrainSummary GamPolicy::train(const Dataset& data, const Config& config, Progres
     model->z_pose = Normalizer::fit(shapes.z_pose, 1, kOutputStdFloor);
     z_pose_all = model->z_pose.apply(shapes.z_pose);
   }
-  const auto arc = cumulative_arc_length(samples.chunks.to(torch::kFloat64)).select(1, horizon - 1).unsqueeze(1).to(torch::kFloat32);
+  const auto arc = cumulative_arc_length(samples.chunks.to(torch::kFloat64)).select(1, -1).unsqueeze(1).to(torch::kFloat32);
   model->z_time = Normalizer::fit(arc, 1, kOutputStdFloor);
   const auto z_time_all = model->z_time.apply(arc);
 
@@ -135,6 +154,7 @@ TrainSummary GamPolicy::train(const Dataset& data, const Config& config, Progres
   const std::vector<double> peaks{config.real("train.trunk_learning_rate"), config.real("train.executor_learning_rate")};
   const int64_t steps = config.integer("train.steps"), batch = config.integer("train.batch_size");
   const int64_t k = config.integer("tokenizer.codebook_size");
+  const double planned_code_rate = config.real("train.planned_code_rate");
   const bool plan_loss = config.boolean("loss.plan"), vel_loss = config.boolean("loss.vel");
   const double lambda_vel = config.real("loss.lambda_vel"), lambda_cls = config.real("loss.lambda_cls"),
                lambda_reg = config.real("loss.lambda_reg");
@@ -149,7 +169,20 @@ TrainSummary GamPolicy::train(const Dataset& data, const Config& config, Progres
     const auto index = torch::randint(samples.observations.size(), {batch}, generator, torch::kLong);
     const auto codes = codes_all.index_select(0, index);
     const auto x1 = x1_all.index_select(0, index);
-    const PlannerOutput plan = model->planner->forward(samples.observations.rows(index), codes);
+    const ObservationTensors observations = samples.observations.rows(index);
+    auto given_codes = codes;
+    if (planned_code_rate > 0) {
+      torch::Tensor planned;
+      {
+        torch::NoGradGuard no_grad;
+        planned = model->planner->forward(observations, codes).logits.argmax(2);
+      }
+      const auto use_planned = torch::rand({batch, 1}, generator, torch::kFloat32).lt(planned_code_rate);
+      given_codes = torch::where(use_planned, planned, codes);
+    }
+    // The cross-entropy always targets the tokenizer's codes; the prefix it is
+    // conditioned on, and h_intent, come from the mixed codes.
+    const PlannerOutput plan = model->planner->forward(observations, given_codes);
     auto loss = torch::zeros({});
     if (plan_loss) {
       const auto cls = torch::nn::functional::cross_entropy(plan.logits.reshape({-1, k}), codes.reshape({-1}));
@@ -189,7 +222,10 @@ TrainSummary GamPolicy::train(const Dataset& data, const Config& config, Progres
       planned.logits.argmax(2).eq(codes_all.narrow(0, 0, planned.logits.size(0))).to(torch::kFloat64).mean().item<double>();
   model->metrics = {{"samples", static_cast<double>(samples.observations.size())},
                     {"tokenizer_mae", tokens.reconstruction_mae},
-                    {"compression_ratio", tokens.compression_ratio},
+                    // Waypoint 0 of an anchored chunk is the observed pose: only the
+                    // horizon's waypoints are actions the tokens stand for.
+                    {"compression_ratio", static_cast<double>(horizon * kWaypointDims) /
+                                              static_cast<double>(config.integer("tokenizer.levels"))},
                     {"restarted_codes", static_cast<double>(tokens.restarted_codes)},
                     {"final_cls", cls_value},
                     {"final_reg", reg_value},
@@ -227,7 +263,7 @@ void GamPolicy::save(const std::string& directory) const {
 void GamPolicy::load(const std::string& directory) {
   const CheckpointManifest manifest = read_manifest(directory, variant_.name);
   const Config config = manifest_config(config_schema(), manifest, directory);
-  auto model = std::make_unique<Model>(config, config.string("observation") == "rgb");
+  auto model = std::make_unique<Model>(config, config.string("observation") == "rgb", variant_.saf);
   model->data_key = manifest.data_key;
   for (const auto& [name, value] : manifest.metrics) {
     model->metrics.push_back({name, value});
@@ -267,13 +303,22 @@ ActionChunk GamPolicy::act(const Observation& observation) {
                                 std::to_string(observation.rgb.width) + "x" + std::to_string(observation.rgb.height));
   }
   const PlannerOutput plan = model_->planner->plan(observation_tensors({&observation}, rgb));
-  const int64_t horizon = model_->config.integer("horizon");
-  const auto noise = torch::randn({1, horizon, kContinuousWaypointDims}, model_->noise, torch::kFloat32);
+  const auto noise = torch::randn({1, model_->chunk_length(), kContinuousWaypointDims}, model_->noise, torch::kFloat32);
   const auto x1 = model_->executor->sample(noise, plan.h_intent, model_->config.integer("inference.flow_steps"));
   auto chunk = from_continuous_waypoints(model_->shape.invert(x1).to(torch::kFloat64));
   if (variant_.saf) {
-    const auto z_pose = model_->z_pose.invert(plan.z_pose);
-    chunk = decanonicalize(chunk, zpose_to_frame(z_pose.to(torch::kFloat64)));
+    SafFrame frame = zpose_to_frame(model_->z_pose.invert(plan.z_pose).to(torch::kFloat64));
+    if (model_->anchored) {
+      const Pose& ee = observation.proprio.end_effector;
+      const auto pose = torch::tensor({ee.position[0], ee.position[1], ee.position[2], ee.rotation[0],
+                                       ee.rotation[1], ee.rotation[2]},
+                                      torch::kFloat64)
+                            .view({1, 6});
+      frame = anchored_frame(chunk, frame.sigma, pose);
+    }
+    chunk = decanonicalize(chunk, frame);
+    // Waypoint 0 of an anchored chunk is where the arm already is.
+    if (model_->anchored) chunk = chunk.narrow(1, 1, chunk.size(1) - 1);
   }
   const auto h = plan.h_intent.contiguous();
   model_->h_intent.assign(h.data_ptr<float>(), h.data_ptr<float>() + h.numel());

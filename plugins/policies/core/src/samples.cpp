@@ -72,7 +72,10 @@ ObservationTensors observation_tensors(const std::vector<const Observation*>& ob
   // Objects: position and yaw (the heading of the object's x axis in the table plane).
   const auto object_matrix = matrix.narrow(1, 1, objects);
   const auto yaw = torch::atan2(object_matrix.select(-1, 0).select(-1, 1), object_matrix.select(-1, 0).select(-1, 0));
-  out.objects = torch::cat({position.narrow(1, 1, objects), torch::cos(yaw).unsqueeze(-1), torch::sin(yaw).unsqueeze(-1)}, -1)
+  const auto object_position = position.narrow(1, 1, objects);
+  out.objects = torch::cat({object_position, torch::cos(yaw).unsqueeze(-1), torch::sin(yaw).unsqueeze(-1),
+                            object_position - position.narrow(1, 0, 1)},
+                           -1)
                     .to(torch::kFloat32);
   out.instruction = torch::tensor(words, torch::kInt64).view({n, kInstructionTokens});
   if (with_images) {
@@ -92,10 +95,15 @@ ObservationTensors observation_tensors(const std::vector<const Observation*>& ob
   return out;
 }
 
-SampleSet build_samples(const Dataset& data, int horizon, double jitter_delta, bool with_images,
-                        std::mt19937_64& rng) {
+SampleSet build_samples(const Dataset& data, const SampleOptions& options, std::mt19937_64& rng) {
   std::vector<const Observation*> observations;
   std::vector<float> values;
+  const auto push_waypoint = [&](const Vec3& position, const Vec3& rotation, double gripper) {
+    for (double v : position) values.push_back(static_cast<float>(v));
+    for (double v : rotation) values.push_back(static_cast<float>(v));
+    values.push_back(static_cast<float>(gripper));
+  };
+  const double jitter_delta = options.jitter_delta;
   std::uniform_real_distribution<double> beta(-jitter_delta, jitter_delta);
   for (const auto& demo : data.demos) {
     if (demo.actions.size() != demo.observations.size() || demo.actions.empty()) {
@@ -103,23 +111,27 @@ SampleSet build_samples(const Dataset& data, int horizon, double jitter_delta, b
                                   " observations for " + std::to_string(demo.actions.size()) + " actions");
     }
     for (std::size_t t = 0; t < demo.actions.size(); ++t) {
-      observations.push_back(&demo.observations[t]);
+      const Observation& observation = demo.observations[t];
+      observations.push_back(&observation);
+      if (options.start_at_observed_pose) {
+        const Pose& ee = observation.proprio.end_effector;
+        push_waypoint(ee.position, ee.rotation, observation.proprio.gripper);
+      }
       const double alpha = jitter_delta > 0 ? std::exp(beta(rng)) : 1.0;
-      for (const auto& a : resample_chunk(demo.actions, t, static_cast<std::size_t>(horizon), alpha)) {
-        for (double v : a.position) values.push_back(static_cast<float>(v));
-        for (double v : a.rotation) values.push_back(static_cast<float>(v));
-        values.push_back(static_cast<float>(a.gripper));
+      for (const auto& a : resample_chunk(demo.actions, t, static_cast<std::size_t>(options.horizon), alpha)) {
+        push_waypoint(a.position, a.rotation, a.gripper);
       }
     }
   }
   if (observations.empty()) throw std::invalid_argument("the dataset has no demonstration steps");
   SampleSet out;
   try {
-    out.observations = observation_tensors(observations, with_images);
+    out.observations = observation_tensors(observations, options.with_images);
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(std::string("demonstrations: ") + e.what());
   }
-  out.chunks = torch::tensor(values, torch::kFloat32).view({static_cast<int64_t>(observations.size()), horizon, 7});
+  const int64_t length = options.horizon + (options.start_at_observed_pose ? 1 : 0);
+  out.chunks = torch::tensor(values, torch::kFloat32).view({static_cast<int64_t>(observations.size()), length, 7});
   return out;
 }
 

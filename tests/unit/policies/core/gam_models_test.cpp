@@ -161,6 +161,50 @@ TEST(Masks, PrefixAttendsToItselfAndLaterPositionsAreCausal) {
   EXPECT_EQ(mask[3][2].item<float>(), 0.0f);
 }
 
+// A three-step demo whose end effector sits at x = 0.1 * step and whose object sits at
+// (0.3, 0.2, 0.05); action i moves the end effector to the next step.
+Dataset three_step_demo() {
+  Demo demo;
+  demo.task = "put_spoon";
+  for (int i = 0; i < 3; ++i) {
+    Observation o;
+    o.proprio.end_effector = {{0.1 * i, 0.0, 0.2}, {0.0, 0.5, 0.0}};
+    o.proprio.gripper = 1.0 - i;
+    o.objects = {{"spoon", {{0.3, 0.2, 0.05}, {0.0, 0.0, 0.0}}}};
+    o.instruction = "put the spoon on the towel";
+    demo.observations.push_back(o);
+    demo.actions.push_back({{0.1 * (i + 1), 0.0, 0.2}, {0.0, 0.5, 0.0}, -1.0});
+  }
+  return {"key", {demo}};
+}
+
+TEST(Samples, ChunksCanStartAtTheObservedPose) {
+  std::mt19937_64 rng(1);
+  const SampleSet plain = build_samples(three_step_demo(), {.horizon = 4}, rng);
+  const SampleSet anchored = build_samples(three_step_demo(), {.horizon = 4, .start_at_observed_pose = true}, rng);
+  ASSERT_EQ(plain.chunks.sizes(), (std::vector<int64_t>{3, 4, 7}));
+  ASSERT_EQ(anchored.chunks.sizes(), (std::vector<int64_t>{3, 5, 7}));
+  // Waypoint 0 is the observation's pose and gripper opening; the rest are the same chunk.
+  EXPECT_FLOAT_EQ(anchored.chunks[1][0][0].item<float>(), 0.1f);
+  EXPECT_FLOAT_EQ(anchored.chunks[1][0][4].item<float>(), 0.5f);
+  EXPECT_FLOAT_EQ(anchored.chunks[1][0][6].item<float>(), 0.0f);
+  EXPECT_TRUE(torch::equal(anchored.chunks.narrow(1, 1, 4), plain.chunks));
+  // The chunk holds the last action past the demo's end.
+  EXPECT_FLOAT_EQ(plain.chunks[2][3][0].item<float>(), 0.3f);
+}
+
+TEST(Samples, ObjectFeaturesIncludeTheOffsetFromTheEndEffector) {
+  std::mt19937_64 rng(1);
+  const SampleSet samples = build_samples(three_step_demo(), {.horizon = 2}, rng);
+  ASSERT_EQ(samples.observations.objects.sizes(), (std::vector<int64_t>{3, 1, kObjectDims}));
+  const auto object = samples.observations.objects[2][0];  // end effector at (0.2, 0, 0.2)
+  EXPECT_NEAR(object[0].item<float>(), 0.3f, 1e-6);
+  EXPECT_NEAR(object[3].item<float>(), 1.0f, 1e-6);  // cos of yaw 0
+  EXPECT_NEAR(object[5].item<float>(), 0.1f, 1e-6);
+  EXPECT_NEAR(object[6].item<float>(), 0.2f, 1e-6);
+  EXPECT_NEAR(object[7].item<float>(), -0.15f, 1e-6);
+}
+
 TEST(InstructionTokens, AreDeterministicCaseBlindAndPadded) {
   const auto a = instruction_tokens("Put the spoon on the towel");
   EXPECT_EQ(a, instruction_tokens("put THE spoon, on the towel."));

@@ -1,7 +1,8 @@
 // Training samples from demonstrations (DESIGN 5, 6): for every step, the observation
 // as tensors (proprio, object states, instruction tokens, and the frame in rgb mode)
 // and the next `horizon` absolute waypoints (held at the demo's end), optionally
-// re-timed by speed jitter; and the normalisation statistics saved with a model.
+// re-timed by speed jitter and preceded by the observed end-effector pose; and the
+// normalisation statistics saved with a model.
 #pragma once
 
 #include <gambench/dataset.hpp>
@@ -11,7 +12,10 @@
 namespace gambench::policy_core {
 
 inline constexpr int64_t kProprioDims = 10;  // end effector position 3, rotation 6-D 6, gripper 1
-inline constexpr int64_t kObjectDims = 5;    // position 3, yaw as cos/sin 2
+// Position 3, yaw as cos/sin 2, position relative to the end effector 3: the offset
+// to the gripper is what reaching needs, and learning it as a difference of two
+// absolute inputs left centimetres of error.
+inline constexpr int64_t kObjectDims = 8;
 inline constexpr int64_t kInstructionTokens = 12;
 inline constexpr int64_t kInstructionVocabulary = 512;  // hashed word buckets; 0 pads
 
@@ -21,7 +25,7 @@ std::vector<int64_t> instruction_tokens(const std::string& instruction);
 
 struct ObservationTensors {
   torch::Tensor proprio;      // (N, 10) float32
-  torch::Tensor objects;      // (N, O, 5) float32
+  torch::Tensor objects;      // (N, O, 8) float32
   torch::Tensor instruction;  // (N, 12) int64
   torch::Tensor images;       // (N, H, W, 3) uint8; undefined in state mode
 
@@ -35,13 +39,20 @@ ObservationTensors observation_tensors(const std::vector<const Observation*>& ob
 
 struct SampleSet {
   ObservationTensors observations;
-  torch::Tensor chunks;  // (N, horizon, 7) absolute waypoints
+  torch::Tensor chunks;  // (N, horizon [+1], 7) absolute waypoints
 };
 
-// Every step of every demo; jitter delta > 0 draws beta ~ U[-delta, delta] per sample
-// and resamples the chunk at alpha = e^beta from `rng`.
-SampleSet build_samples(const Dataset& data, int horizon, double jitter_delta, bool with_images,
-                        std::mt19937_64& rng);
+struct SampleOptions {
+  int horizon = 30;
+  double jitter_delta = 0;  // > 0: beta ~ U[-delta, delta] per sample, chunk resampled at alpha = e^beta
+  bool with_images = false;
+  // Waypoint 0 of every chunk is the observed end-effector pose (and gripper opening),
+  // so a policy can decode its chunk relative to where the arm is.
+  bool start_at_observed_pose = false;
+};
+
+// Every step of every demo, with randomness from `rng`.
+SampleSet build_samples(const Dataset& data, const SampleOptions& options, std::mt19937_64& rng);
 
 // Features are metres, unit cos/sin and gripper commands in [-1, 1]: 2 cm of spread is
 // the least a feature is scaled up by. A feature that barely varies in the demos (a
