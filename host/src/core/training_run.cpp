@@ -37,19 +37,31 @@ Dataset read_demo_files(const std::vector<std::filesystem::path>& files) {
   return data;
 }
 
+double remaining_seconds(double seconds_since_first_report, std::int64_t first_step, std::int64_t step,
+                         std::int64_t total) {
+  if (step <= first_step) return -1;
+  return seconds_since_first_report * static_cast<double>(total - step) / static_cast<double>(step - first_step);
+}
+
 void ConsoleProgress::report(const ProgressUpdate& update) {
   if (update.stage != stage_) {
     if (!stage_.empty()) std::cerr << "\n";
     stage_ = update.stage;
+    first_step_ = update.step;
     start_ = std::chrono::steady_clock::now();
   }
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  const double eta = update.step > 0 ? elapsed * static_cast<double>(update.total - update.step) / update.step : 0;
+  const double eta = remaining_seconds(elapsed, first_step_, update.step, update.total);
   // On a terminal the line updates in place; in a log file each report is a line.
   std::cerr << (isatty(STDERR_FILENO) ? "\r" : "") << update.stage << " " << update.step << "/" << update.total;
   for (const auto& metric : update.metrics) std::cerr << " " << metric.name << " " << metric.value;
-  std::cerr << " | " << static_cast<long long>(update.samples_per_second) << " samples/s, eta " << static_cast<int>(eta)
-            << " s" << (isatty(STDERR_FILENO) ? "   " : "\n") << std::flush;
+  std::cerr << " | " << static_cast<long long>(update.samples_per_second) << " samples/s, eta ";
+  if (eta < 0) {
+    std::cerr << "?";
+  } else {
+    std::cerr << static_cast<int>(eta) << " s";
+  }
+  std::cerr << (isatty(STDERR_FILENO) ? "   " : "\n") << std::flush;
 }
 
 ConsoleProgress::~ConsoleProgress() {

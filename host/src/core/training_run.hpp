@@ -4,6 +4,7 @@
 #pragma once
 
 #include <chrono>
+#include <cstdint>
 #include <filesystem>
 #include <gambench/policy.hpp>
 #include <string>
@@ -20,6 +21,11 @@ std::string file_content_key(const std::vector<std::filesystem::path>& files);
 Dataset read_demo_files(const std::vector<std::filesystem::path>& files);
 
 // Prints one updating line on stderr: stage, step, loss terms, samples/s, ETA.
+// Seconds left in a stage, from the time since its first report (at `first_step`):
+// the time before that report is not known here. Negative while there is no rate yet.
+double remaining_seconds(double seconds_since_first_report, std::int64_t first_step, std::int64_t step,
+                         std::int64_t total);
+
 class ConsoleProgress final : public Progress {
  public:
   void report(const ProgressUpdate& update) override;
@@ -28,6 +34,7 @@ class ConsoleProgress final : public Progress {
 
  private:
   std::string stage_;
+  std::int64_t first_step_ = 0;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
