@@ -20,12 +20,12 @@ std::string file_content_key(const std::vector<std::filesystem::path>& files);
 // Every demo of every file, keyed by file_content_key.
 Dataset read_demo_files(const std::vector<std::filesystem::path>& files);
 
-// Prints one updating line on stderr: stage, step, loss terms, samples/s, ETA.
 // Seconds left in a stage, from the time since its first report (at `first_step`):
 // the time before that report is not known here. Negative while there is no rate yet.
 double remaining_seconds(double seconds_since_first_report, std::int64_t first_step, std::int64_t step,
                          std::int64_t total);
 
+// Prints one updating line on stderr: stage, step, loss terms, samples/s, ETA.
 class ConsoleProgress final : public Progress {
  public:
   void report(const ProgressUpdate& update) override;

@@ -111,19 +111,19 @@ TrainSummary GamPolicy::train(const Dataset& data, const Config& config, Progres
   torch::manual_seed(seed);
   std::mt19937_64 rng(seed);
   const auto horizon = config.integer("horizon");
+  auto model = std::make_unique<Model>(config, rgb, variant_.saf);
   SampleSet samples;
   try {
     samples = build_samples(data,
                             {.horizon = static_cast<int>(horizon),
                              .jitter_delta = config.real("train.speed_jitter"),
                              .with_images = rgb,
-                             .start_at_observed_pose = variant_.saf && config.boolean("saf.anchor")},
+                             .start_at_observed_pose = model->anchored},
                             rng);
   } catch (const std::invalid_argument& e) {
     if (rgb) throw ConfigError("observation", std::string("rgb observations need frames in every demo: ") + e.what());
     throw;
   }
-  auto model = std::make_unique<Model>(config, rgb, variant_.saf);
   model->data_key = data.key;
   if (rgb) model->image_size = samples.observations.images.size(1);
   model->planner->encoder->fit_normalization(samples.observations);
@@ -307,18 +307,18 @@ ActionChunk GamPolicy::act(const Observation& observation) {
   const auto x1 = model_->executor->sample(noise, plan.h_intent, model_->config.integer("inference.flow_steps"));
   auto chunk = from_continuous_waypoints(model_->shape.invert(x1).to(torch::kFloat64));
   if (variant_.saf) {
-    SafFrame frame = zpose_to_frame(model_->z_pose.invert(plan.z_pose).to(torch::kFloat64));
+    const SafFrame predicted = zpose_to_frame(model_->z_pose.invert(plan.z_pose).to(torch::kFloat64));
     if (model_->anchored) {
       const Pose& ee = observation.proprio.end_effector;
       const auto pose = torch::tensor({ee.position[0], ee.position[1], ee.position[2], ee.rotation[0],
                                        ee.rotation[1], ee.rotation[2]},
                                       torch::kFloat64)
                             .view({1, 6});
-      frame = anchored_frame(chunk, frame.sigma, pose);
+      // Waypoint 0 of an anchored chunk is where the arm already is: not an action.
+      chunk = decanonicalize(chunk, anchored_frame(chunk, predicted.sigma, pose)).narrow(1, 1, chunk.size(1) - 1);
+    } else {
+      chunk = decanonicalize(chunk, predicted);
     }
-    chunk = decanonicalize(chunk, frame);
-    // Waypoint 0 of an anchored chunk is where the arm already is.
-    if (model_->anchored) chunk = chunk.narrow(1, 1, chunk.size(1) - 1);
   }
   const auto h = plan.h_intent.contiguous();
   model_->h_intent.assign(h.data_ptr<float>(), h.data_ptr<float>() + h.numel());

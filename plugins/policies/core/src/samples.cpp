@@ -103,8 +103,7 @@ SampleSet build_samples(const Dataset& data, const SampleOptions& options, std::
     for (double v : rotation) values.push_back(static_cast<float>(v));
     values.push_back(static_cast<float>(gripper));
   };
-  const double jitter_delta = options.jitter_delta;
-  std::uniform_real_distribution<double> beta(-jitter_delta, jitter_delta);
+  std::uniform_real_distribution<double> beta(-options.jitter_delta, options.jitter_delta);
   for (const auto& demo : data.demos) {
     if (demo.actions.size() != demo.observations.size() || demo.actions.empty()) {
       throw std::invalid_argument("demo of task '" + demo.task + "' has " + std::to_string(demo.observations.size()) +
@@ -117,7 +116,7 @@ SampleSet build_samples(const Dataset& data, const SampleOptions& options, std::
         const Pose& ee = observation.proprio.end_effector;
         push_waypoint(ee.position, ee.rotation, observation.proprio.gripper);
       }
-      const double alpha = jitter_delta > 0 ? std::exp(beta(rng)) : 1.0;
+      const double alpha = options.jitter_delta > 0 ? std::exp(beta(rng)) : 1.0;
       for (const auto& a : resample_chunk(demo.actions, t, static_cast<std::size_t>(options.horizon), alpha)) {
         push_waypoint(a.position, a.rotation, a.gripper);
       }

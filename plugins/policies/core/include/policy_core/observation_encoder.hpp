@@ -1,7 +1,7 @@
 // The observation encoder shared by GAM's planner and the regression baseline: each
 // observation becomes a sequence of width-D tokens, one for proprioception, one per
-// object (state mode, each with its own slot embedding) or a 4x4 grid of CNN features of the frame (rgb mode), and one
-// per instruction word. Input normalisation lives in buffers, so it is saved with the
+// object (state mode, each with its own slot embedding) or a 4x4 grid of CNN features
+// of the frame (rgb mode), and one per instruction word. Input normalisation lives in buffers, so it is saved with the
 // weights.
 #pragma once
 
