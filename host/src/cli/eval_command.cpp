@@ -3,7 +3,9 @@
 // episode's outcome with the run's context block.
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <iostream>
+#include <optional>
 
 #include "cli/command.hpp"
 #include "cli/text_columns.hpp"
@@ -24,6 +26,53 @@ struct EvalOptions {
   std::vector<std::string> task_overrides;
   std::string shift = "none";
   std::filesystem::path offline;
+  std::filesystem::path trace;
+};
+
+nlohmann::json pose_json(const Vec3& position, const Vec3& rotation) {
+  return {{"position", position}, {"rotation", rotation}};
+}
+
+// Every executed action of an evaluation as JSON lines, streamed to FILE.partial and
+// renamed to FILE when the evaluation ends, so a killed run leaves no truncated FILE.
+class TraceWriter final {
+ public:
+  explicit TraceWriter(std::filesystem::path path) : path_(std::move(path)), partial_(path_.string() + ".partial") {
+    if (path_.has_parent_path()) std::filesystem::create_directories(path_.parent_path());
+    stream_.open(partial_);
+    if (!stream_) throw host::ConfigErrors({host::ConfigDiagnostic{"--trace", "cannot write " + partial_.string()}});
+  }
+
+  void write(std::size_t episode, const EpisodeSpec& spec, const host::PolicyStep& step) {
+    nlohmann::json objects = nlohmann::json::array();
+    for (const auto& object : step.observation->objects) {
+      objects.push_back({{"name", object.name}, {"pose", pose_json(object.pose.position, object.pose.rotation)}});
+    }
+    const Proprio& proprio = step.observation->proprio;
+    const nlohmann::json line = {
+        {"episode", episode},
+        {"task", spec.task},
+        {"grid_index", spec.index},
+        {"seed", spec.seed},
+        {"step", step.step},
+        {"replan", step.replan},
+        {"chunk_index", step.chunk_index},
+        {"end_effector", pose_json(proprio.end_effector.position, proprio.end_effector.rotation)},
+        {"gripper", proprio.gripper},
+        {"objects", objects},
+        {"action", {{"position", step.action->position}, {"rotation", step.action->rotation}, {"gripper", step.action->gripper}}}};
+    stream_ << line.dump() << '\n';
+  }
+
+  void finish() {
+    stream_.close();
+    if (!stream_) throw std::runtime_error("--trace: writing " + partial_.string() + " failed");
+    std::filesystem::rename(partial_, path_);
+  }
+
+ private:
+  std::filesystem::path path_, partial_;
+  std::ofstream stream_;
 };
 
 // Rotation angle between two rotation vectors, in degrees.
@@ -99,13 +148,24 @@ int evaluate(const GlobalOptions& options, const EvalOptions& eval) {
   }
   request.task_overrides = eval.task_overrides;
   std::int64_t running_success = 0;
+  std::optional<TraceWriter> trace;
+  std::function<void(std::size_t, const EpisodeSpec&, const host::PolicyStep&)> on_step;
+  if (!eval.trace.empty()) {
+    trace.emplace(eval.trace);
+    on_step = [&](std::size_t episode, const EpisodeSpec& spec, const host::PolicyStep& step) {
+      trace->write(episode, spec, step);
+    };
+  }
   const auto records = host::evaluate_policy(
-      registry, *policy, request, [&](const host::EpisodeRecord& record, std::size_t done, std::size_t total) {
+      registry, *policy, request,
+      [&](const host::EpisodeRecord& record, std::size_t done, std::size_t total) {
         running_success += record.outcome.success;
         if (!record.outcome.error.empty()) std::cerr << "\n" << record.task << ": " << record.outcome.error << "\n";
         std::cerr << "\r" << done << "/" << total << " episodes, " << running_success << " successes" << std::flush;
-      });
+      },
+      on_step);
   std::cerr << "\n";
+  if (trace) trace->finish();
   TextColumns table({"TASK", "SUCCESS", "GRASP", "STRICT", "FAILED EPISODES"});
   nlohmann::json episodes = nlohmann::json::array();
   for (const auto& name : eval.tasks) {
@@ -132,6 +192,7 @@ int evaluate(const GlobalOptions& options, const EvalOptions& eval) {
     host::write_json_result(eval.out, context, {{"policy", eval.policy}, {"episodes", episodes}});
     std::cout << "wrote " << eval.out.string() << "\n";
   }
+  if (trace) std::cout << "wrote " << eval.trace.string() << "\n";
   return kExitOk;
 }
 
@@ -150,6 +211,10 @@ void add_eval_command(CLI::App& app, const GlobalOptions& options, Runner& run) 
   command->add_option("--noise-seeds", eval_options->noise_seeds, "repeat each grid with this many noise seeds")
       ->check(CLI::Range(1, 100));
   command->add_option("--out", eval_options->out, "JSON file for every episode's outcome");
+  command->add_option("--trace", eval_options->trace,
+                      "JSON-lines file of every executed action with the end-effector, gripper and object state "
+                      "it was chosen from (episode numbers as in --out)")
+      ->excludes("--offline");
   command->add_option("--shift", eval_options->shift,
                       "evaluation shift kind[:magnitude]: none, visual, camera or dynamics (magnitude 0..1, default 1)");
   command->add_option("--set", eval_options->task_overrides, "task config override key=value (repeatable)");

@@ -237,29 +237,39 @@ static void fill_defaults(Config& config, const ConfigSchema& schema, const std:
   }
 }
 
+static std::string trimmed(const std::string& text) {
+  const auto first = text.find_first_not_of(" \t");
+  const auto last = text.find_last_not_of(" \t");
+  return first == std::string::npos ? std::string() : text.substr(first, last - first + 1);
+}
+
+// The same entries in the schema's order, so dumps and hashes do not depend on the
+// order of a file or of --set options.
+static Config in_schema_order(const Config& config, const ConfigSchema& schema) {
+  Config ordered;
+  for (const auto& key : schema.keys()) {
+    for (const auto& entry : config.entries()) {
+      if (entry.name == key.name) ordered.set(entry.name, entry.value, entry.origin);
+    }
+  }
+  return ordered;
+}
+
 Config defaults_of(const ConfigSchema& schema, const std::string& location, const std::string& subject,
-                   std::vector<ConfigDiagnostic>& diagnostics) {
+                   std::vector<ConfigDiagnostic>& diagnostics, const std::set<std::string>& supplied) {
   Config config;
-  fill_defaults(config, schema, {}, location, subject, diagnostics);
+  fill_defaults(config, schema, supplied, location, subject, diagnostics);
   return config;
 }
 
 Config validate_table(const toml::table& table, const ConfigSchema& schema, const std::string& table_location,
-                      const std::string& subject, std::vector<ConfigDiagnostic>& diagnostics) {
+                      const std::string& subject, std::vector<ConfigDiagnostic>& diagnostics,
+                      const std::set<std::string>& supplied) {
   Config config;
-  std::set<std::string> seen;
+  std::set<std::string> seen = supplied;
   walk(table, "", schema, subject, config, seen, diagnostics);
   fill_defaults(config, schema, seen, table_location, subject, diagnostics);
-  // Keep the schema's order, so dumps and hashes do not depend on the file's order.
-  Config ordered;
-  for (const auto& key : schema.keys()) {
-    if (config.contains(key.name)) {
-      for (const auto& entry : config.entries()) {
-        if (entry.name == key.name) ordered.set(entry.name, entry.value, entry.origin);
-      }
-    }
-  }
-  return ordered;
+  return in_schema_order(config, schema);
 }
 
 void apply_override(Config& config, const ConfigSchema& schema, const std::string& assignment,
@@ -270,13 +280,8 @@ void apply_override(Config& config, const ConfigSchema& schema, const std::strin
     diagnostics.push_back({location, "expected key=value"});
     return;
   }
-  auto trim = [](std::string text) {
-    const auto first = text.find_first_not_of(" \t");
-    const auto last = text.find_last_not_of(" \t");
-    return first == std::string::npos ? std::string() : text.substr(first, last - first + 1);
-  };
-  const std::string name = trim(assignment.substr(0, eq));
-  const std::string value_text = trim(assignment.substr(eq + 1));
+  const std::string name = trimmed(assignment.substr(0, eq));
+  const std::string value_text = trimmed(assignment.substr(eq + 1));
   const ConfigKeySpec* spec = schema.find(name);
   if (spec == nullptr) {
     diagnostics.push_back({location, unknown_key_message(name, schema, subject)});
@@ -305,11 +310,18 @@ Config build_config(const ConfigSchema& schema, const std::filesystem::path& fil
                     const std::vector<std::string>& overrides, const std::string& location,
                     const std::string& subject) {
   std::vector<ConfigDiagnostic> diagnostics;
-  Config config = file.empty() ? defaults_of(schema, location, subject, diagnostics)
-                               : validate_table(parse_toml_file(file), schema, file.string() + ":1:1", subject, diagnostics);
+  // A required key may come from --set alone; a malformed assignment is reported below.
+  std::set<std::string> supplied;
+  for (const auto& assignment : overrides) {
+    const auto eq = assignment.find('=');
+    if (eq != std::string::npos) supplied.insert(trimmed(assignment.substr(0, eq)));
+  }
+  Config config = file.empty() ? defaults_of(schema, location, subject, diagnostics, supplied)
+                               : validate_table(parse_toml_file(file), schema, file.string() + ":1:1", subject,
+                                                diagnostics, supplied);
   for (const auto& assignment : overrides) apply_override(config, schema, assignment, subject, diagnostics);
   throw_if_any(std::move(diagnostics));
-  return config;
+  return in_schema_order(config, schema);
 }
 
 ConfigErrors located(const ConfigError& error, const Config& config, const std::string& fallback,

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <stdexcept>
+#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -42,18 +43,20 @@ toml::table parse_toml_text(std::string_view text, const std::string& source_nam
 // Validates a table against a schema: unknown keys (with the nearest known key
 // suggested), wrong types, out-of-range values and bad choices go to diagnostics;
 // keys not in the table take their defaults, and a missing required key is reported
-// at table_location. `subject` names what the table configures, for messages.
+// at table_location unless `supplied` (keys that overrides will set) has it. `subject`
+// names what the table configures, for messages.
 Config validate_table(const toml::table& table, const ConfigSchema& schema, const std::string& table_location,
-                      const std::string& subject, std::vector<ConfigDiagnostic>& diagnostics);
+                      const std::string& subject, std::vector<ConfigDiagnostic>& diagnostics,
+                      const std::set<std::string>& supplied = {});
 
 // Applies one "key=value" assignment with the same checks; the value is TOML
 // (64, 0.5, true, [1, 2], "text"), and a bare word is taken as a string.
 void apply_override(Config& config, const ConfigSchema& schema, const std::string& assignment,
                     const std::string& subject, std::vector<ConfigDiagnostic>& diagnostics);
 
-// The schema's defaults; fails (into diagnostics) for required keys.
+// The schema's defaults; fails (into diagnostics) for required keys not in `supplied`.
 Config defaults_of(const ConfigSchema& schema, const std::string& location, const std::string& subject,
-                   std::vector<ConfigDiagnostic>& diagnostics);
+                   std::vector<ConfigDiagnostic>& diagnostics, const std::set<std::string>& supplied = {});
 
 // A plugin's whole config: the TOML file's table checked against the schema (or the
 // schema's defaults when `file` is empty), then each "key=value" override. Every

@@ -44,7 +44,8 @@ std::string shift_name(const Shift& shift) {
 
 std::vector<EpisodeRecord> evaluate_policy(
     const PluginRegistry& plugins, Policy& policy, const EvaluationRequest& request,
-    const std::function<void(const EpisodeRecord&, std::size_t, std::size_t)>& on_episode) {
+    const std::function<void(const EpisodeRecord&, std::size_t, std::size_t)>& on_episode,
+    const std::function<void(std::size_t, const EpisodeSpec&, const PolicyStep&)>& on_step) {
   std::vector<std::string> overrides;
   if (policy.observed_image_size() > 0) overrides.push_back("image_size=" + std::to_string(policy.observed_image_size()));
   overrides.insert(overrides.end(), request.task_overrides.begin(), request.task_overrides.end());
@@ -65,7 +66,9 @@ std::vector<EpisodeRecord> evaluate_policy(
   std::vector<EpisodeRecord> records;
   for (std::size_t t = 0; t < plan.size(); ++t) {
     for (const EpisodeSpec& spec : plan[t].second) {
-      records.push_back({request.tasks[t], run_policy_episode(*plan[t].first, policy, spec)});
+      PolicyStepObserver observer;
+      if (on_step) observer = [&, episode = records.size()](const PolicyStep& s) { on_step(episode, spec, s); };
+      records.push_back({request.tasks[t], run_policy_episode(*plan[t].first, policy, spec, observer)});
       if (on_episode) on_episode(records.back(), records.size(), total);
     }
   }

@@ -102,7 +102,8 @@ EpisodeOutcome run_expert_episode(Task& task, const EpisodeSpec& spec, std::uint
   return outcome;
 }
 
-EpisodeOutcome run_policy_episode(Task& task, Policy& policy, const EpisodeSpec& spec) {
+EpisodeOutcome run_policy_episode(Task& task, Policy& policy, const EpisodeSpec& spec,
+                                  const PolicyStepObserver& on_step) {
   EpisodeOutcome outcome;
   outcome.spec = spec;
   Observation observation;
@@ -114,7 +115,7 @@ EpisodeOutcome run_policy_episode(Task& task, Policy& policy, const EpisodeSpec&
     return outcome;
   }
   StepResult step;
-  while (!step.done) {
+  for (int replan = 0; !step.done; ++replan) {
     ActionChunk chunk;
     if (!guarded(outcome, "policy.act()", [&] { chunk = policy.act(observation); })) return outcome;
     if (chunk.empty()) {
@@ -127,6 +128,7 @@ EpisodeOutcome run_policy_episode(Task& task, Policy& policy, const EpisodeSpec&
         outcome.success = outcome.success_strict = false;
         return outcome;
       }
+      if (on_step) on_step({outcome.steps, replan, i, &observation, &chunk[i]});
       if (!guarded(outcome, "task.step()", [&] { step = task.step(chunk[i]); })) return outcome;
       observation = step.observation;
       ++outcome.steps;

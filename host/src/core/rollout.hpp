@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -38,9 +39,21 @@ std::shared_ptr<Task> make_task(const PluginRegistry& plugins, const std::string
 // observation/action pairs until the expert reports finished are stored in it.
 EpisodeOutcome run_expert_episode(Task& task, const EpisodeSpec& spec, std::uint64_t expert_seed, Demo* record);
 
+// One executed policy action and the observation it was chosen from, for traces.
+struct PolicyStep {
+  int step = 0;              // the episode's step count before this action
+  int replan = 0;            // which act() call returned the chunk (0 first)
+  std::size_t chunk_index = 0;  // the action's position in that chunk
+  const Observation* observation = nullptr;  // the latest: what act() saw at chunk_index 0
+  const Action* action = nullptr;
+};
+using PolicyStepObserver = std::function<void(const PolicyStep&)>;
+
 // A trained policy on one episode: every action of each returned chunk is executed
-// (the policy returns as many as it wants executed before it replans).
-EpisodeOutcome run_policy_episode(Task& task, Policy& policy, const EpisodeSpec& spec);
+// (the policy returns as many as it wants executed before it replans). on_step sees
+// every action just before the task executes it.
+EpisodeOutcome run_policy_episode(Task& task, Policy& policy, const EpisodeSpec& spec,
+                                  const PolicyStepObserver& on_step = {});
 
 // The task's grid repeated once per noise seed.
 std::vector<EpisodeSpec> evaluation_episodes(Task& task, const std::vector<std::int64_t>& noise_seeds);

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <sys/wait.h>
 
 namespace {
@@ -212,6 +213,56 @@ TEST(CliRender, WritesAPngOfTheScene) {
   EXPECT_EQ(bad.exit_code, 1) << bad.output;
   EXPECT_TRUE(contains(bad.output, "--episode 24 is outside task 'put_carrot''s grid of 24 episodes")) << bad.output;
   fs::remove(out);
+}
+
+}  // namespace
+
+namespace {
+
+// A trace has one line per executed action, in episode order, with the state the
+// action was chosen from; --trace cannot go with --offline.
+TEST(CliEvalTrace, WritesOneLinePerExecutedActionAndRefusesOffline) {
+  const fs::path dir = fs::temp_directory_path() / "gambench_cli_trace";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string plugins = std::string(" --plugin-dir ") + GAMBENCH_TEST_FIXTURE_PLUGIN_DIR;
+  const std::string demos = (dir / "demos.hdf5").string();
+  ASSERT_EQ(run("collect --task put_carrot --episodes 1 --seed 3 --image-size 16 --out " + demos).exit_code, 0);
+  const CommandRun trained = run("train --policy fixture_policy --data " + demos + " --out " + (dir / "ck").string() +
+                                 " --set horizon=4" + plugins);
+  ASSERT_EQ(trained.exit_code, 0) << trained.output;
+  const fs::path trace = dir / "trace.jsonl", out = dir / "episodes.json";
+  const CommandRun r = run("eval --policy fixture_policy --checkpoint " + (dir / "ck").string() +
+                           " --task put_carrot --trace " + trace.string() + " --out " + out.string() + plugins);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_FALSE(fs::exists(trace.string() + ".partial"));
+
+  const auto episodes = nlohmann::json::parse(std::ifstream(out)).at("data").at("episodes");
+  std::vector<nlohmann::json> lines;
+  std::ifstream in(trace);
+  for (std::string line; std::getline(in, line);) lines.push_back(nlohmann::json::parse(line));
+  std::size_t expected = 0;
+  for (const auto& episode : episodes) expected += episode.at("steps").get<std::size_t>();
+  ASSERT_EQ(lines.size(), expected);
+  ASSERT_EQ(episodes.size(), 24u);
+  const auto& first = lines.front();
+  EXPECT_EQ(first.at("episode"), 0);
+  EXPECT_EQ(first.at("task"), "put_carrot");
+  EXPECT_EQ(first.at("step"), 0);
+  EXPECT_EQ(first.at("replan"), 0);
+  EXPECT_EQ(first.at("chunk_index"), 0);
+  EXPECT_EQ(first.at("objects").size(), 2u);
+  EXPECT_EQ(first.at("end_effector").at("position").size(), 3u);
+  // Chunks of 4: the fifth action of an episode comes from the second act().
+  EXPECT_EQ(lines.at(4).at("replan"), 1);
+  EXPECT_EQ(lines.at(4).at("chunk_index"), 0);
+  EXPECT_EQ(lines.back().at("episode"), 23);
+
+  const CommandRun offline = run("eval --policy fixture_policy --checkpoint " + (dir / "ck").string() + " --offline " +
+                                 demos + " --trace " + trace.string() + plugins);
+  EXPECT_NE(offline.exit_code, 0) << offline.output;
+  EXPECT_TRUE(contains(offline.output, "--offline excludes --trace")) << offline.output;
+  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -112,17 +112,19 @@ TEST_F(GamPolicies, OnlyVariantsWithSafPredictZPose) {
   EXPECT_GT(metric(with_saf, "perplexity_level1"), 1.0);
 }
 
-TEST_F(GamPolicies, BothSafDecodingsGiveFiniteChunksOfTheSameLength) {
+TEST_F(GamPolicies, EverySafDecodingGivesFiniteChunksOfTheSameLength) {
   // Anchored, the executor's chunk has one waypoint more (the observed pose), which is
   // not an action; decoded with the regressed frame, it has the horizon's.
-  auto anchored = trained("gam");
-  auto regressed = trained("gam", {"saf.anchor=false"});
-  const ActionChunk a = act(*anchored, 3), b = act(*regressed, 3);
-  ASSERT_EQ(a.size(), b.size());
-  for (const Action& action : a) {
-    for (double v : action.position) EXPECT_TRUE(std::isfinite(v));
+  const ActionChunk reference = act(*trained("gam"), 3);
+  for (const std::vector<std::string>& sets :
+       std::vector<std::vector<std::string>>{{"saf.anchor=none"}, {"saf.anchor=position"}, {"saf.axes=motion"},
+                                             {"saf.axes=motion", "saf.anchor=position"}}) {
+    const ActionChunk chunk = act(*trained("gam", sets), 3);
+    ASSERT_EQ(chunk.size(), reference.size()) << sets.back();
+    for (const Action& action : chunk) {
+      for (double v : action.position) EXPECT_TRUE(std::isfinite(v)) << sets.back();
+    }
   }
-  EXPECT_NE(a[0].position, b[0].position);
 }
 
 TEST_F(GamPolicies, SameSeedsGiveIdenticalActionsAndSaveLoadKeepsThem) {

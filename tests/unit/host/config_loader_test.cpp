@@ -158,6 +158,21 @@ TEST_F(Overrides, GoThroughTheSameChecksAsFiles) {
   EXPECT_EQ(apply("width"), std::vector<std::string>{"--set width: expected key=value"});
 }
 
+TEST(BuildConfig, ARequiredKeyMayComeFromSetAloneAndKeepsTheSchemaOrder) {
+  const Config config = build_config(test_schema(), {}, {"seeds=[4]", " horizon = 12"}, "--policy p", "policy 'p'");
+  EXPECT_EQ(config.integer("horizon"), 12);
+  std::vector<std::string> names;
+  for (const auto& entry : config.entries()) names.push_back(entry.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"model.width", "model.depth", "train.learning_rate", "train.vel_loss",
+                                             "observation", "horizon", "seeds"}));
+  try {
+    build_config(test_schema(), {}, {"model.width=8"}, "--policy p", "policy 'p'");
+    FAIL() << "a missing required key was accepted";
+  } catch (const ConfigErrors& e) {
+    EXPECT_EQ(std::string(e.what()), "--policy p: missing required key 'horizon' for policy 'p' (chunk length)");
+  }
+}
+
 TEST(ConfigErrorsType, JoinsDiagnosticsOnePerLine) {
   const ConfigErrors errors({{"a.toml:1:2", "first"}, {"a.toml:3:4", "second"}});
   EXPECT_EQ(std::string(errors.what()), "a.toml:1:2: first\na.toml:3:4: second");

@@ -15,6 +15,13 @@ void check_shapes(const torch::Tensor& canonical, const torch::Tensor& sigma, co
   }
 }
 
+// mu that puts canonical waypoint `first` (B, 7) on the pose's position.
+torch::Tensor mu_on_pose(const torch::Tensor& first, const torch::Tensor& basis, const torch::Tensor& sigma,
+                         const torch::Tensor& pose) {
+  const auto offset = torch::matmul(basis, first.narrow(1, 0, 3).unsqueeze(2)).squeeze(2) * sigma.unsqueeze(1);
+  return pose.narrow(1, 0, 3) - offset;
+}
+
 }  // namespace
 
 SafFrame anchored_frame(const torch::Tensor& canonical, const torch::Tensor& sigma, const torch::Tensor& pose) {
@@ -22,8 +29,12 @@ SafFrame anchored_frame(const torch::Tensor& canonical, const torch::Tensor& sig
   const auto first = canonical.select(1, 0);
   const auto basis =
       torch::matmul(rotvec_to_matrix(pose.narrow(1, 3, 3)), rotvec_to_matrix(first.narrow(1, 3, 3)).transpose(1, 2));
-  const auto offset = torch::matmul(basis, first.narrow(1, 0, 3).unsqueeze(2)).squeeze(2) * sigma.unsqueeze(1);
-  return {pose.narrow(1, 0, 3) - offset, basis, sigma};
+  return {mu_on_pose(first, basis, sigma, pose), basis, sigma};
+}
+
+SafFrame position_anchored_frame(const torch::Tensor& canonical, const SafFrame& predicted, const torch::Tensor& pose) {
+  check_shapes(canonical, predicted.sigma, pose);
+  return {mu_on_pose(canonical.select(1, 0), predicted.basis, predicted.sigma, pose), predicted.basis, predicted.sigma};
 }
 
 }  // namespace gambench::policy_core

@@ -26,12 +26,21 @@ struct GamPolicy::Model {
   at::Generator noise = at::detail::createCPUGenerator(0);
   std::vector<float> h_intent;
 
-  bool anchored;  // SAF frame from the observed pose: chunks start with that pose
+  bool saf;
+  std::string anchor;  // "pose", "position" or "none"; "none" without SAF
+  bool anchored() const { return anchor != "none"; }  // chunks start with the observed pose
+
+  SafOptions saf_options() const {
+    SafOptions options;
+    if (saf && config.string("saf.axes") == "motion") options.axes = SafAxes::motion;
+    return options;
+  }
 
   // Waypoints per chunk: the horizon, after the observed pose when anchored.
-  int64_t chunk_length() const { return config.integer("horizon") + (anchored ? 1 : 0); }
+  int64_t chunk_length() const { return config.integer("horizon") + (anchored() ? 1 : 0); }
 
-  Model(const Config& c, bool rgb, bool saf) : config(c), anchored(saf && c.boolean("saf.anchor")) {
+  Model(const Config& c, bool rgb, bool use_saf)
+      : config(c), saf(use_saf), anchor(use_saf ? c.string("saf.anchor") : "none") {
     const int64_t width = c.integer("model.width");
     tokenizer = RvqVae(TokenizerOptions{.horizon = chunk_length(),
                                         .waypoint_dims = kContinuousWaypointDims,
@@ -60,9 +69,9 @@ struct Shapes {
   torch::Tensor z_pose;  // (N, 10), undefined without SAF
 };
 
-Shapes shapes_of(const torch::Tensor& chunks, bool use_saf) {
+Shapes shapes_of(const torch::Tensor& chunks, bool use_saf, const SafOptions& options) {
   if (!use_saf) return {to_continuous_waypoints(chunks.to(torch::kFloat64)).to(torch::kFloat32), {}};
-  const SafResult result = saf(chunks.to(torch::kFloat64));
+  const SafResult result = saf(chunks.to(torch::kFloat64), options);
   return {to_continuous_waypoints(result.canonical).to(torch::kFloat32),
           frame_to_zpose(result.frame).to(torch::kFloat32)};
 }
@@ -96,9 +105,13 @@ ConfigSchema GamPolicy::config_schema() const {
               "fraction of samples whose schema prefix is the planner's own greedy codes instead of the "
               "tokenizer's (scheduled sampling: at inference the executor is conditioned on planned codes)");
   if (variant_.saf) {
-    schema.boolean("saf.anchor", true,
-                   "decode with the SAF frame that puts the chunk's waypoint 0 on the observed end-effector pose "
-                   "(chunks then start with that pose) instead of the frame regressed by the Modulation head");
+    schema.choice("saf.anchor", "pose", {"pose", "position", "none"},
+                  "chunks start with the observed end-effector pose, and decoding puts canonical waypoint 0 on it: "
+                  "pose takes U from that waypoint's orientation and sigma from the Modulation head; position takes "
+                  "U and sigma from the head and only mu from the pose; none decodes with the head's mu, U and sigma");
+    schema.choice("saf.axes", "principal", {"principal", "motion"},
+                  "SAF basis U: principal axes of the positions (the paper's), or motion: u1 along the chunk's "
+                  "displacement and u2 its first orientation's approach axis");
   }
   return schema;
 }
@@ -118,7 +131,7 @@ TrainSummary GamPolicy::train(const Dataset& data, const Config& config, Progres
                             {.horizon = static_cast<int>(horizon),
                              .jitter_delta = config.real("train.speed_jitter"),
                              .with_images = rgb,
-                             .start_at_observed_pose = model->anchored},
+                             .start_at_observed_pose = model->anchored()},
                             rng);
   } catch (const std::invalid_argument& e) {
     if (rgb) throw ConfigError("observation", std::string("rgb observations need frames in every demo: ") + e.what());
@@ -128,7 +141,7 @@ TrainSummary GamPolicy::train(const Dataset& data, const Config& config, Progres
   if (rgb) model->image_size = samples.observations.images.size(1);
   model->planner->encoder->fit_normalization(samples.observations);
 
-  const Shapes shapes = shapes_of(samples.chunks, variant_.saf);
+  const Shapes shapes = shapes_of(samples.chunks, variant_.saf, model->saf_options());
   model->shape = Normalizer::fit(shapes.shapes, 1, kOutputStdFloor);
   const auto x1_all = model->shape.apply(shapes.shapes);
   torch::Tensor z_pose_all;
@@ -308,14 +321,16 @@ ActionChunk GamPolicy::act(const Observation& observation) {
   auto chunk = from_continuous_waypoints(model_->shape.invert(x1).to(torch::kFloat64));
   if (variant_.saf) {
     const SafFrame predicted = zpose_to_frame(model_->z_pose.invert(plan.z_pose).to(torch::kFloat64));
-    if (model_->anchored) {
+    if (model_->anchored()) {
       const Pose& ee = observation.proprio.end_effector;
       const auto pose = torch::tensor({ee.position[0], ee.position[1], ee.position[2], ee.rotation[0],
                                        ee.rotation[1], ee.rotation[2]},
                                       torch::kFloat64)
                             .view({1, 6});
+      const SafFrame frame = model_->anchor == "pose" ? anchored_frame(chunk, predicted.sigma, pose)
+                                                      : position_anchored_frame(chunk, predicted, pose);
       // Waypoint 0 of an anchored chunk is where the arm already is: not an action.
-      chunk = decanonicalize(chunk, anchored_frame(chunk, predicted.sigma, pose)).narrow(1, 1, chunk.size(1) - 1);
+      chunk = decanonicalize(chunk, frame).narrow(1, 1, chunk.size(1) - 1);
     } else {
       chunk = decanonicalize(chunk, predicted);
     }

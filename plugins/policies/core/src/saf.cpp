@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "chunk_shape.hpp"
@@ -67,7 +68,27 @@ Vec3 complete_axis(const ChunkGeometry& g, const std::vector<Vec3>& taken) {
   throw std::logic_error("saf: no completion axis found");
 }
 
+// u1 along the displacement, u2 the first orientation's approach axis orthogonal to it;
+// nullopt where the displacement is too short to give a direction.
+std::optional<Mat3> motion_basis(const ChunkGeometry& g, const SafOptions& options) {
+  const double length = g.displacement.norm();
+  if (g.sigma <= 1e-12 || length <= options.min_displacement * g.sigma) return std::nullopt;
+  const Vec3 u1 = g.displacement / length;
+  Vec3 u2 = g.first_orientation.col(2) - g.first_orientation.col(2).dot(u1) * u1;
+  // Approach axis nearly along the motion: its x axis is then nearly orthogonal to u1.
+  if (u2.norm() < 0.3) u2 = g.first_orientation.col(0) - g.first_orientation.col(0).dot(u1) * u1;
+  u2.normalize();
+  Mat3 basis;
+  basis.col(0) = u1;
+  basis.col(1) = u2;
+  basis.col(2) = u1.cross(u2);
+  return basis;
+}
+
 Mat3 frame_basis(const ChunkGeometry& g, const Mat3& scatter, const SafOptions& options) {
+  if (options.axes == SafAxes::motion) {
+    if (const auto basis = motion_basis(g, options)) return *basis;
+  }
   Eigen::SelfAdjointEigenSolver<Mat3> solver(scatter);
   const Vec3 values = solver.eigenvalues().reverse();           // descending
   const Mat3 vectors = solver.eigenvectors().rowwise().reverse();

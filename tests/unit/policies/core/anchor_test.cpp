@@ -41,6 +41,24 @@ TEST(Anchor, SafShapeFollowsTheObservedPose) {
   EXPECT_LT(max_abs(steps(decoded) - steps(chunk)), 1e-9);
 }
 
+TEST(Anchor, PositionAnchorMovesOnlyTheCentroid) {
+  // U and sigma stay as given; the decoded chunk starts on the observed position and
+  // every waypoint is shifted by the same vector.
+  torch::Generator generator = at::detail::createCPUGenerator(5);
+  const auto chunk = test::curved_chunk(31, generator);
+  const SafResult result = saf(chunk);
+  const auto pose = torch::tensor({{0.1, -0.2, 0.3, 0.4, -1.2, 0.7}}, f64());
+  const SafFrame frame = position_anchored_frame(result.canonical, result.frame, pose);
+  EXPECT_TRUE(torch::equal(frame.basis, result.frame.basis));
+  EXPECT_TRUE(torch::equal(frame.sigma, result.frame.sigma));
+  const auto decoded = decanonicalize(result.canonical, frame).narrow(2, 0, 3);
+  EXPECT_LT(max_abs(decoded.select(1, 0) - pose.narrow(1, 0, 3)), 1e-9);
+  const auto shift = decoded - chunk.narrow(2, 0, 3);
+  EXPECT_LT(max_abs(shift - shift.select(1, 0).unsqueeze(1)), 1e-9);
+  EXPECT_THROW(position_anchored_frame(result.canonical, result.frame, torch::zeros({2, 6}, f64())),
+               std::invalid_argument);
+}
+
 TEST(Anchor, MismatchedShapesAreRefused) {
   const auto chunk = test::straight_chunk(10);
   const auto sigma = torch::ones({1}, f64());

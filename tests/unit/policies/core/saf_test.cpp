@@ -50,6 +50,48 @@ TEST(Saf, CanonicalShapeIsInvariantToRotationTranslationAndScale) {
   }
 }
 
+SafOptions motion_axes() {
+  SafOptions options;
+  options.axes = SafAxes::motion;
+  return options;
+}
+
+TEST(Saf, MotionAxesCanonicalShapeIsInvariantToRotationTranslationAndScale) {
+  torch::Generator generator = at::detail::createCPUGenerator(6);
+  const auto rotations = test::random_rotations(20, generator);
+  for (const auto& [name, chunk] : chunks_of_every_kind()) {
+    const auto reference = saf(chunk, motion_axes()).canonical;
+    for (int64_t i = 0; i < rotations.size(0); ++i) {
+      const double scale = name == "stationary" ? 1.0 : 0.3 + 2.0 * torch::rand({1}, generator, f64()).item<double>();
+      const auto moved = test::transform_chunk(chunk, rotations[i], scale, torch::randn({3}, generator, f64()));
+      expect_same_canonical(saf(moved, motion_axes()).canonical, reference, 1e-5, name + " #" + std::to_string(i));
+    }
+  }
+}
+
+TEST(Saf, MotionAxesPointAlongTheDisplacementWithTheApproachAxisSecond) {
+  torch::Generator generator = at::detail::createCPUGenerator(8);
+  const auto chunk = test::curved_chunk(30, generator);
+  const auto u = saf_frame(chunk, motion_axes()).basis[0];
+  const auto displacement = chunk[0][29].narrow(0, 0, 3) - chunk[0][0].narrow(0, 0, 3);
+  EXPECT_LT(max_abs(u.select(1, 0) - displacement / displacement.norm()), 1e-12);
+  // u2 lies in the plane of u1 and the first orientation's approach axis, on its side.
+  const auto approach = rotvec_to_matrix(chunk.index({Slice(), 0, Slice(3, 6)}))[0].select(1, 2);
+  EXPECT_NEAR(u.select(1, 2).dot(approach).item<double>(), 0.0, 1e-12);
+  EXPECT_GT(u.select(1, 1).dot(approach).item<double>(), 0.0);
+  EXPECT_LT(max_abs(u.matmul(u.transpose(0, 1)) - torch::eye(3, f64())), 1e-12);
+  EXPECT_NEAR(torch::linalg::det(u).item<double>(), 1.0, 1e-12);
+}
+
+TEST(Saf, MotionAxesWithoutADisplacementAreThePrincipalAxes) {
+  // Round a closed circle, or not moving at all: no direction of travel.
+  const auto circle = test::circle_chunk(30);
+  const auto closed_circle = torch::cat({circle, circle.narrow(1, 0, 1)}, 1);
+  for (const auto& chunk : {closed_circle, test::stationary_chunk(30)}) {
+    EXPECT_TRUE(torch::equal(saf_frame(chunk, motion_axes()).basis, saf_frame(chunk).basis));
+  }
+}
+
 TEST(Saf, FrameMovesWithTheChunk) {
   torch::Generator generator = at::detail::createCPUGenerator(9);
   const auto chunk = test::curved_chunk(30, generator);

@@ -16,4 +16,8 @@ namespace gambench::policy_core {
 // canonical: (B, T, 7), sigma: (B), pose: (B, 6) position and rotation vector; float64.
 SafFrame anchored_frame(const torch::Tensor& canonical, const torch::Tensor& sigma, const torch::Tensor& pose);
 
+// The predicted frame with only mu replaced, mu = p_ee - sigma U p_c0: U and sigma as
+// predicted, canonical waypoint 0 on the observed position. Its rotation is not pinned.
+SafFrame position_anchored_frame(const torch::Tensor& canonical, const SafFrame& predicted, const torch::Tensor& pose);
+
 }  // namespace gambench::policy_core

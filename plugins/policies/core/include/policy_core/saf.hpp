@@ -16,12 +16,23 @@ inline constexpr int64_t kContinuousWaypointDims = 10;
 torch::Tensor to_continuous_waypoints(const torch::Tensor& chunks);
 torch::Tensor from_continuous_waypoints(const torch::Tensor& chunks);
 
+// How the basis U is chosen. principal: the paper's, principal axes of the positions.
+// motion: u1 along the chunk's displacement (last minus first position), u2 the first
+// orientation's approach (z) axis made orthogonal to u1. The principal axes swap where
+// eigenvalues cross, so a regressed U averages branches; the displacement direction
+// varies smoothly with the scene wherever the chunk goes somewhere.
+enum class SafAxes { principal, motion };
+
 struct SafOptions {
   // Floor of sigma (metres): a stationary chunk (the gripper closing) would divide by 0.
   double sigma_floor = 1e-3;
   // Two eigenvalues closer than this fraction of the largest count as equal: the
   // eigenvectors are then not unique and the completion rules below decide the frame.
   double eigen_gap = 1e-6;
+  SafAxes axes = SafAxes::principal;
+  // motion axes: a displacement shorter than this fraction of the chunk's RMS spread
+  // (a stationary or out-and-back chunk) has no direction; the principal rules decide.
+  double min_displacement = 0.1;
 };
 
 struct SafFrame {
@@ -43,6 +54,8 @@ struct SafResult {
 //  - where eigenvalues coincide (straight, planar-isotropic or stationary chunks) the
 //    free axes are completed from, in order, the chunk's displacement, its first
 //    point and the axes of its first orientation, projected onto the free subspace.
+// With SafAxes::motion, u1 and u2 come from the displacement and the first orientation
+// instead (its x axis where the approach axis is within ~17 degrees of u1).
 // None of these rules look at the world axes, so the canonical shape stays invariant.
 SafFrame saf_frame(const torch::Tensor& chunks, const SafOptions& options = {});  // (B, T, 7)
 
