@@ -118,7 +118,8 @@ TEST_F(GamPolicies, EverySafDecodingGivesFiniteChunksOfTheSameLength) {
   const ActionChunk reference = act(*trained("gam"), 3);
   for (const std::vector<std::string>& sets :
        std::vector<std::vector<std::string>>{{"saf.anchor=none"}, {"saf.anchor=position"}, {"saf.axes=motion"},
-                                             {"saf.axes=motion", "saf.anchor=position"}}) {
+                                             {"saf.axes=motion", "saf.anchor=position"},
+                                             {"saf.zpose=flow", "saf.anchor=none"}, {"saf.zpose=flow"}}) {
     const ActionChunk chunk = act(*trained("gam", sets), 3);
     ASSERT_EQ(chunk.size(), reference.size()) << sets.back();
     for (const Action& action : chunk) {
@@ -141,6 +142,19 @@ TEST_F(GamPolicies, SameSeedsGiveIdenticalActionsAndSaveLoadKeepsThem) {
   auto loaded = std::move(registry_.create_policy("gam")).value();
   loaded->load(dir.string());
   expect_same(chunk, act(*loaded, 7));
+  fs::remove_all(dir);
+}
+
+TEST_F(GamPolicies, FlowDrawnZposeSurvivesSaveLoad) {
+  // The executor has one row more (z_pose) and the loaded model must rebuild it so.
+  auto a = trained("gam", {"saf.zpose=flow", "saf.anchor=none"});
+  const ActionChunk chunk = act(*a, 5);
+  const fs::path dir = fs::temp_directory_path() / "gambench_gam_zflow_ckpt";
+  fs::remove_all(dir);
+  a->save(dir.string());
+  auto loaded = std::move(registry_.create_policy("gam")).value();
+  loaded->load(dir.string());
+  expect_same(chunk, act(*loaded, 5));
   fs::remove_all(dir);
 }
 

@@ -39,6 +39,13 @@ struct GamPolicy::Model {
   // Waypoints per chunk: the horizon, after the observed pose when anchored.
   int64_t chunk_length() const { return config.integer("horizon") + (anchored() ? 1 : 0); }
 
+  // z_pose drawn by the executor's flow as one more row after the shape's waypoints
+  // (z_pose and a continuous waypoint are both 10-D), jointly with the shape, instead
+  // of regressed by the Modulation head: a regressed frame averages the frames of
+  // different modes (speeds, lift heights, grasp sides) that the flow keeps apart.
+  bool zpose_in_flow() const { return saf && config.string("saf.zpose") == "flow"; }
+  int64_t executor_rows() const { return chunk_length() + (zpose_in_flow() ? 1 : 0); }
+
   Model(const Config& c, bool rgb, bool use_saf)
       : config(c), saf(use_saf), anchor(use_saf ? c.string("saf.anchor") : "none") {
     const int64_t width = c.integer("model.width");
@@ -54,7 +61,7 @@ struct GamPolicy::Model {
                                         .learning_rate = c.real("tokenizer.learning_rate")});
     planner = Planner(PlannerOptions{width, c.integer("model.heads"), c.integer("model.trunk_layers"),
                                      c.integer("tokenizer.levels"), c.integer("tokenizer.codebook_size"), rgb});
-    executor = Executor(ExecutorOptions{chunk_length(), width, c.integer("model.heads"),
+    executor = Executor(ExecutorOptions{executor_rows(), width, c.integer("model.heads"),
                                         c.integer("model.executor_blocks"), width});
   }
 };
@@ -109,6 +116,9 @@ ConfigSchema GamPolicy::config_schema() const {
                   "chunks start with the observed end-effector pose, and decoding puts canonical waypoint 0 on it: "
                   "pose takes U from that waypoint's orientation and sigma from the Modulation head; position takes "
                   "U and sigma from the head and only mu from the pose; none decodes with the head's mu, U and sigma");
+    schema.choice("saf.zpose", "head", {"head", "flow"},
+                  "where decoding takes z_pose from: the Modulation head's regression (the paper's), or flow: the "
+                  "executor draws it jointly with the shape, as one more row of its output (the head still trains)");
     schema.choice("saf.axes", "principal", {"principal", "motion"},
                   "SAF basis U: principal axes of the positions (the paper's), or motion: u1 along the chunk's "
                   "displacement and u2 its first orientation's approach axis");
@@ -156,6 +166,9 @@ TrainSummary GamPolicy::train(const Dataset& data, const Config& config, Progres
   // Stage 1: the tokenizer, whose codes label every sample.
   const TokenizerMetrics tokens = train_tokenizer(model->tokenizer, x1_all, seed, progress);
   const auto codes_all = model->tokenizer->codes(x1_all);
+  const int64_t shape_rows = model->chunk_length();
+  // What the executor's flow generates: the shape, then z_pose where it is drawn there.
+  const auto flow_all = model->zpose_in_flow() ? torch::cat({x1_all, z_pose_all.unsqueeze(1)}, 1) : x1_all;
 
   // Stage 2: planner and executor, jointly.
   std::vector<torch::Tensor> trunk_parameters = model->planner->parameters();
@@ -181,7 +194,7 @@ TrainSummary GamPolicy::train(const Dataset& data, const Config& config, Progres
                        learning_rate_factor(step, steps, config.integer("train.warmup"), config.real("train.cosine_floor")));
     const auto index = torch::randint(samples.observations.size(), {batch}, generator, torch::kLong);
     const auto codes = codes_all.index_select(0, index);
-    const auto x1 = x1_all.index_select(0, index);
+    const auto x1 = flow_all.index_select(0, index);
     const ObservationTensors observations = samples.observations.rows(index);
     auto given_codes = codes;
     if (planned_code_rate > 0) {
@@ -212,11 +225,14 @@ TrainSummary GamPolicy::train(const Dataset& data, const Config& config, Progres
     const auto x_t = (1 - tt) * x0 + tt * x1;
     const auto velocity = model->executor->forward(x_t, t, plan.h_intent);
     const auto estimate = x_t + (1 - tt) * velocity;  // the executor's current x1
-    const auto target = variant_.alp ? alp_target(x1, estimate) : x1;
+    // ALP and L_vel concern the waypoints only, not a z_pose row.
+    const auto shape_x1 = x1.narrow(1, 0, shape_rows), shape_estimate = estimate.narrow(1, 0, shape_rows);
+    auto target = variant_.alp ? alp_target(shape_x1, shape_estimate) : shape_x1;
+    if (model->zpose_in_flow()) target = torch::cat({target, x1.narrow(1, shape_rows, 1)}, 1);
     const auto flow = torch::mse_loss(velocity, target - x0);
     loss = loss + flow;
     if (vel_loss) {
-      const auto vel = velocity_loss(estimate, x1);
+      const auto vel = velocity_loss(shape_estimate, shape_x1);
       loss = loss + lambda_vel * vel;
       vel_value = vel.item<double>();
     }
@@ -316,11 +332,13 @@ ActionChunk GamPolicy::act(const Observation& observation) {
                                 std::to_string(observation.rgb.width) + "x" + std::to_string(observation.rgb.height));
   }
   const PlannerOutput plan = model_->planner->plan(observation_tensors({&observation}, rgb));
-  const auto noise = torch::randn({1, model_->chunk_length(), kContinuousWaypointDims}, model_->noise, torch::kFloat32);
+  const auto noise = torch::randn({1, model_->executor_rows(), kContinuousWaypointDims}, model_->noise, torch::kFloat32);
   const auto x1 = model_->executor->sample(noise, plan.h_intent, model_->config.integer("inference.flow_steps"));
-  auto chunk = from_continuous_waypoints(model_->shape.invert(x1).to(torch::kFloat64));
+  const int64_t shape_rows = model_->chunk_length();
+  auto chunk = from_continuous_waypoints(model_->shape.invert(x1.narrow(1, 0, shape_rows)).to(torch::kFloat64));
   if (variant_.saf) {
-    const SafFrame predicted = zpose_to_frame(model_->z_pose.invert(plan.z_pose).to(torch::kFloat64));
+    const auto z_pose = model_->zpose_in_flow() ? x1.select(1, shape_rows) : plan.z_pose;
+    const SafFrame predicted = zpose_to_frame(model_->z_pose.invert(z_pose).to(torch::kFloat64));
     if (model_->anchored()) {
       const Pose& ee = observation.proprio.end_effector;
       const auto pose = torch::tensor({ee.position[0], ee.position[1], ee.position[2], ee.rotation[0],
