@@ -31,6 +31,12 @@ CommandRun run(const std::string& arguments) {
 
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
+// A temporary path of the running test's own: ctest runs tests as parallel processes.
+fs::path test_temp_path(const std::string& stem) {
+  const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
+  return fs::temp_directory_path() / (stem + "_" + test->test_suite_name() + "_" + test->name());
+}
+
 TEST(Cli, NoSubcommandIsAUsageError) {
   const CommandRun r = run("");
   EXPECT_EQ(r.exit_code, 2);
@@ -64,7 +70,7 @@ TEST(Cli, PluginsJsonListsLoadedPlugins) {
 class CliCheck : public ::testing::Test {
  protected:
   fs::path write(const std::string& text) {
-    const fs::path path = fs::temp_directory_path() / "gambench_cli_check.toml";
+    const fs::path path = test_temp_path("gambench_cli_check").replace_extension(".toml");
     std::ofstream(path) << text;
     return path;
   }
@@ -136,7 +142,7 @@ std::vector<std::vector<double>> read_rows(const fs::path& path) {
 class CliSaf : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / "gambench_cli_saf";
+    dir_ = test_temp_path("gambench_cli_saf");
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
