@@ -4,7 +4,6 @@
 // the first `execute_steps` of each chunk.
 #include <filesystem>
 #include <gambench/plugin.hpp>
-#include <random>
 
 #include "policy_core/observation_encoder.hpp"
 #include "policy_core/samples.hpp"
@@ -47,23 +46,9 @@ class RegressionPolicy final : public Policy {
   }
 
   TrainSummary train(const Dataset& data, const Config& config, Progress& progress) override {
-    check_common_keys(config);
+    const std::uint64_t seed = begin_training(config);
     const bool rgb = config.string("observation") == "rgb";
-    torch::set_num_threads(static_cast<int>(config.integer("train.threads")));
-    const auto seed = static_cast<std::uint64_t>(config.integer("train.seed"));
-    torch::manual_seed(seed);
-    std::mt19937_64 rng(seed);
-    SampleSet samples;
-    try {
-      samples = build_samples(data,
-                              {.horizon = static_cast<int>(config.integer("horizon")),
-                               .jitter_delta = config.real("train.speed_jitter"),
-                               .with_images = rgb},
-                              rng);
-    } catch (const std::invalid_argument& e) {
-      if (rgb) throw ConfigError("observation", std::string("rgb observations need frames in every demo: ") + e.what());
-      throw;
-    }
+    const SampleSet samples = training_samples(data, config, false, seed);
     config_ = config;
     data_key_ = data.key;
     image_size_ = rgb ? static_cast<int>(samples.observations.images.size(1)) : 0;

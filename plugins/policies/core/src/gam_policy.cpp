@@ -1,7 +1,6 @@
 #include "policy_core/gam_policy.hpp"
 
 #include <filesystem>
-#include <random>
 
 #include "policy_core/alp.hpp"
 #include "policy_core/anchor.hpp"
@@ -127,26 +126,12 @@ ConfigSchema GamPolicy::config_schema() const {
 }
 
 TrainSummary GamPolicy::train(const Dataset& data, const Config& config, Progress& progress) {
-  check_common_keys(config);
+  const std::uint64_t seed = begin_training(config);
   const bool rgb = config.string("observation") == "rgb";
-  torch::set_num_threads(static_cast<int>(config.integer("train.threads")));
-  const auto seed = static_cast<std::uint64_t>(config.integer("train.seed"));
-  torch::manual_seed(seed);
-  std::mt19937_64 rng(seed);
   const auto horizon = config.integer("horizon");
+  // Building the model draws torch's randomness; the samples draw none of it.
   auto model = std::make_unique<Model>(config, rgb, variant_.saf);
-  SampleSet samples;
-  try {
-    samples = build_samples(data,
-                            {.horizon = static_cast<int>(horizon),
-                             .jitter_delta = config.real("train.speed_jitter"),
-                             .with_images = rgb,
-                             .start_at_observed_pose = model->anchored()},
-                            rng);
-  } catch (const std::invalid_argument& e) {
-    if (rgb) throw ConfigError("observation", std::string("rgb observations need frames in every demo: ") + e.what());
-    throw;
-  }
+  const SampleSet samples = training_samples(data, config, model->anchored(), seed);
   model->data_key = data.key;
   if (rgb) model->image_size = samples.observations.images.size(1);
   model->planner->encoder->fit_normalization(samples.observations);

@@ -6,6 +6,30 @@
 
 namespace gambench::policy_core {
 
+std::uint64_t begin_training(const Config& config) {
+  check_common_keys(config);
+  torch::set_num_threads(static_cast<int>(config.integer("train.threads")));
+  const auto seed = static_cast<std::uint64_t>(config.integer("train.seed"));
+  torch::manual_seed(seed);
+  return seed;
+}
+
+SampleSet training_samples(const Dataset& data, const Config& config, bool start_at_observed_pose, std::uint64_t seed) {
+  const bool rgb = config.string("observation") == "rgb";
+  std::mt19937_64 rng(seed);
+  try {
+    return build_samples(data,
+                         {.horizon = static_cast<int>(config.integer("horizon")),
+                          .jitter_delta = config.real("train.speed_jitter"),
+                          .with_images = rgb,
+                          .start_at_observed_pose = start_at_observed_pose},
+                         rng);
+  } catch (const std::invalid_argument& e) {
+    if (rgb) throw ConfigError("observation", std::string("rgb observations need frames in every demo: ") + e.what());
+    throw;
+  }
+}
+
 void add_common_keys(ConfigSchema& schema, int64_t default_steps, int64_t default_batch) {
   schema.integer("horizon", 30, 2.0, 200.0, "waypoints per predicted chunk (T)");
   schema.integer("execute_steps", 5, 1.0, 200.0, "actions executed from each chunk before replanning");

@@ -10,6 +10,7 @@
 #include <torch/torch.h>
 
 #include "policy_core/checkpoint.hpp"
+#include "policy_core/samples.hpp"
 
 namespace gambench::policy_core {
 
@@ -20,6 +21,15 @@ void add_common_keys(ConfigSchema& schema, int64_t default_steps, int64_t defaul
 
 // Rules across keys (execute_steps <= horizon); throws ConfigError naming the key.
 void check_common_keys(const Config& config);
+
+// The start of every policy's train(): the rules across keys checked, torch's thread
+// count and global seed set from the config. Returns train.seed.
+std::uint64_t begin_training(const Config& config);
+
+// The training samples of the config's horizon, speed jitter and observation mode,
+// jittered by a generator seeded with `seed`. In rgb mode a demo without frames is a
+// ConfigError on "observation".
+SampleSet training_samples(const Dataset& data, const Config& config, bool start_at_observed_pose, std::uint64_t seed);
 
 // Linear warm-up to 1, then cosine decay to `floor` (fractions of the peak rate).
 double learning_rate_factor(int64_t step, int64_t steps, int64_t warmup, double floor);
