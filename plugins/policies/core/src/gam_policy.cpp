@@ -183,13 +183,14 @@ TrainSummary GamPolicy::train(const Dataset& data, const Config& config, Progres
     const ObservationTensors observations = samples.observations.rows(index);
     auto given_codes = codes;
     if (planned_code_rate > 0) {
-      torch::Tensor planned;
-      {
+      // Only the sampled rows need the planner's own codes (rows are independent: no
+      // batch statistics, no dropout), so the no-grad pass runs on those alone.
+      const auto rows = torch::rand({batch}, generator, torch::kFloat32).lt(planned_code_rate).nonzero().squeeze(1);
+      if (rows.numel() > 0) {
         torch::NoGradGuard no_grad;
-        planned = model->planner->forward(observations, codes).logits.argmax(2);
+        const auto planned = model->planner->forward(observations.rows(rows), codes.index_select(0, rows)).logits.argmax(2);
+        given_codes = codes.index_copy(0, rows, planned);
       }
-      const auto use_planned = torch::rand({batch, 1}, generator, torch::kFloat32).lt(planned_code_rate);
-      given_codes = torch::where(use_planned, planned, codes);
     }
     // The cross-entropy always targets the tokenizer's codes; the prefix it is
     // conditioned on, and h_intent, come from the mixed codes.
