@@ -45,12 +45,16 @@ if echo "$rows" | grep -qE '\((0)\)|missing'; then echo "a cell has n = 0:"; ech
 [ "$(echo "$rows" | grep -oE '\([0-9]+\)' | wc -l)" = 25 ] || { echo "expected 25 cells with a trial count"; exit 1; }
 grep -q "Paired exact McNemar" "$table" || { echo "no McNemar table"; exit 1; }
 
-# Second call: every cell comes from the cache, nothing is trained or collected.
+# Second call: every cell comes from the cache, nothing is trained or collected; a
+# cell file of another plan leaves the results directory.
+echo '{}' > "$work/results/ablation-smoke/cells/gam-s9-0000000000000000.json"
 "$gambench" run "$experiment" --smoke --jobs 2 --cache "$work/cache" --results "$work/results" \
   > "$work/second.out" 2> "$work/second.err"
 grep -q "5/5 cells already finished (cache)" "$work/second.err" || { cat "$work/second.err"; exit 1; }
 if grep -q "collecting" "$work/second.err"; then echo "second run collected demos again"; exit 1; fi
 cmp <(sed '/^Commit/d' "$table") <(sed '/^Commit/d' "$work/results/ablation-smoke/table.md")
+[ ! -e "$work/results/ablation-smoke/cells/gam-s9-0000000000000000.json" ] || { echo "a stale cell stayed"; exit 1; }
+[ "$(ls "$work/results/ablation-smoke/cells" | wc -l)" = 5 ] || { echo "expected the 5 planned cells"; exit 1; }
 
 # report rebuilds the same table from the results directory alone.
 cp "$table" "$work/table.before"

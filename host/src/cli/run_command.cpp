@@ -4,6 +4,7 @@
 // directory alone.
 #include <chrono>
 #include <iostream>
+#include <set>
 #include <thread>
 #include <unistd.h>
 
@@ -177,10 +178,17 @@ int run_pipeline(const GlobalOptions& global, const PipelineOptions& options) {
 
   // 3. Results: the experiment's description, its finished cells, and the tables.
   fs::create_directories(plan.results / "cells");
+  std::set<fs::path> planned;
   for (const auto& cell : plan.cells) {
+    planned.insert(cell.result.filename());
     if (fs::exists(cell.result)) {
       fs::copy_file(cell.result, plan.results / "cells" / cell.result.filename(), fs::copy_options::overwrite_existing);
     }
+  }
+  // Cells of an earlier plan (another scale or config) do not belong with these tables;
+  // the cache still holds them.
+  for (const auto& entry : fs::directory_iterator(plan.results / "cells")) {
+    if (entry.path().extension() == ".json" && !planned.contains(entry.path().filename())) fs::remove(entry.path());
   }
   nlohmann::json description = host::experiment_description(plan);
   description["run_wall_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
