@@ -157,7 +157,13 @@ int run_pipeline(const GlobalOptions& global, const PipelineOptions& options) {
                            " done";
         if (!running.empty()) {
           line += ", running:";
-          for (const auto& name : running) line += " " + name;
+          for (const auto& name : running) {
+            line += " " + name;
+            for (const auto& job : cells) {
+              const std::string progress = job.name == name ? host::progress_of(job.log) : "";
+              if (!progress.empty()) line += " (" + progress + ")";
+            }
+          }
         }
         if (!done.empty() && remaining > 0) {
           line += ", eta " + minutes(busy / done.size() * remaining / std::max(options.jobs, 1));

@@ -1,11 +1,14 @@
 #include "core/job_pool.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <deque>
 #include <fcntl.h>
 #include <fstream>
+#include <iterator>
 #include <map>
+#include <regex>
 #include <stdexcept>
 #include <sys/wait.h>
 #include <thread>
@@ -101,6 +104,22 @@ std::vector<JobResult> run_jobs(const std::vector<Job>& jobs, int parallel,
   ::sigaction(SIGINT, &old_int, nullptr);
   ::sigaction(SIGTERM, &old_term, nullptr);
   return finished;
+}
+
+std::string progress_of(const std::filesystem::path& log) {
+  std::ifstream in(log, std::ios::binary | std::ios::ate);
+  if (!in) return {};
+  // Only the end of the file: a log grows to thousands of lines.
+  const std::streamoff size = in.tellg(), window = 4096;
+  in.seekg(std::max<std::streamoff>(0, size - window));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
+  const auto line_break = text.find_last_of("\n\r");
+  const std::string line = line_break == std::string::npos ? text : text.substr(line_break + 1);
+  static const std::regex report(R"(^(\S+) (\d+)/(\d+)\b.*?(, eta [^,|]+)?$)");
+  std::smatch m;
+  if (!std::regex_match(line, m, report)) return {};
+  return m[1].str() + " " + m[2].str() + "/" + m[3].str() + m[4].str();
 }
 
 std::string tail_of(const std::filesystem::path& file, int lines) {

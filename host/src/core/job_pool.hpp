@@ -28,6 +28,11 @@ std::vector<JobResult> run_jobs(const std::vector<Job>& jobs, int parallel,
                                 const std::function<void(const std::vector<JobResult>& finished,
                                                          const std::vector<std::string>& running)>& status);
 
+// Where a running job is, from the last line of its log when that line is a progress
+// report ("policy 1400/3000 cls 3.9 ... | 72 samples/s, eta 1463 s"): "policy
+// 1400/3000, eta 1463 s". Empty when the last line is anything else.
+std::string progress_of(const std::filesystem::path& log);
+
 // The last `lines` lines of a text file (for a failed job's log).
 std::string tail_of(const std::filesystem::path& file, int lines);
 
