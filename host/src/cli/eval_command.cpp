@@ -149,7 +149,7 @@ int evaluate(const GlobalOptions& options, const EvalOptions& eval) {
   request.task_overrides = eval.task_overrides;
   std::int64_t running_success = 0;
   std::optional<TraceWriter> trace;
-  std::function<void(std::size_t, const EpisodeSpec&, const host::PolicyStep&)> on_step;
+  host::EvaluationStepObserver on_step;
   if (!eval.trace.empty()) {
     trace.emplace(eval.trace);
     on_step = [&](std::size_t episode, const EpisodeSpec& spec, const host::PolicyStep& step) {

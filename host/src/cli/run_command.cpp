@@ -2,6 +2,7 @@
 // the missing demo sets and runs the missing cells as child processes of
 // `gambench cell`, then writes the tables; `report` rebuilds them from a results
 // directory alone.
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <set>
@@ -159,10 +160,9 @@ int run_pipeline(const GlobalOptions& global, const PipelineOptions& options) {
           line += ", running:";
           for (const auto& name : running) {
             line += " " + name;
-            for (const auto& job : cells) {
-              const std::string progress = job.name == name ? host::progress_of(job.log) : "";
-              if (!progress.empty()) line += " (" + progress + ")";
-            }
+            const auto job = std::find_if(cells.begin(), cells.end(), [&](const host::Job& j) { return j.name == name; });
+            const std::string progress = job == cells.end() ? "" : host::progress_of(job->log);
+            if (!progress.empty()) line += " (" + progress + ")";
           }
         }
         if (!done.empty() && remaining > 0) {

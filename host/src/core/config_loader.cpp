@@ -243,6 +243,11 @@ static std::string trimmed(const std::string& text) {
   return first == std::string::npos ? std::string() : text.substr(first, last - first + 1);
 }
 
+// The key of a "key=value" assignment, trimmed; the whole text trimmed without '='.
+static std::string override_key(const std::string& assignment) {
+  return trimmed(assignment.substr(0, assignment.find('=')));
+}
+
 // The same entries in the schema's order, so dumps and hashes do not depend on the
 // order of a file or of --set options.
 static Config in_schema_order(const Config& config, const ConfigSchema& schema) {
@@ -280,7 +285,7 @@ void apply_override(Config& config, const ConfigSchema& schema, const std::strin
     diagnostics.push_back({location, "expected key=value"});
     return;
   }
-  const std::string name = trimmed(assignment.substr(0, eq));
+  const std::string name = override_key(assignment);
   const std::string value_text = trimmed(assignment.substr(eq + 1));
   const ConfigKeySpec* spec = schema.find(name);
   if (spec == nullptr) {
@@ -312,10 +317,7 @@ Config build_config(const ConfigSchema& schema, const std::filesystem::path& fil
   std::vector<ConfigDiagnostic> diagnostics;
   // A required key may come from --set alone; a malformed assignment is reported below.
   std::set<std::string> supplied;
-  for (const auto& assignment : overrides) {
-    const auto eq = assignment.find('=');
-    if (eq != std::string::npos) supplied.insert(trimmed(assignment.substr(0, eq)));
-  }
+  for (const auto& assignment : overrides) supplied.insert(override_key(assignment));
   Config config = file.empty() ? defaults_of(schema, location, subject, diagnostics, supplied)
                                : validate_table(parse_toml_file(file), schema, file.string() + ":1:1", subject,
                                                 diagnostics, supplied);

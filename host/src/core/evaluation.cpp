@@ -45,7 +45,7 @@ std::string shift_name(const Shift& shift) {
 std::vector<EpisodeRecord> evaluate_policy(
     const PluginRegistry& plugins, Policy& policy, const EvaluationRequest& request,
     const std::function<void(const EpisodeRecord&, std::size_t, std::size_t)>& on_episode,
-    const std::function<void(std::size_t, const EpisodeSpec&, const PolicyStep&)>& on_step) {
+    const EvaluationStepObserver& on_step) {
   std::vector<std::string> overrides;
   if (policy.observed_image_size() > 0) overrides.push_back("image_size=" + std::to_string(policy.observed_image_size()));
   overrides.insert(overrides.end(), request.task_overrides.begin(), request.task_overrides.end());

@@ -34,10 +34,11 @@ struct EpisodeRecord {
 // The task renders frames at the policy's observed_image_size(). on_episode sees each
 // finished episode with the count done so far and the total; on_step every action of
 // episode number `episode` (its index in the result) before it is executed.
+using EvaluationStepObserver = std::function<void(std::size_t episode, const EpisodeSpec&, const PolicyStep&)>;
 std::vector<EpisodeRecord> evaluate_policy(
     const PluginRegistry& plugins, Policy& policy, const EvaluationRequest& request,
     const std::function<void(const EpisodeRecord&, std::size_t done, std::size_t total)>& on_episode = {},
-    const std::function<void(std::size_t episode, const EpisodeSpec&, const PolicyStep&)>& on_step = {});
+    const EvaluationStepObserver& on_step = {});
 
 nlohmann::json to_json(const EpisodeRecord& record);
 

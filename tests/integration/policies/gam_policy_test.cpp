@@ -68,6 +68,17 @@ class GamPolicies : public ::testing::Test {
       EXPECT_EQ(a[i].gripper, b[i].gripper);
     }
   }
+  // A fresh `name` plugin loaded from what `policy` saved in a temporary folder.
+  static std::shared_ptr<Policy> saved_and_loaded(const Policy& policy, const std::string& name,
+                                                  const std::string& folder) {
+    const fs::path dir = fs::temp_directory_path() / folder;
+    fs::remove_all(dir);
+    policy.save(dir.string());
+    auto loaded = std::move(registry_.create_policy(name)).value();
+    loaded->load(dir.string());
+    fs::remove_all(dir);
+    return loaded;
+  }
   static ActionChunk act(Policy& policy, std::uint64_t episode_seed) {
     policy.reset({"stack_block", data_.demos[0].instruction, episode_seed, 5.0, 60});
     return policy.act(data_.demos[0].observations[2]);
@@ -136,26 +147,14 @@ TEST_F(GamPolicies, SameSeedsGiveIdenticalActionsAndSaveLoadKeepsThem) {
   expect_same(chunk, act(*b, 7));
   expect_same(chunk, act(*a, 7));  // reset() restarts the episode's noise
 
-  const fs::path dir = fs::temp_directory_path() / "gambench_gam_ckpt";
-  fs::remove_all(dir);
-  a->save(dir.string());
-  auto loaded = std::move(registry_.create_policy("gam")).value();
-  loaded->load(dir.string());
-  expect_same(chunk, act(*loaded, 7));
-  fs::remove_all(dir);
+  expect_same(chunk, act(*saved_and_loaded(*a, "gam", "gambench_gam_ckpt"), 7));
 }
 
 TEST_F(GamPolicies, FlowDrawnZposeSurvivesSaveLoad) {
   // The executor has one row more (z_pose) and the loaded model must rebuild it so.
   auto a = trained("gam", {"saf.zpose=flow", "saf.anchor=none"});
   const ActionChunk chunk = act(*a, 5);
-  const fs::path dir = fs::temp_directory_path() / "gambench_gam_zflow_ckpt";
-  fs::remove_all(dir);
-  a->save(dir.string());
-  auto loaded = std::move(registry_.create_policy("gam")).value();
-  loaded->load(dir.string());
-  expect_same(chunk, act(*loaded, 5));
-  fs::remove_all(dir);
+  expect_same(chunk, act(*saved_and_loaded(*a, "gam", "gambench_gam_zflow_ckpt"), 5));
 }
 
 TEST_F(GamPolicies, EpisodeSeedDrivesTheFlowNoise) {
