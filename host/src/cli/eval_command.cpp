@@ -98,30 +98,60 @@ double angle_between(const Vec3& a, const Vec3& b) {
 // Open loop on demonstrations: the policy's chunk at every 5th demo step against the
 // demo's own next actions. A policy that cannot reproduce its training data here will
 // not do so in closed loop either.
-int offline(Policy& policy, const EvalOptions& eval) {
-  const Dataset data = host::read_demo_file(eval.offline);
+// Open-loop errors of one group of executed actions.
+struct OpenLoopErrors {
   double position = 0, rotation = 0, gripper = 0;
   std::int64_t count = 0;
+
+  void add(const Action& predicted, const Action& demonstrated) {
+    position += std::sqrt(std::pow(predicted.position[0] - demonstrated.position[0], 2) +
+                          std::pow(predicted.position[1] - demonstrated.position[1], 2) +
+                          std::pow(predicted.position[2] - demonstrated.position[2], 2));
+    rotation += angle_between(predicted.rotation, demonstrated.rotation);
+    gripper += std::abs(predicted.gripper - demonstrated.gripper);
+    ++count;
+  }
+  std::vector<std::string> row(std::string label) const {
+    const auto mean = [&](double sum, double scale) { return host::format_fixed(scale * sum / static_cast<double>(count), 2); };
+    return {std::move(label), std::to_string(count), mean(position, 100.0), mean(rotation, 1.0), mean(gripper, 1.0)};
+  }
+};
+
+// Open loop on the demos: the policy acts on each demo's recorded observations every
+// execute-steps and its executed actions are compared with the demo's. The table splits
+// the errors by the step the chunk starts at, since the first chunks, taken from the
+// initial scene, decide where a closed-loop rollout goes.
+int offline(Policy& policy, const EvalOptions& eval) {
+  const Dataset data = host::read_demo_file(eval.offline);
+  OpenLoopErrors all;
+  std::vector<OpenLoopErrors> by_start;  // indexed by replan number
   for (const auto& demo : data.demos) {
     policy.reset({demo.task, demo.instruction, demo.spec.seed, demo.control_hz, 0});
-    for (std::size_t t = 0; t < demo.observations.size(); t += 5) {
+    std::size_t replan = 0;
+    for (std::size_t t = 0; t < demo.observations.size();) {
       const ActionChunk chunk = policy.act(demo.observations[t]);
+      if (chunk.empty()) throw std::runtime_error("policy '" + eval.policy + "' returned an empty chunk");
+      if (by_start.size() <= replan) by_start.resize(replan + 1);
       for (std::size_t i = 0; i < chunk.size() && t + i < demo.actions.size(); ++i) {
-        const Action& a = chunk[i];
-        const Action& d = demo.actions[t + i];
-        position += std::sqrt(std::pow(a.position[0] - d.position[0], 2) + std::pow(a.position[1] - d.position[1], 2) +
-                              std::pow(a.position[2] - d.position[2], 2));
-        rotation += angle_between(a.rotation, d.rotation);
-        gripper += std::abs(a.gripper - d.gripper);
-        ++count;
+        all.add(chunk[i], demo.actions[t + i]);
+        by_start[replan].add(chunk[i], demo.actions[t + i]);
       }
+      t += chunk.size();
+      ++replan;
     }
   }
-  if (count == 0) throw std::runtime_error(eval.offline.string() + ": no demonstration steps");
+  if (all.count == 0) throw std::runtime_error(eval.offline.string() + ": no demonstration steps");
   std::cout << "Policy '" << eval.policy << "' open loop on " << data.demos.size() << " demos of "
-            << eval.offline.string() << " (" << count << " actions): mean position error "
-            << 100.0 * position / count << " cm, rotation error " << rotation / count << " deg, gripper error "
-            << gripper / count << "\n";
+            << eval.offline.string() << " (" << all.count << " actions): mean position error "
+            << host::format_fixed(100.0 * all.position / static_cast<double>(all.count), 2) << " cm, rotation error "
+            << host::format_fixed(all.rotation / static_cast<double>(all.count), 2) << " deg, gripper error "
+            << host::format_fixed(all.gripper / static_cast<double>(all.count), 3) << "\n";
+  TextColumns table({"CHUNK", "ACTIONS", "POSITION cm", "ROTATION deg", "GRIPPER"});
+  for (std::size_t replan = 0; replan < by_start.size(); ++replan) {
+    if (by_start[replan].count > 0) table.add(by_start[replan].row(std::to_string(replan)));
+  }
+  table.add(all.row("all"));
+  std::cout << table.render();
   return kExitOk;
 }
 

@@ -45,12 +45,6 @@ struct Row {
   int cells = 0;
 };
 
-std::string fixed(double value, int digits) {
-  char text[32];
-  std::snprintf(text, sizeof(text), "%.*f", digits, value);
-  return text;
-}
-
 std::string p_value(double p) {
   char text[32];
   std::snprintf(text, sizeof(text), p < 0.001 ? "%.1e" : "%.3f", p);
@@ -205,8 +199,8 @@ ReportSummary write_report(const fs::path& results_dir, const std::string& comma
   timing.header = {"Variant", "cells", "train wall s (mean)", "eval wall s (mean)"};
   for (const auto& row : rows) {
     timing.rows.push_back({row.label, std::to_string(row.cells),
-                           row.cells ? fixed(row.train_seconds / row.cells, 0) : "-",
-                           row.cells ? fixed(row.eval_seconds / row.cells, 0) : "-"});
+                           row.cells ? format_fixed(row.train_seconds / row.cells, 0) : "-",
+                           row.cells ? format_fixed(row.eval_seconds / row.cells, 0) : "-"});
   }
 
   std::ostringstream md;
@@ -256,11 +250,11 @@ ReportSummary write_report(const fs::path& results_dir, const std::string& comma
       const Counts& k = rows[r].counts[c];
       const Interval w = wilson_interval(k.success, k.n);
       csv.rows.push_back({rows[r].id, rows[r].label, columns[c].task, columns[c].shift, std::to_string(k.n),
-                          std::to_string(k.success), k.n ? fixed(100.0 * k.success / k.n, 2) : "",
-                          k.n ? fixed(100.0 * w.low, 2) : "", k.n ? fixed(100.0 * w.high, 2) : "",
-                          std::to_string(k.grasp), k.n ? fixed(100.0 * k.grasp / k.n, 2) : "",
+                          std::to_string(k.success), k.n ? format_fixed(100.0 * k.success / k.n, 2) : "",
+                          k.n ? format_fixed(100.0 * w.low, 2) : "", k.n ? format_fixed(100.0 * w.high, 2) : "",
+                          std::to_string(k.grasp), k.n ? format_fixed(100.0 * k.grasp / k.n, 2) : "",
                           std::to_string(k.strict),
-                          p_values[r][c].is_null() ? "" : fixed(p_values[r][c]["p"].get<double>(), 6)});
+                          p_values[r][c].is_null() ? "" : format_fixed(p_values[r][c]["p"].get<double>(), 6)});
     }
   }
   write_file_atomically(results_dir / "table.md", summary.markdown);

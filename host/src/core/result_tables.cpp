@@ -17,6 +17,12 @@ std::string format_rate_cell(std::int64_t successes, std::int64_t trials) {
   return buffer;
 }
 
+std::string format_fixed(double value, int digits) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.*f", digits, value);
+  return text;
+}
+
 namespace {
 
 void check_shape(const TextTable& table) {

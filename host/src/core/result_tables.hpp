@@ -14,6 +14,8 @@ namespace gambench::host {
 
 // "90.0 [59.6, 98.2] (10)": success rate in percent, its Wilson 95% interval, trials.
 std::string format_rate_cell(std::int64_t successes, std::int64_t trials);
+// value with exactly `digits` decimals ("%.*f").
+std::string format_fixed(double value, int digits);
 
 struct TextTable {
   std::vector<std::string> header;

@@ -272,3 +272,54 @@ TEST(CliEvalTrace, WritesOneLinePerExecutedActionAndRefusesOffline) {
 }
 
 }  // namespace
+
+namespace {
+
+// Open loop splits the errors by the chunk's replan number: the rows add up to the
+// demo's actions, one row per chunk of execute-steps, then the total.
+TEST(CliEvalOffline, SplitsTheErrorsByChunkAndTheRowsAddUpToTheTotal) {
+  const fs::path dir = test_temp_path("gambench_cli_offline");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string plugins = std::string(" --plugin-dir ") + GAMBENCH_TEST_FIXTURE_PLUGIN_DIR;
+  const std::string demos = (dir / "demos.hdf5").string();
+  ASSERT_EQ(run("collect --task put_carrot --episodes 1 --seed 3 --image-size 16 --out " + demos).exit_code, 0);
+  ASSERT_EQ(run("train --policy fixture_policy --data " + demos + " --out " + (dir / "ck").string() +
+                " --set horizon=4" + plugins)
+                .exit_code,
+            0);
+  const CommandRun r = run("eval --policy fixture_policy --checkpoint " + (dir / "ck").string() + " --offline " +
+                           demos + plugins);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto count_at = r.output.find(" actions)");
+  ASSERT_NE(count_at, std::string::npos) << r.output;
+  const auto count_begin = r.output.rfind('(', count_at);
+  const int total = std::stoi(r.output.substr(count_begin + 1, count_at - count_begin - 1));
+  ASSERT_GT(total, 4);
+
+  std::istringstream lines(r.output.substr(r.output.find("CHUNK")));
+  std::string line;
+  std::getline(lines, line);  // header
+  int rows = 0, summed = 0;
+  while (std::getline(lines, line)) {
+    std::istringstream fields(line);
+    std::string label;
+    int actions = 0;
+    double position = -1;
+    fields >> label >> actions >> position;
+    EXPECT_GT(position, 0.0) << line;  // a constant action cannot follow a demo exactly
+    if (label == "all") {
+      EXPECT_EQ(actions, total) << line;
+      break;
+    }
+    EXPECT_EQ(label, std::to_string(rows)) << line;
+    EXPECT_LE(actions, 4) << line;
+    summed += actions;
+    ++rows;
+  }
+  EXPECT_EQ(summed, total);
+  EXPECT_EQ(rows, (total + 3) / 4);
+  fs::remove_all(dir);
+}
+
+}  // namespace
