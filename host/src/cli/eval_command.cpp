@@ -33,6 +33,10 @@ nlohmann::json pose_json(const Vec3& position, const Vec3& rotation) {
   return {{"position", position}, {"rotation", rotation}};
 }
 
+nlohmann::json action_json(const Action& action) {
+  return {{"position", action.position}, {"rotation", action.rotation}, {"gripper", action.gripper}};
+}
+
 // Every executed action of an evaluation as JSON lines, streamed to FILE.partial and
 // renamed to FILE when the evaluation ends, so a killed run leaves no truncated FILE.
 class TraceWriter final {
@@ -43,13 +47,15 @@ class TraceWriter final {
     if (!stream_) throw host::ConfigErrors({host::ConfigDiagnostic{"--trace", "cannot write " + partial_.string()}});
   }
 
-  void write(std::size_t episode, const EpisodeSpec& spec, const host::PolicyStep& step) {
+  // `demonstrated`: in open loop, the demo's action at this step, beside the policy's.
+  void write(std::size_t episode, const EpisodeSpec& spec, const host::PolicyStep& step,
+             const Action* demonstrated = nullptr) {
     nlohmann::json objects = nlohmann::json::array();
     for (const auto& object : step.observation->objects) {
       objects.push_back({{"name", object.name}, {"pose", pose_json(object.pose.position, object.pose.rotation)}});
     }
     const Proprio& proprio = step.observation->proprio;
-    const nlohmann::json line = {
+    nlohmann::json line = {
         {"episode", episode},
         {"task", spec.task},
         {"grid_index", spec.index},
@@ -60,7 +66,8 @@ class TraceWriter final {
         {"end_effector", pose_json(proprio.end_effector.position, proprio.end_effector.rotation)},
         {"gripper", proprio.gripper},
         {"objects", objects},
-        {"action", {{"position", step.action->position}, {"rotation", step.action->rotation}, {"gripper", step.action->gripper}}}};
+        {"action", action_json(*step.action)}};
+    if (demonstrated != nullptr) line["demonstrated"] = action_json(*demonstrated);
     stream_ << line.dump() << '\n';
   }
 
@@ -95,9 +102,6 @@ double angle_between(const Vec3& a, const Vec3& b) {
   return std::acos(std::clamp((trace - 1) / 2, -1.0, 1.0)) * 180.0 / M_PI;
 }
 
-// Open loop on demonstrations: the policy's chunk at every 5th demo step against the
-// demo's own next actions. A policy that cannot reproduce its training data here will
-// not do so in closed loop either.
 // Open-loop errors of one group of executed actions.
 struct OpenLoopErrors {
   double position = 0, rotation = 0, gripper = 0;
@@ -125,7 +129,10 @@ int offline(Policy& policy, const EvalOptions& eval) {
   const Dataset data = host::read_demo_file(eval.offline);
   OpenLoopErrors all;
   std::vector<OpenLoopErrors> by_start;  // indexed by replan number
-  for (const auto& demo : data.demos) {
+  std::optional<TraceWriter> trace;
+  if (!eval.trace.empty()) trace.emplace(eval.trace);
+  for (std::size_t d = 0; d < data.demos.size(); ++d) {
+    const auto& demo = data.demos[d];
     policy.reset({demo.task, demo.instruction, demo.spec.seed, demo.control_hz, 0});
     std::size_t replan = 0;
     for (std::size_t t = 0; t < demo.observations.size();) {
@@ -135,12 +142,18 @@ int offline(Policy& policy, const EvalOptions& eval) {
       for (std::size_t i = 0; i < chunk.size() && t + i < demo.actions.size(); ++i) {
         all.add(chunk[i], demo.actions[t + i]);
         by_start[replan].add(chunk[i], demo.actions[t + i]);
+        if (trace) {
+          const host::PolicyStep step{static_cast<int>(t + i), static_cast<int>(replan), i, &demo.observations[t],
+                                      &chunk[i]};
+          trace->write(d, demo.spec, step, &demo.actions[t + i]);
+        }
       }
       t += chunk.size();
       ++replan;
     }
   }
   if (all.count == 0) throw std::runtime_error(eval.offline.string() + ": no demonstration steps");
+  if (trace) trace->finish();
   std::cout << "Policy '" << eval.policy << "' open loop on " << data.demos.size() << " demos of "
             << eval.offline.string() << " (" << all.count << " actions): mean position error "
             << host::format_fixed(100.0 * all.position / static_cast<double>(all.count), 2) << " cm, rotation error "
@@ -243,8 +256,8 @@ void add_eval_command(CLI::App& app, const GlobalOptions& options, Runner& run) 
   command->add_option("--out", eval_options->out, "JSON file for every episode's outcome");
   command->add_option("--trace", eval_options->trace,
                       "JSON-lines file of every executed action with the end-effector, gripper and object state "
-                      "it was chosen from (episode numbers as in --out)")
-      ->excludes("--offline");
+                      "it was chosen from (episode numbers as in --out); with --offline, one line per compared action "
+      "with the demo's action as \"demonstrated\" (episode = the demo's number in the file)");
   command->add_option("--shift", eval_options->shift,
                       "evaluation shift kind[:magnitude]: none, visual, camera or dynamics (magnitude 0..1, default 1)");
   command->add_option("--set", eval_options->task_overrides, "task config override key=value (repeatable)");

@@ -226,8 +226,8 @@ TEST(CliRender, WritesAPngOfTheScene) {
 namespace {
 
 // A trace has one line per executed action, in episode order, with the state the
-// action was chosen from; --trace cannot go with --offline.
-TEST(CliEvalTrace, WritesOneLinePerExecutedActionAndRefusesOffline) {
+// action was chosen from.
+TEST(CliEvalTrace, WritesOneLinePerExecutedAction) {
   const fs::path dir = fs::temp_directory_path() / "gambench_cli_trace";
   fs::remove_all(dir);
   fs::create_directories(dir);
@@ -263,11 +263,6 @@ TEST(CliEvalTrace, WritesOneLinePerExecutedActionAndRefusesOffline) {
   EXPECT_EQ(lines.at(4).at("replan"), 1);
   EXPECT_EQ(lines.at(4).at("chunk_index"), 0);
   EXPECT_EQ(lines.back().at("episode"), 23);
-
-  const CommandRun offline = run("eval --policy fixture_policy --checkpoint " + (dir / "ck").string() + " --offline " +
-                                 demos + " --trace " + trace.string() + plugins);
-  EXPECT_NE(offline.exit_code, 0) << offline.output;
-  EXPECT_TRUE(contains(offline.output, "--offline excludes --trace")) << offline.output;
   fs::remove_all(dir);
 }
 
@@ -276,7 +271,8 @@ TEST(CliEvalTrace, WritesOneLinePerExecutedActionAndRefusesOffline) {
 namespace {
 
 // Open loop splits the errors by the chunk's replan number: the rows add up to the
-// demo's actions, one row per chunk of execute-steps, then the total.
+// demo's actions, one row per chunk of execute-steps, then the total; --trace writes
+// each compared pair.
 TEST(CliEvalOffline, SplitsTheErrorsByChunkAndTheRowsAddUpToTheTotal) {
   const fs::path dir = test_temp_path("gambench_cli_offline");
   fs::remove_all(dir);
@@ -288,8 +284,9 @@ TEST(CliEvalOffline, SplitsTheErrorsByChunkAndTheRowsAddUpToTheTotal) {
                 " --set horizon=4" + plugins)
                 .exit_code,
             0);
+  const fs::path trace = dir / "offline.jsonl";
   const CommandRun r = run("eval --policy fixture_policy --checkpoint " + (dir / "ck").string() + " --offline " +
-                           demos + plugins);
+                           demos + " --trace " + trace.string() + plugins);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto count_at = r.output.find(" actions)");
   ASSERT_NE(count_at, std::string::npos) << r.output;
@@ -319,6 +316,21 @@ TEST(CliEvalOffline, SplitsTheErrorsByChunkAndTheRowsAddUpToTheTotal) {
   }
   EXPECT_EQ(summed, total);
   EXPECT_EQ(rows, (total + 3) / 4);
+
+  // With --trace, one line per compared action: the demo's step, the policy's action
+  // (the fixture's constant mean) and the demo's own.
+  std::vector<nlohmann::json> traced;
+  std::ifstream in(trace);
+  for (std::string text; std::getline(in, text);) traced.push_back(nlohmann::json::parse(text));
+  ASSERT_EQ(static_cast<int>(traced.size()), total);
+  for (std::size_t i = 0; i < traced.size(); ++i) {
+    EXPECT_EQ(traced[i].at("episode"), 0);
+    EXPECT_EQ(traced[i].at("step"), static_cast<int>(i));
+    EXPECT_EQ(traced[i].at("replan"), static_cast<int>(i / 4));
+    EXPECT_EQ(traced[i].at("chunk_index"), static_cast<int>(i % 4));
+    EXPECT_EQ(traced[i].at("action"), traced[0].at("action"));
+  }
+  EXPECT_NE(traced.front().at("demonstrated"), traced.back().at("demonstrated"));
   fs::remove_all(dir);
 }
 

@@ -24,11 +24,13 @@ torch::Tensor mu_on_pose(const torch::Tensor& first, const torch::Tensor& basis,
 
 }  // namespace
 
-SafFrame anchored_frame(const torch::Tensor& canonical, const torch::Tensor& sigma, const torch::Tensor& pose) {
+SafFrame anchored_frame(const torch::Tensor& canonical, const torch::Tensor& sigma, const torch::Tensor& pose,
+                        bool upright) {
   check_shapes(canonical, sigma, pose);
   const auto first = canonical.select(1, 0);
-  const auto basis =
+  auto basis =
       torch::matmul(rotvec_to_matrix(pose.narrow(1, 3, 3)), rotvec_to_matrix(first.narrow(1, 3, 3)).transpose(1, 2));
+  if (upright) basis = nearest_upright_basis(basis);
   return {mu_on_pose(first, basis, sigma, pose), basis, sigma};
 }
 

@@ -32,6 +32,7 @@ struct GamPolicy::Model {
   SafOptions saf_options() const {
     SafOptions options;
     if (saf && config.string("saf.axes") == "motion") options.axes = SafAxes::motion;
+    if (saf && config.string("saf.axes") == "upright") options.axes = SafAxes::upright;
     return options;
   }
 
@@ -118,9 +119,11 @@ ConfigSchema GamPolicy::config_schema() const {
     schema.choice("saf.zpose", "head", {"head", "flow"},
                   "where decoding takes z_pose from: the Modulation head's regression (the paper's), or flow: the "
                   "executor draws it jointly with the shape, as one more row of its output (the head still trains)");
-    schema.choice("saf.axes", "principal", {"principal", "motion"},
-                  "SAF basis U: principal axes of the positions (the paper's), or motion: u1 along the chunk's "
-                  "displacement and u2 its first orientation's approach axis");
+    schema.choice("saf.axes", "principal", {"principal", "motion", "upright"},
+                  "SAF basis U: principal axes of the positions (the paper's); motion: u1 along the chunk's "
+                  "displacement and u2 its first orientation's approach axis; upright: u3 the table normal and u1 "
+                  "the principal axis of the horizontal spread (invariant to rotations about the vertical only; "
+                  "decoding keeps U upright)");
   }
   return schema;
 }
@@ -324,14 +327,16 @@ ActionChunk GamPolicy::act(const Observation& observation) {
   auto chunk = from_continuous_waypoints(model_->shape.invert(x1.narrow(1, 0, shape_rows)).to(torch::kFloat64));
   if (variant_.saf) {
     const auto z_pose = model_->zpose_in_flow() ? x1.select(1, shape_rows) : plan.z_pose;
-    const SafFrame predicted = zpose_to_frame(model_->z_pose.invert(z_pose).to(torch::kFloat64));
+    SafFrame predicted = zpose_to_frame(model_->z_pose.invert(z_pose).to(torch::kFloat64));
+    const bool upright = model_->saf_options().axes == SafAxes::upright;
+    if (upright) predicted.basis = nearest_upright_basis(predicted.basis);
     if (model_->anchored()) {
       const Pose& ee = observation.proprio.end_effector;
       const auto pose = torch::tensor({ee.position[0], ee.position[1], ee.position[2], ee.rotation[0],
                                        ee.rotation[1], ee.rotation[2]},
                                       torch::kFloat64)
                             .view({1, 6});
-      const SafFrame frame = model_->anchor == "pose" ? anchored_frame(chunk, predicted.sigma, pose)
+      const SafFrame frame = model_->anchor == "pose" ? anchored_frame(chunk, predicted.sigma, pose, upright)
                                                       : position_anchored_frame(chunk, predicted, pose);
       // Waypoint 0 of an anchored chunk is where the arm already is: not an action.
       chunk = decanonicalize(chunk, frame).narrow(1, 1, chunk.size(1) - 1);

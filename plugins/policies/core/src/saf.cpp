@@ -85,7 +85,39 @@ std::optional<Mat3> motion_basis(const ChunkGeometry& g, const SafOptions& optio
   return basis;
 }
 
+// u3 = world z, u1 horizontal (see saf_frame's comment).
+Mat3 upright_basis(const ChunkGeometry& g, const Mat3& scatter, const SafOptions& options) {
+  const Vec3 up = Vec3::UnitZ();
+  auto horizontal = [&](const Vec3& v) { return Vec3(v.x(), v.y(), 0.0); };
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> solver(scatter.topLeftCorner<2, 2>());
+  const Eigen::Vector2d values = solver.eigenvalues();  // ascending
+  const double largest = std::max(values(1), 0.0);
+  Vec3 u1 = Vec3::Zero();
+  if (largest > static_cast<double>(g.centred.size()) * 1e-24 && values(1) - values(0) > options.eigen_gap * largest) {
+    const Vec3 axis(solver.eigenvectors()(0, 1), solver.eigenvectors()(1, 1), 0.0);
+    u1 = axis_sign(g, axis.normalized()) * axis.normalized();
+  } else {
+    std::vector<std::pair<Vec3, double>> candidates{{horizontal(g.displacement), 1e-6 * g.sigma}};
+    if (!g.centred.empty()) candidates.emplace_back(horizontal(g.centred.front()), 1e-6 * g.sigma);
+    // The rows x and y of a rotation are unit vectors, so some column has a horizontal
+    // part of norm >= sqrt(2/3): the last candidate always qualifies.
+    for (int c = 0; c < 3; ++c) candidates.emplace_back(horizontal(g.first_orientation.col(c)), 0.3);
+    for (const auto& [vector, minimum] : candidates) {
+      if (vector.norm() > std::max(minimum, 1e-12)) {
+        u1 = vector.normalized();
+        break;
+      }
+    }
+  }
+  Mat3 basis;
+  basis.col(0) = u1;
+  basis.col(1) = up.cross(u1);
+  basis.col(2) = up;
+  return basis;
+}
+
 Mat3 frame_basis(const ChunkGeometry& g, const Mat3& scatter, const SafOptions& options) {
+  if (options.axes == SafAxes::upright) return upright_basis(g, scatter, options);
   if (options.axes == SafAxes::motion) {
     if (const auto basis = motion_basis(g, options)) return *basis;
   }
@@ -220,6 +252,18 @@ SafFrame zpose_to_frame(const torch::Tensor& zpose, double sigma_floor) {
   }
   return {zpose.index({Slice(), Slice(0, 3)}), sixd_to_matrix(zpose.index({Slice(), Slice(3, 9)})),
           zpose.index({Slice(), 9}).clamp_min(sigma_floor)};
+}
+
+torch::Tensor nearest_upright_basis(const torch::Tensor& basis) {
+  if (basis.dim() != 3 || basis.size(1) != 3 || basis.size(2) != 3) {
+    throw std::invalid_argument("nearest_upright_basis: expected (B, 3, 3), got " + c10::str(basis.sizes()));
+  }
+  // trace(Rz(theta)^T M) = cos(theta) (M00 + M11) + sin(theta) (M10 - M01) + M22.
+  const auto theta = torch::atan2(basis.select(1, 1).select(1, 0) - basis.select(1, 0).select(1, 1),
+                                  basis.select(1, 0).select(1, 0) + basis.select(1, 1).select(1, 1));
+  const auto c = torch::cos(theta), s = torch::sin(theta), zero = torch::zeros_like(theta), one = torch::ones_like(theta);
+  return torch::stack({torch::stack({c, -s, zero}, 1), torch::stack({s, c, zero}, 1), torch::stack({zero, zero, one}, 1)},
+                      1);
 }
 
 }  // namespace gambench::policy_core

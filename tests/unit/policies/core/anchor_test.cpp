@@ -59,6 +59,24 @@ TEST(Anchor, PositionAnchorMovesOnlyTheCentroid) {
                std::invalid_argument);
 }
 
+TEST(Anchor, UprightAnchorKeepsUAboutTheVerticalAndStartsOnThePose) {
+  // An upright shape anchored on a tilted pose: U is the yaw nearest to R_ee R_c0^T and
+  // waypoint 0 still lands on the observed position.
+  torch::Generator generator = at::detail::createCPUGenerator(6);
+  SafOptions options;
+  options.axes = SafAxes::upright;
+  const auto chunk = test::curved_chunk(31, generator);
+  const SafResult result = saf(chunk, options);
+  const SafFrame own = anchored_frame(result.canonical, result.frame.sigma, pose_of_waypoint(chunk, 0), true);
+  EXPECT_LT(max_abs(own.basis - result.frame.basis), 1e-9);
+  EXPECT_LT(max_abs(own.mu - result.frame.mu), 1e-9);
+  const auto pose = torch::tensor({{0.1, -0.2, 0.3, 0.4, -1.2, 0.7}}, f64());
+  const SafFrame frame = anchored_frame(result.canonical, result.frame.sigma, pose, true);
+  EXPECT_LT(max_abs(frame.basis[0].select(1, 2) - torch::tensor({0.0, 0.0, 1.0}, f64())), 1e-12);
+  const auto decoded = decanonicalize(result.canonical, frame);
+  EXPECT_LT(max_abs(decoded.select(1, 0).narrow(1, 0, 3) - pose.narrow(1, 0, 3)), 1e-9);
+}
+
 TEST(Anchor, MismatchedShapesAreRefused) {
   const auto chunk = test::straight_chunk(10);
   const auto sigma = torch::ones({1}, f64());

@@ -92,6 +92,78 @@ TEST(Saf, MotionAxesWithoutADisplacementAreThePrincipalAxes) {
   }
 }
 
+SafOptions upright_axes() {
+  SafOptions options;
+  options.axes = SafAxes::upright;
+  return options;
+}
+
+torch::Tensor yaw_rotation(double angle) {
+  return torch::tensor({{std::cos(angle), -std::sin(angle), 0.0}, {std::sin(angle), std::cos(angle), 0.0}, {0.0, 0.0, 1.0}},
+                       f64());
+}
+
+// The kinds above plus a vertical descent, whose horizontal spread is zero.
+std::vector<NamedChunk> upright_test_chunks() {
+  auto chunks = chunks_of_every_kind();
+  const auto pitch = torch::tensor({{0.0, 0.0, 1.0}, {0.0, 1.0, 0.0}, {-1.0, 0.0, 0.0}}, f64());  // x onto -z
+  const auto straight = test::straight_chunk(30);
+  auto descent = straight.clone();
+  descent.index_put_({Ellipsis, Slice(0, 3)}, torch::zeros({1, 30, 3}, f64()));
+  descent.index_put_({Ellipsis, 2}, -torch::linspace(0, 1, 30, f64()).pow(2) * 0.15);
+  chunks.push_back({"vertical", descent});
+  chunks.push_back({"tilted straight", test::transform_chunk(straight, pitch, 1.0, torch::zeros({3}, f64()))});
+  return chunks;
+}
+
+TEST(Saf, UprightAxesCanonicalShapeIsInvariantToYawTranslationAndScale) {
+  torch::Generator generator = at::detail::createCPUGenerator(9);
+  for (const auto& [name, chunk] : upright_test_chunks()) {
+    const auto reference = saf(chunk, upright_axes()).canonical;
+    for (int i = 0; i < 20; ++i) {
+      const double yaw = -M_PI + 2.0 * M_PI * torch::rand({1}, generator, f64()).item<double>();
+      const double scale = name == "stationary" ? 1.0 : 0.3 + 2.0 * torch::rand({1}, generator, f64()).item<double>();
+      const auto moved = test::transform_chunk(chunk, yaw_rotation(yaw), scale, torch::randn({3}, generator, f64()));
+      expect_same_canonical(saf(moved, upright_axes()).canonical, reference, 1e-5, name + " #" + std::to_string(i));
+    }
+  }
+}
+
+TEST(Saf, UprightAxesKeepTheTableNormalAndSeeATilt) {
+  torch::Generator generator = at::detail::createCPUGenerator(10);
+  const auto rotations = test::random_rotations(10, generator);
+  for (const auto& [name, chunk] : upright_test_chunks()) {
+    for (int64_t i = 0; i < rotations.size(0); ++i) {
+      const auto moved = test::transform_chunk(chunk, rotations[i], 1.0, torch::zeros({3}, f64()));
+      const auto u = saf_frame(moved, upright_axes()).basis[0];
+      EXPECT_LT(max_abs(u.select(1, 2) - torch::tensor({0.0, 0.0, 1.0}, f64())), 1e-12) << name;
+      EXPECT_LT(max_abs(u.matmul(u.transpose(0, 1)) - torch::eye(3, f64())), 1e-12) << name;
+      EXPECT_NEAR(torch::linalg::det(u).item<double>(), 1.0, 1e-12) << name;
+    }
+  }
+  // A vertical descent stays vertical in canonical coordinates; tilted, it does not.
+  const auto descent = upright_test_chunks()[5].chunk;
+  const auto canonical = saf(descent, upright_axes()).canonical;
+  EXPECT_LT(max_abs(canonical.index({Ellipsis, Slice(0, 2)})), 1e-12);
+  const auto tilt = test::random_rotations(1, generator)[0];
+  const auto tilted = saf(test::transform_chunk(descent, tilt, 1.0, torch::zeros({3}, f64())), upright_axes()).canonical;
+  EXPECT_GT(max_abs(tilted.index({Ellipsis, Slice(0, 2)})), 0.1);
+}
+
+TEST(Saf, NearestUprightBasisKeepsYawsAndDropsTilts) {
+  torch::Generator generator = at::detail::createCPUGenerator(12);
+  for (int i = 0; i < 20; ++i) {
+    const double yaw = -M_PI + 2.0 * M_PI * torch::rand({1}, generator, f64()).item<double>();
+    const auto upright = yaw_rotation(yaw).unsqueeze(0);
+    EXPECT_LT(max_abs(nearest_upright_basis(upright) - upright), 1e-12);
+    // A small tilt after the yaw: the nearest rotation about z is the yaw itself.
+    const double a = 0.3 * (torch::rand({1}, generator, f64()).item<double>() - 0.5);
+    const auto tilt = torch::tensor({{1.0, 0.0, 0.0}, {0.0, std::cos(a), -std::sin(a)}, {0.0, std::sin(a), std::cos(a)}}, f64());
+    EXPECT_LT(max_abs(nearest_upright_basis(upright.matmul(tilt)) - upright), 1e-12);
+  }
+  EXPECT_THROW(nearest_upright_basis(torch::eye(3, f64())), std::invalid_argument);
+}
+
 TEST(Saf, FrameMovesWithTheChunk) {
   torch::Generator generator = at::detail::createCPUGenerator(9);
   const auto chunk = test::curved_chunk(30, generator);

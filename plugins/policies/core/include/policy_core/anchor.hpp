@@ -14,7 +14,10 @@
 namespace gambench::policy_core {
 
 // canonical: (B, T, 7), sigma: (B), pose: (B, 6) position and rotation vector; float64.
-SafFrame anchored_frame(const torch::Tensor& canonical, const torch::Tensor& sigma, const torch::Tensor& pose);
+// upright: U is the rotation about world z nearest to R_ee R_c0^T (SafAxes::upright),
+// and mu still puts canonical waypoint 0's position on the observed one.
+SafFrame anchored_frame(const torch::Tensor& canonical, const torch::Tensor& sigma, const torch::Tensor& pose,
+                        bool upright = false);
 
 // The predicted frame with only mu replaced, mu = p_ee - sigma U p_c0: U and sigma as
 // predicted, canonical waypoint 0 on the observed position. Its rotation is not pinned.

@@ -21,7 +21,13 @@ torch::Tensor from_continuous_waypoints(const torch::Tensor& chunks);
 // orientation's approach (z) axis made orthogonal to u1. The principal axes swap where
 // eigenvalues cross, so a regressed U averages branches; the displacement direction
 // varies smoothly with the scene wherever the chunk goes somewhere.
-enum class SafAxes { principal, motion };
+// upright: u3 is the table normal (world +z), u1 the principal axis of the positions'
+// horizontal spread, u2 = u3 x u1. It gives up invariance to tilting the chunk, on
+// purpose: gravity is not a nuisance in a tabletop task, and with a free basis a
+// vertical descent or a level carry is only as vertical or level as the drawn shape and
+// the regressed U together make it. The canonical shape stays invariant to rotations
+// about the vertical, translation and scale.
+enum class SafAxes { principal, motion, upright };
 
 struct SafOptions {
   // Floor of sigma (metres): a stationary chunk (the gripper closing) would divide by 0.
@@ -55,7 +61,11 @@ struct SafResult {
 //    free axes are completed from, in order, the chunk's displacement, its first
 //    point and the axes of its first orientation, projected onto the free subspace.
 // With SafAxes::motion, u1 and u2 come from the displacement and the first orientation
-// instead (its x axis where the approach axis is within ~17 degrees of u1).
+// instead (its x axis where the approach axis is within ~17 degrees of u1). With
+// SafAxes::upright, u1 is horizontal: the principal axis of the horizontal spread with
+// the sign rules above; where that spread is isotropic (a vertical or stationary
+// chunk), the horizontal part of the displacement, of the first point, or of the first
+// orientation's axes.
 // None of these rules look at the world axes, so the canonical shape stays invariant.
 SafFrame saf_frame(const torch::Tensor& chunks, const SafOptions& options = {});  // (B, T, 7)
 
@@ -69,5 +79,9 @@ SafResult saf(const torch::Tensor& chunks, const SafOptions& options = {});
 // Gram-Schmidt, sigma floored), so a predicted z_pose always gives a valid frame.
 torch::Tensor frame_to_zpose(const SafFrame& frame);
 SafFrame zpose_to_frame(const torch::Tensor& zpose, double sigma_floor = SafOptions{}.sigma_floor);
+
+// The rotation about world z nearest to each basis (B, 3, 3) in the Frobenius norm:
+// decoding with upright axes keeps a predicted or anchored U upright.
+torch::Tensor nearest_upright_basis(const torch::Tensor& basis);
 
 }  // namespace gambench::policy_core
