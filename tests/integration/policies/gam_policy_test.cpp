@@ -131,7 +131,8 @@ TEST_F(GamPolicies, EverySafDecodingGivesFiniteChunksOfTheSameLength) {
        std::vector<std::vector<std::string>>{{"saf.anchor=none"}, {"saf.anchor=position"}, {"saf.axes=motion"},
                                              {"saf.axes=motion", "saf.anchor=position"},
                                              {"saf.zpose=flow", "saf.anchor=none"}, {"saf.zpose=flow"},
-                                             {"saf.axes=upright"}, {"saf.axes=upright", "saf.anchor=none"}}) {
+                                             {"saf.axes=upright"}, {"saf.axes=upright", "saf.anchor=none"},
+                                             {"saf.axes=principal"}, {"saf.axes=principal", "saf.anchor=none"}}) {
     const ActionChunk chunk = act(*trained("gam", sets), 3);
     ASSERT_EQ(chunk.size(), reference.size()) << sets.back();
     for (const Action& action : chunk) {

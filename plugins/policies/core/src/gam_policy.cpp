@@ -33,6 +33,7 @@ struct GamPolicy::Model {
     SafOptions options;
     if (saf && config.string("saf.axes") == "motion") options.axes = SafAxes::motion;
     if (saf && config.string("saf.axes") == "upright") options.axes = SafAxes::upright;
+    if (saf && config.string("saf.axes") == "heading") options.axes = SafAxes::heading;
     return options;
   }
 
@@ -119,11 +120,11 @@ ConfigSchema GamPolicy::config_schema() const {
     schema.choice("saf.zpose", "head", {"head", "flow"},
                   "where decoding takes z_pose from: the Modulation head's regression (the paper's), or flow: the "
                   "executor draws it jointly with the shape, as one more row of its output (the head still trains)");
-    schema.choice("saf.axes", "principal", {"principal", "motion", "upright"},
-                  "SAF basis U: principal axes of the positions (the paper's); motion: u1 along the chunk's "
+    schema.choice("saf.axes", "heading", {"principal", "motion", "upright", "heading"},
+                  "SAF basis U: principal axes of the positions (the paper's, 0% success here); motion: u1 along the chunk's "
                   "displacement and u2 its first orientation's approach axis; upright: u3 the table normal and u1 "
                   "the principal axis of the horizontal spread (invariant to rotations about the vertical only; "
-                  "decoding keeps U upright)");
+                  "decoding keeps U upright); heading: upright with u1 the first orientation's horizontal heading");
   }
   return schema;
 }
@@ -328,7 +329,8 @@ ActionChunk GamPolicy::act(const Observation& observation) {
   if (variant_.saf) {
     const auto z_pose = model_->zpose_in_flow() ? x1.select(1, shape_rows) : plan.z_pose;
     SafFrame predicted = zpose_to_frame(model_->z_pose.invert(z_pose).to(torch::kFloat64));
-    const bool upright = model_->saf_options().axes == SafAxes::upright;
+    const SafAxes axes = model_->saf_options().axes;
+    const bool upright = axes == SafAxes::upright || axes == SafAxes::heading;
     if (upright) predicted.basis = nearest_upright_basis(predicted.basis);
     if (model_->anchored()) {
       const Pose& ee = observation.proprio.end_effector;

@@ -85,7 +85,8 @@ std::optional<Mat3> motion_basis(const ChunkGeometry& g, const SafOptions& optio
   return basis;
 }
 
-// u3 = world z, u1 horizontal (see saf_frame's comment).
+// u3 = world z, u1 horizontal (see saf_frame's comment); for heading axes u1 comes from
+// the first orientation alone.
 Mat3 upright_basis(const ChunkGeometry& g, const Mat3& scatter, const SafOptions& options) {
   const Vec3 up = Vec3::UnitZ();
   auto horizontal = [&](const Vec3& v) { return Vec3(v.x(), v.y(), 0.0); };
@@ -93,14 +94,19 @@ Mat3 upright_basis(const ChunkGeometry& g, const Mat3& scatter, const SafOptions
   const Eigen::Vector2d values = solver.eigenvalues();  // ascending
   const double largest = std::max(values(1), 0.0);
   Vec3 u1 = Vec3::Zero();
-  if (largest > static_cast<double>(g.centred.size()) * 1e-24 && values(1) - values(0) > options.eigen_gap * largest) {
+  const bool spread = largest > static_cast<double>(g.centred.size()) * 1e-24 &&
+                      values(1) - values(0) > options.eigen_gap * largest;
+  if (spread && options.axes == SafAxes::upright) {
     const Vec3 axis(solver.eigenvectors()(0, 1), solver.eigenvectors()(1, 1), 0.0);
     u1 = axis_sign(g, axis.normalized()) * axis.normalized();
   } else {
-    std::vector<std::pair<Vec3, double>> candidates{{horizontal(g.displacement), 1e-6 * g.sigma}};
-    if (!g.centred.empty()) candidates.emplace_back(horizontal(g.centred.front()), 1e-6 * g.sigma);
+    std::vector<std::pair<Vec3, double>> candidates;
+    if (options.axes == SafAxes::upright) {
+      candidates.emplace_back(horizontal(g.displacement), 1e-6 * g.sigma);
+      if (!g.centred.empty()) candidates.emplace_back(horizontal(g.centred.front()), 1e-6 * g.sigma);
+    }
     // The rows x and y of a rotation are unit vectors, so some column has a horizontal
-    // part of norm >= sqrt(2/3): the last candidate always qualifies.
+    // part of norm >= sqrt(2/3): one of them always qualifies.
     for (int c = 0; c < 3; ++c) candidates.emplace_back(horizontal(g.first_orientation.col(c)), 0.3);
     for (const auto& [vector, minimum] : candidates) {
       if (vector.norm() > std::max(minimum, 1e-12)) {
@@ -117,7 +123,7 @@ Mat3 upright_basis(const ChunkGeometry& g, const Mat3& scatter, const SafOptions
 }
 
 Mat3 frame_basis(const ChunkGeometry& g, const Mat3& scatter, const SafOptions& options) {
-  if (options.axes == SafAxes::upright) return upright_basis(g, scatter, options);
+  if (options.axes == SafAxes::upright || options.axes == SafAxes::heading) return upright_basis(g, scatter, options);
   if (options.axes == SafAxes::motion) {
     if (const auto basis = motion_basis(g, options)) return *basis;
   }

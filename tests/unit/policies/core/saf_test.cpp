@@ -116,17 +116,37 @@ std::vector<NamedChunk> upright_test_chunks() {
   return chunks;
 }
 
-TEST(Saf, UprightAxesCanonicalShapeIsInvariantToYawTranslationAndScale) {
+TEST(Saf, UprightAndHeadingAxesCanonicalShapeIsInvariantToYawTranslationAndScale) {
   torch::Generator generator = at::detail::createCPUGenerator(9);
-  for (const auto& [name, chunk] : upright_test_chunks()) {
-    const auto reference = saf(chunk, upright_axes()).canonical;
-    for (int i = 0; i < 20; ++i) {
-      const double yaw = -M_PI + 2.0 * M_PI * torch::rand({1}, generator, f64()).item<double>();
-      const double scale = name == "stationary" ? 1.0 : 0.3 + 2.0 * torch::rand({1}, generator, f64()).item<double>();
-      const auto moved = test::transform_chunk(chunk, yaw_rotation(yaw), scale, torch::randn({3}, generator, f64()));
-      expect_same_canonical(saf(moved, upright_axes()).canonical, reference, 1e-5, name + " #" + std::to_string(i));
+  SafOptions heading;
+  heading.axes = SafAxes::heading;
+  for (const SafOptions& options : {upright_axes(), heading}) {
+    for (const auto& [name, chunk] : upright_test_chunks()) {
+      const auto reference = saf(chunk, options).canonical;
+      for (int i = 0; i < 20; ++i) {
+        const double yaw = -M_PI + 2.0 * M_PI * torch::rand({1}, generator, f64()).item<double>();
+        const double scale = name == "stationary" ? 1.0 : 0.3 + 2.0 * torch::rand({1}, generator, f64()).item<double>();
+        const auto moved = test::transform_chunk(chunk, yaw_rotation(yaw), scale, torch::randn({3}, generator, f64()));
+        expect_same_canonical(saf(moved, options).canonical, reference, 1e-5, name + " #" + std::to_string(i));
+      }
     }
   }
+}
+
+TEST(Saf, HeadingAxesFollowTheFirstOrientationsHorizontalXAxis) {
+  torch::Generator generator = at::detail::createCPUGenerator(13);
+  SafOptions heading;
+  heading.axes = SafAxes::heading;
+  const auto chunk = test::curved_chunk(30, generator);
+  const auto u = saf_frame(chunk, heading).basis[0];
+  auto x = rotvec_to_matrix(chunk.index({Slice(), 0, Slice(3, 6)}))[0].select(1, 0).clone();
+  x[2] = 0.0;
+  EXPECT_LT(max_abs(u.select(1, 0) - x / x.norm()), 1e-12);
+  EXPECT_LT(max_abs(u.select(1, 2) - torch::tensor({0.0, 0.0, 1.0}, f64())), 1e-12);
+  // The positions do not enter: another path from the same first orientation, same U.
+  auto other = test::straight_chunk(30);
+  other.index_put_({Ellipsis, Slice(3, 6)}, chunk.index({Slice(), Slice(0, 1), Slice(3, 6)}).expand({1, 30, 3}));
+  EXPECT_LT(max_abs(saf_frame(other, heading).basis[0] - u), 1e-12);
 }
 
 TEST(Saf, UprightAxesKeepTheTableNormalAndSeeATilt) {

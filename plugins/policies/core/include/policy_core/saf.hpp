@@ -27,7 +27,10 @@ torch::Tensor from_continuous_waypoints(const torch::Tensor& chunks);
 // vertical descent or a level carry is only as vertical or level as the drawn shape and
 // the regressed U together make it. The canonical shape stays invariant to rotations
 // about the vertical, translation and scale.
-enum class SafAxes { principal, motion, upright };
+// heading: upright, with u1 the horizontal heading of the chunk's first orientation
+// (its x axis, else y, else z, projected on the table plane): the frame then follows the
+// gripper's yaw, which decoding knows from the observed pose.
+enum class SafAxes { principal, motion, upright, heading };
 
 struct SafOptions {
   // Floor of sigma (metres): a stationary chunk (the gripper closing) would divide by 0.
