@@ -15,7 +15,7 @@ namespace gambench::cli {
 namespace {
 
 struct SafOptions {
-  std::string in, out;
+  std::string in, out, axes;
   bool inverse = false;
 };
 
@@ -29,6 +29,7 @@ int run_saf_tool(const SafOptions& options) {
   }
   std::vector<std::string> arguments = {tool.string(), "--in", options.in, "--out", options.out};
   if (options.inverse) arguments.push_back("--inverse");
+  if (!options.axes.empty()) arguments.insert(arguments.end(), {"--axes", options.axes});
   std::vector<char*> argv;
   for (auto& argument : arguments) argv.push_back(argument.data());
   argv.push_back(nullptr);
@@ -45,6 +46,11 @@ void add_saf_command(CLI::App& app, Runner& run) {
   command->add_option("--in", options->in, "input CSV")->required();
   command->add_option("--out", options->out, "output CSV (canonical shape, with the frame in '# saf' lines)")->required();
   command->add_flag("--inverse", options->inverse, "map a canonical CSV written by 'gambench saf' back to the world");
+  command->add_option("--axes", options->axes,
+                      "basis U: principal (the paper's, the default here), motion, upright or heading (the gam "
+                      "policies' default); see saf.axes")
+      ->check(CLI::IsMember({"principal", "motion", "upright", "heading"}))
+      ->excludes("--inverse");
   command->callback([&run, options] { run = [options] { return run_saf_tool(*options); }; });
 }
 

@@ -110,6 +110,7 @@ class RegressionPolicy final : public Policy {
     archive.load_from((std::filesystem::path(directory) / "weights.pt").string());
     archive.read("model", weights);
     model_->load(weights);
+    model_->encoder->check_loaded_layout(directory);
     chunks_.read(archive, "chunks");
     model_->eval();
     torch::set_num_threads(static_cast<int>(config_.integer("train.threads")));

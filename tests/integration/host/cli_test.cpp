@@ -175,6 +175,32 @@ TEST_F(CliSaf, CanonicaliseThenInvertReproducesTheInput) {
   }
 }
 
+TEST_F(CliSaf, HeadingAxesKeepTheTableNormalAndAnUnknownBasisIsRefused) {
+  {
+    std::ofstream out(dir_ / "chunk.csv");
+    for (int t = 0; t < 10; ++t) out << 0.3 + 0.01 * t << ",0.1," << 0.2 - 0.01 * t << ",0,3.14,0.3,1\n";
+  }
+  const CommandRun r = run("saf --axes heading --in " + (dir_ / "chunk.csv").string() + " --out " +
+                           (dir_ / "canonical.csv").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  // U's rows end in its third column: the table normal (0, 0, 1).
+  std::istringstream lines(r.output.substr(r.output.find("U:")));
+  std::vector<double> third;
+  for (std::string line; third.size() < 3 && std::getline(lines, line);) {
+    third.push_back(std::stod(line.substr(line.rfind(',') + 1)));
+  }
+  ASSERT_EQ(third.size(), 3u) << r.output;
+  EXPECT_NEAR(third[0], 0.0, 1e-9) << r.output;
+  EXPECT_NEAR(third[1], 0.0, 1e-9) << r.output;
+  EXPECT_NEAR(third[2], 1.0, 1e-9) << r.output;
+
+  const CommandRun bad = run("saf --axes sideways --in " + (dir_ / "chunk.csv").string() + " --out " +
+                             (dir_ / "o.csv").string());
+  EXPECT_NE(bad.exit_code, 0) << bad.output;
+  EXPECT_TRUE(contains(bad.output, "--axes")) << bad.output;
+  EXPECT_FALSE(fs::exists(dir_ / "o.csv"));
+}
+
 TEST_F(CliSaf, MalformedRowIsRefusedWithFileAndLine) {
   std::ofstream(dir_ / "bad.csv") << "x,y,z,rx,ry,rz,gripper\n0,0,0,0,0,0,1\n0,0,0,0,0\n";
   const CommandRun r = run("saf --in " + (dir_ / "bad.csv").string() + " --out " + (dir_ / "o.csv").string());

@@ -31,9 +31,7 @@ struct GamPolicy::Model {
 
   SafOptions saf_options() const {
     SafOptions options;
-    if (saf && config.string("saf.axes") == "motion") options.axes = SafAxes::motion;
-    if (saf && config.string("saf.axes") == "upright") options.axes = SafAxes::upright;
-    if (saf && config.string("saf.axes") == "heading") options.axes = SafAxes::heading;
+    if (saf) options.axes = saf_axes_named(config.string("saf.axes"));
     return options;
   }
 
@@ -121,7 +119,7 @@ ConfigSchema GamPolicy::config_schema() const {
                   "where decoding takes z_pose from: the Modulation head's regression (the paper's), or flow: the "
                   "executor draws it jointly with the shape, as one more row of its output (the head still trains)");
     schema.choice("saf.axes", "heading", {"principal", "motion", "upright", "heading"},
-                  "SAF basis U: principal axes of the positions (the paper's, 0% success here); motion: u1 along the chunk's "
+                  "SAF basis U: principal axes of the positions (the paper's); motion: u1 along the chunk's "
                   "displacement and u2 its first orientation's approach axis; upright: u3 the table normal and u1 "
                   "the principal axis of the horizontal spread (invariant to rotations about the vertical only; "
                   "decoding keeps U upright); heading: upright with u1 the first orientation's horizontal heading");
@@ -296,6 +294,7 @@ void GamPolicy::load(const std::string& directory) {
   model->tokenizer->load(tokenizer);
   model->planner->load(planner);
   model->executor->load(executor);
+  model->planner->encoder->check_loaded_layout(directory);
   model->shape.read(archive, "shape");
   model->z_time.read(archive, "z_time");
   if (variant_.saf) model->z_pose.read(archive, "z_pose");
@@ -329,8 +328,7 @@ ActionChunk GamPolicy::act(const Observation& observation) {
   if (variant_.saf) {
     const auto z_pose = model_->zpose_in_flow() ? x1.select(1, shape_rows) : plan.z_pose;
     SafFrame predicted = zpose_to_frame(model_->z_pose.invert(z_pose).to(torch::kFloat64));
-    const SafAxes axes = model_->saf_options().axes;
-    const bool upright = axes == SafAxes::upright || axes == SafAxes::heading;
+    const bool upright = keeps_upright(model_->saf_options().axes);
     if (upright) predicted.basis = nearest_upright_basis(predicted.basis);
     if (model_->anchored()) {
       const Pose& ee = observation.proprio.end_effector;

@@ -1,6 +1,8 @@
 #include "policy_core/observation_encoder.hpp"
 
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace gambench::policy_core {
 namespace {
@@ -46,6 +48,22 @@ void ObservationEncoderImpl::fit_normalization(const ObservationTensors& observa
   proprio_std.copy_(p.std);
   object_mean.copy_(o.mean);
   object_std.copy_(o.std);
+}
+
+void ObservationEncoderImpl::check_loaded_layout(const std::string& checkpoint) const {
+  auto check = [&](const char* what, int64_t saved, int64_t built) {
+    if (saved != built) {
+      throw std::runtime_error(checkpoint + ": its " + what + " features are " + std::to_string(saved) +
+                               "-D, this build's are " + std::to_string(built) +
+                               "-D (saved by another gambench build; retrain)");
+    }
+  };
+  check("proprio", proprio->weight.size(1), kProprioDims);
+  check("proprio", proprio_mean.size(0), kProprioDims);
+  if (!rgb) {
+    check("object", object->weight.size(1), kObjectDims);
+    check("object", object_mean.size(0), kObjectDims);
+  }
 }
 
 torch::Tensor ObservationEncoderImpl::forward(const ObservationTensors& observations) {

@@ -123,7 +123,7 @@ Mat3 upright_basis(const ChunkGeometry& g, const Mat3& scatter, const SafOptions
 }
 
 Mat3 frame_basis(const ChunkGeometry& g, const Mat3& scatter, const SafOptions& options) {
-  if (options.axes == SafAxes::upright || options.axes == SafAxes::heading) return upright_basis(g, scatter, options);
+  if (keeps_upright(options.axes)) return upright_basis(g, scatter, options);
   if (options.axes == SafAxes::motion) {
     if (const auto basis = motion_basis(g, options)) return *basis;
   }
@@ -160,6 +160,14 @@ Mat3 frame_basis(const ChunkGeometry& g, const Mat3& scatter, const SafOptions& 
 }
 
 }  // namespace
+
+SafAxes saf_axes_named(const std::string& name) {
+  if (name == "principal") return SafAxes::principal;
+  if (name == "motion") return SafAxes::motion;
+  if (name == "upright") return SafAxes::upright;
+  if (name == "heading") return SafAxes::heading;
+  throw std::invalid_argument("unknown SAF axes '" + name + "' (principal, motion, upright or heading)");
+}
 
 SafFrame saf_frame(const torch::Tensor& chunks, const SafOptions& options) {
   detail::check_chunks(chunks, "saf_frame", 1);

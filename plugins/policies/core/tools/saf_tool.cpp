@@ -1,5 +1,5 @@
 // gambench-saf: Schema-Affine Factorization of a trajectory CSV, and its inverse.
-//   gambench-saf --in chunk.csv --out canonical.csv          prints mu, U, sigma
+//   gambench-saf --in chunk.csv --out canonical.csv [--axes A] prints mu, U, sigma
 //   gambench-saf --inverse --in canonical.csv --out chunk.csv
 // Exit codes: 0 ok, 2 bad input.
 #include <CLI/CLI.hpp>
@@ -63,7 +63,10 @@ int main(int argc, char** argv) {
   CLI::App app{"Schema-Affine Factorization of a trajectory CSV (x,y,z,rx,ry,rz,gripper per row)"};
   std::string in_path, out_path;
   bool inverse = false;
+  std::string axes = "principal";
   app.add_option("--in", in_path, "input CSV")->required();
+  app.add_option("--axes", axes, "basis U: principal (the paper's), motion, upright or heading")
+      ->check(CLI::IsMember({"principal", "motion", "upright", "heading"}));
   app.add_option("--out", out_path, "output CSV")->required();
   app.add_flag("--inverse", inverse, "invert: read a canonical CSV (with its '# saf' frame lines) back to the world");
   try {
@@ -78,7 +81,9 @@ int main(int argc, char** argv) {
       if (!input.frame) throw std::runtime_error(in_path + ": no '# saf' frame lines; was it written by gambench saf?");
       output.waypoints = to_waypoints(decanonicalize(to_tensor(input.waypoints), from_csv_frame(*input.frame)));
     } else {
-      const SafResult result = saf(to_tensor(input.waypoints));
+      SafOptions options;
+      options.axes = saf_axes_named(axes);
+      const SafResult result = saf(to_tensor(input.waypoints), options);
       output.frame = to_csv_frame(result.frame);
       output.waypoints = to_waypoints(result.canonical);
       print_frame(*output.frame, output.waypoints.size());

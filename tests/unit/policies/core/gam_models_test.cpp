@@ -205,6 +205,24 @@ TEST(Samples, ObjectFeaturesIncludeTheOffsetFromTheEndEffector) {
   EXPECT_NEAR(object[7].item<float>(), -0.15f, 1e-6);
 }
 
+TEST(ObservationEncoder, ALoadedLayoutOfOtherFeatureSizesIsRefusedWithBothSizes) {
+  ObservationEncoder encoder(16, false);
+  EXPECT_NO_THROW(encoder->check_loaded_layout("ck"));
+  // What loading a checkpoint with 6-D object features does to the buffers and weights.
+  torch::NoGradGuard no_grad;
+  encoder->object->weight.set_(torch::zeros({16, 6}));
+  try {
+    encoder->check_loaded_layout("old_ck");
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("old_ck"), std::string::npos) << message;
+    EXPECT_NE(message.find("object features are 6-D, this build's are " + std::to_string(kObjectDims) + "-D"),
+              std::string::npos)
+        << message;
+  }
+}
+
 TEST(InstructionTokens, AreDeterministicCaseBlindAndPadded) {
   const auto a = instruction_tokens("Put the spoon on the towel");
   EXPECT_EQ(a, instruction_tokens("put THE spoon, on the towel."));

@@ -184,6 +184,21 @@ TEST(Saf, NearestUprightBasisKeepsYawsAndDropsTilts) {
   EXPECT_THROW(nearest_upright_basis(torch::eye(3, f64())), std::invalid_argument);
 }
 
+TEST(Saf, AxesAreNamedAsInTheConfigAndAnUnknownNameIsRefusedByName) {
+  EXPECT_EQ(saf_axes_named("principal"), SafAxes::principal);
+  EXPECT_EQ(saf_axes_named("motion"), SafAxes::motion);
+  EXPECT_EQ(saf_axes_named("upright"), SafAxes::upright);
+  EXPECT_EQ(saf_axes_named("heading"), SafAxes::heading);
+  EXPECT_TRUE(keeps_upright(SafAxes::heading) && keeps_upright(SafAxes::upright));
+  EXPECT_FALSE(keeps_upright(SafAxes::principal) || keeps_upright(SafAxes::motion));
+  try {
+    saf_axes_named("sideways");
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'sideways'"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Saf, FrameMovesWithTheChunk) {
   torch::Generator generator = at::detail::createCPUGenerator(9);
   const auto chunk = test::curved_chunk(30, generator);

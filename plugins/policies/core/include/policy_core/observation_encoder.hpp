@@ -17,6 +17,10 @@ struct ObservationEncoderImpl : torch::nn::Module {
   // Statistics of proprio and object features from the training observations.
   void fit_normalization(const ObservationTensors& observations);
   torch::Tensor forward(const ObservationTensors& observations);  // (B, S, width)
+  // After loading weights: libtorch's archive silently resizes parameters and buffers
+  // to the saved ones, so a checkpoint of a build with other feature sizes would load
+  // and then fail every act(). Throws naming `checkpoint` and both sizes.
+  void check_loaded_layout(const std::string& checkpoint) const;
 
   bool rgb;
   torch::nn::Linear proprio{nullptr}, object{nullptr}, image_projection{nullptr};

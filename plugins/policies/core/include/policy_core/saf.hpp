@@ -3,6 +3,8 @@
 // canonical shape that is invariant to rotating, translating and scaling the chunk.
 #pragma once
 
+#include <string>
+
 #include <torch/torch.h>
 
 namespace gambench::policy_core {
@@ -31,6 +33,11 @@ torch::Tensor from_continuous_waypoints(const torch::Tensor& chunks);
 // (its x axis, else y, else z, projected on the table plane): the frame then follows the
 // gripper's yaw, which decoding knows from the observed pose.
 enum class SafAxes { principal, motion, upright, heading };
+
+// "principal", "motion", "upright" or "heading" (the config's and the CLI's spelling).
+SafAxes saf_axes_named(const std::string& name);
+// Whether U stays a rotation about world z (upright and heading).
+inline bool keeps_upright(SafAxes axes) { return axes == SafAxes::upright || axes == SafAxes::heading; }
 
 struct SafOptions {
   // Floor of sigma (metres): a stationary chunk (the gripper closing) would divide by 0.
