@@ -15,6 +15,7 @@
 #include "core/job_pool.hpp"
 #include "core/pipeline.hpp"
 #include "core/report.hpp"
+#include "core/run_metadata.hpp"
 
 namespace gambench::cli {
 namespace {
@@ -100,6 +101,13 @@ int run_pipeline(const GlobalOptions& global, const PipelineOptions& options) {
   std::cerr << "experiment '" << e.name << "'" << (e.smoke ? " (smoke)" : "") << ": " << plan.cells.size()
             << " cells, " << e.tasks.size() << " tasks, cache " << plan.cache.string() << ", " << options.jobs
             << " jobs\n";
+  // The commit is stamped at build time: results from a dirty build cannot be traced
+  // to code. Said before hours of work, not only in the tables' footer.
+  if (host::git_dirty()) {
+    std::cerr << "warning: this gambench was built from commit " << host::git_commit()
+              << " with uncommitted changes; the tables will say '(dirty)'. Commit, rebuild and rerun for "
+                 "results that name their code.\n";
+  }
 
   // 1. Demo sets, one child `gambench collect` per missing task.
   std::vector<host::Job> collect;

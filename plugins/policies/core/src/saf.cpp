@@ -25,6 +25,18 @@ struct ChunkGeometry {
   double sigma = 0;           // RMS distance to the centroid, unfloored
 };
 
+// See heading_yaw: the rule both the heading axes and the observation features use.
+constexpr double kHeadingMinimum = 0.3;
+Vec3 heading_axis(const Mat3& orientation) {
+  for (int c = 0; c < 3; ++c) {
+    const Vec3 horizontal(orientation(0, c), orientation(1, c), 0.0);
+    if (horizontal.norm() > kHeadingMinimum) return horizontal.normalized();
+  }
+  // Unreachable for a rotation (its rows x and y are unit vectors, so some column has
+  // a horizontal part of norm >= sqrt(2/3)).
+  throw std::invalid_argument("heading of a matrix that is not a rotation");
+}
+
 // +1 or -1 for axis e, from the chunk's own shape (see saf_frame's comment), in order:
 // third moment along e, displacement along e, first off-centre point along e, sense of
 // rotation of the motion about e (a plane's normal), first orientation's axes along e.
@@ -105,15 +117,13 @@ Mat3 upright_basis(const ChunkGeometry& g, const Mat3& scatter, const SafOptions
       candidates.emplace_back(horizontal(g.displacement), 1e-6 * g.sigma);
       if (!g.centred.empty()) candidates.emplace_back(horizontal(g.centred.front()), 1e-6 * g.sigma);
     }
-    // The rows x and y of a rotation are unit vectors, so some column has a horizontal
-    // part of norm >= sqrt(2/3): one of them always qualifies.
-    for (int c = 0; c < 3; ++c) candidates.emplace_back(horizontal(g.first_orientation.col(c)), 0.3);
     for (const auto& [vector, minimum] : candidates) {
       if (vector.norm() > std::max(minimum, 1e-12)) {
         u1 = vector.normalized();
         break;
       }
     }
+    if (u1.isZero()) u1 = heading_axis(g.first_orientation);
   }
   Mat3 basis;
   basis.col(0) = u1;
@@ -266,6 +276,27 @@ SafFrame zpose_to_frame(const torch::Tensor& zpose, double sigma_floor) {
   }
   return {zpose.index({Slice(), Slice(0, 3)}), sixd_to_matrix(zpose.index({Slice(), Slice(3, 9)})),
           zpose.index({Slice(), 9}).clamp_min(sigma_floor)};
+}
+
+torch::Tensor heading_yaw(const torch::Tensor& matrix) {
+  if (matrix.dim() < 2 || matrix.size(-1) != 3 || matrix.size(-2) != 3) {
+    throw std::invalid_argument("heading_yaw takes (..., 3, 3) rotation matrices");
+  }
+  const auto flat = matrix.reshape({-1, 3, 3}).to(torch::kFloat64).contiguous();
+  auto yaw = torch::empty({flat.size(0)}, torch::kFloat64);
+  const auto m = flat.accessor<double, 3>();
+  auto out = yaw.accessor<double, 1>();
+  for (int64_t i = 0; i < flat.size(0); ++i) {
+    Mat3 r;
+    for (int a = 0; a < 3; ++a) {
+      for (int b = 0; b < 3; ++b) r(a, b) = m[i][a][b];
+    }
+    const Vec3 axis = heading_axis(r);
+    out[i] = std::atan2(axis.y(), axis.x());
+  }
+  auto shape = matrix.sizes().vec();
+  shape.resize(shape.size() - 2);
+  return yaw.reshape(shape).to(matrix.scalar_type());
 }
 
 torch::Tensor nearest_upright_basis(const torch::Tensor& basis) {

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "policy_core/rotation.hpp"
+#include "policy_core/saf.hpp"
 
 namespace gambench::policy_core {
 
@@ -73,8 +74,16 @@ ObservationTensors observation_tensors(const std::vector<const Observation*>& ob
   const auto object_matrix = matrix.narrow(1, 1, objects);
   const auto yaw = torch::atan2(object_matrix.select(-1, 0).select(-1, 1), object_matrix.select(-1, 0).select(-1, 0));
   const auto object_position = position.narrow(1, 1, objects);
-  out.objects = torch::cat({object_position, torch::cos(yaw).unsqueeze(-1), torch::sin(yaw).unsqueeze(-1),
-                            object_position - position.narrow(1, 0, 1)},
+  const auto offset = object_position - position.narrow(1, 0, 1);
+  const auto heading = heading_yaw(matrix.select(1, 0)).unsqueeze(-1);  // (n, 1), as SAF's heading axes
+
+  const auto c = torch::cos(heading), s = torch::sin(heading);
+  const auto dx = offset.select(-1, 0), dy = offset.select(-1, 1);
+  const auto relative_yaw = yaw - heading;
+  out.objects = torch::cat({object_position, torch::cos(yaw).unsqueeze(-1), torch::sin(yaw).unsqueeze(-1), offset,
+                            (c * dx + s * dy).unsqueeze(-1), (c * dy - s * dx).unsqueeze(-1),
+                            offset.narrow(-1, 2, 1), torch::cos(relative_yaw).unsqueeze(-1),
+                            torch::sin(relative_yaw).unsqueeze(-1)},
                            -1)
                     .to(torch::kFloat32);
   out.instruction = torch::tensor(words, torch::kInt64).view({n, kInstructionTokens});

@@ -65,8 +65,8 @@ int main(int argc, char** argv) {
   bool inverse = false;
   std::string axes = "principal";
   app.add_option("--in", in_path, "input CSV")->required();
-  app.add_option("--axes", axes, "basis U: principal (the paper's), motion, upright or heading")
-      ->check(CLI::IsMember({"principal", "motion", "upright", "heading"}));
+  // saf_axes_named refuses an unknown name, listing the known ones.
+  app.add_option("--axes", axes, "basis U: principal (the paper's), motion, upright or heading");
   app.add_option("--out", out_path, "output CSV")->required();
   app.add_flag("--inverse", inverse, "invert: read a canonical CSV (with its '# saf' frame lines) back to the world");
   try {

@@ -2,10 +2,14 @@
 // tokenizer overfits a handful of shapes, masks and tokens behave as specified.
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
+
 #include "policy_core/alp.hpp"
 #include "policy_core/executor.hpp"
 #include "policy_core/observation_encoder.hpp"
 #include "policy_core/planner.hpp"
+#include "policy_core/rotation.hpp"
 #include "policy_core/saf.hpp"
 #include "policy_core/samples.hpp"
 #include "policy_core/tokenizer.hpp"
@@ -203,6 +207,48 @@ TEST(Samples, ObjectFeaturesIncludeTheOffsetFromTheEndEffector) {
   EXPECT_NEAR(object[5].item<float>(), 0.1f, 1e-6);
   EXPECT_NEAR(object[6].item<float>(), 0.2f, 1e-6);
   EXPECT_NEAR(object[7].item<float>(), -0.15f, 1e-6);
+}
+
+// A scene of an end effector and one object, yawed by `theta` about the vertical
+// through `pivot`.
+Observation yawed_scene(double theta, const std::array<double, 2>& pivot) {
+  const auto turn = [&](double x, double y, double z) {
+    return std::array<double, 3>{pivot[0] + std::cos(theta) * x - std::sin(theta) * y,
+                                 pivot[1] + std::sin(theta) * x + std::cos(theta) * y, z};
+  };
+  // The gripper points down, as in the tasks: its x axis is vertical and its heading is
+  // its y axis, at yaw 0.4 + pi/2 + theta.
+  const double half_pi = std::acos(0.0);
+  const auto down = rotvec_to_matrix(torch::tensor({0.0, half_pi, 0.0}, torch::kFloat64));
+  const auto yaw = rotvec_to_matrix(torch::tensor({0.0, 0.0, 0.4 + theta}, torch::kFloat64));
+  const auto rotvec = matrix_to_rotvec(torch::matmul(yaw, down));
+  Observation o;
+  o.proprio.end_effector = {turn(0.1, -0.05, 0.2),
+                            {rotvec[0].item<double>(), rotvec[1].item<double>(), rotvec[2].item<double>()}};
+  o.objects = {{"spoon", {turn(0.25, 0.1, 0.05), {0.0, 0.0, 1.2 + theta}}}};
+  o.instruction = "put the spoon on the towel";
+  return o;
+}
+
+TEST(Samples, HeadingFrameObjectFeaturesAreInvariantToYawingTheScene) {
+  const Observation base = yawed_scene(0.0, {0.0, 0.0});
+  const auto reference = observation_tensors({&base}, false).objects[0][0];
+  ASSERT_EQ(reference.size(0), 13);
+  for (double theta : {0.7, -2.0, 3.0}) {
+    const Observation turned = yawed_scene(theta, {0.3, -0.2});
+    const auto features = observation_tensors({&turned}, false).objects[0][0];
+    EXPECT_TRUE(torch::allclose(features.narrow(0, 8, 5), reference.narrow(0, 8, 5), 1e-5, 1e-5)) << theta;
+    // The world-frame features do change.
+    EXPECT_FALSE(torch::allclose(features.narrow(0, 5, 2), reference.narrow(0, 5, 2), 1e-3, 1e-3)) << theta;
+  }
+  // Offset (0.15, 0.15, -0.15) seen from a gripper heading h = 0.4 + pi/2; relative
+  // yaw 1.2 - h.
+  const double h = 0.4 + std::acos(0.0);
+  EXPECT_NEAR(reference[8].item<float>(), std::cos(h) * 0.15 + std::sin(h) * 0.15, 1e-5);
+  EXPECT_NEAR(reference[9].item<float>(), std::cos(h) * 0.15 - std::sin(h) * 0.15, 1e-5);
+  EXPECT_NEAR(reference[10].item<float>(), -0.15f, 1e-6);
+  EXPECT_NEAR(reference[11].item<float>(), std::cos(1.2 - h), 1e-5);
+  EXPECT_NEAR(reference[12].item<float>(), std::sin(1.2 - h), 1e-5);
 }
 
 TEST(ObservationEncoder, ALoadedLayoutOfOtherFeatureSizesIsRefusedWithBothSizes) {

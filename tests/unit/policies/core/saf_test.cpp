@@ -149,6 +149,33 @@ TEST(Saf, HeadingAxesFollowTheFirstOrientationsHorizontalXAxis) {
   EXPECT_LT(max_abs(saf_frame(other, heading).basis[0] - u), 1e-12);
 }
 
+TEST(Saf, HeadingYawOfAGripperPointingDownIsItsYAxisAndMatchesTheHeadingFrame) {
+  const auto down = torch::tensor({{0.0, 0.0, 1.0}, {0.0, 1.0, 0.0}, {-1.0, 0.0, 0.0}}, f64());  // x onto -z
+  SafOptions heading;
+  heading.axes = SafAxes::heading;
+  for (double yaw : {0.0, 0.4, -2.5, 3.0}) {
+    const auto r = yaw_rotation(yaw);
+    EXPECT_NEAR(heading_yaw(r).item<double>(), yaw, 1e-12);
+    // x is vertical, so the heading is y: yaw + pi/2, wrapped.
+    const double expected = std::remainder(yaw + M_PI / 2, 2 * M_PI);
+    EXPECT_NEAR(heading_yaw(r.matmul(down)).item<double>(), expected, 1e-12) << yaw;
+    // SAF's heading u1 is the same direction.
+    auto chunk = test::straight_chunk(30);
+    const auto rotvec = matrix_to_rotvec(r.matmul(down));
+    chunk.index_put_({Ellipsis, Slice(3, 6)}, rotvec.expand({1, 30, 3}));
+    const auto u1 = saf_frame(chunk, heading).basis[0].select(1, 0);
+    EXPECT_NEAR(std::atan2(u1[1].item<double>(), u1[0].item<double>()), expected, 1e-9) << yaw;
+  }
+  // Batched: the leading shape is kept.
+  EXPECT_EQ(heading_yaw(torch::eye(3, f64()).expand({2, 5, 3, 3})).sizes(), (std::vector<int64_t>{2, 5}));
+  try {
+    heading_yaw(torch::zeros({4, 3}, f64()));
+    FAIL() << "a (4, 3) tensor was taken";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("(..., 3, 3)"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Saf, UprightAxesKeepTheTableNormalAndSeeATilt) {
   torch::Generator generator = at::detail::createCPUGenerator(10);
   const auto rotations = test::random_rotations(10, generator);

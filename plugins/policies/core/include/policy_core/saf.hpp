@@ -90,6 +90,13 @@ SafResult saf(const torch::Tensor& chunks, const SafOptions& options = {});
 torch::Tensor frame_to_zpose(const SafFrame& frame);
 SafFrame zpose_to_frame(const torch::Tensor& zpose, double sigma_floor = SafOptions{}.sigma_floor);
 
+// The yaw of each orientation's heading (..., 3, 3) -> (...): the direction in the
+// table plane of its x axis, else y, else z (the first whose horizontal part has norm
+// above 0.3; one always has). SAF's heading axes take u1 from it, and the observation
+// features use it, so both see the same gripper frame: a gripper pointing down has a
+// vertical x axis, whose own yaw would be noise.
+torch::Tensor heading_yaw(const torch::Tensor& matrix);
+
 // The rotation about world z nearest to each basis (B, 3, 3) in the Frobenius norm:
 // decoding with upright axes keeps a predicted or anchored U upright.
 torch::Tensor nearest_upright_basis(const torch::Tensor& basis);

@@ -14,8 +14,12 @@ namespace gambench::policy_core {
 inline constexpr int64_t kProprioDims = 10;  // end effector position 3, rotation 6-D 6, gripper 1
 // Position 3, yaw as cos/sin 2, position relative to the end effector 3: the offset
 // to the gripper is what reaching needs, and learning it as a difference of two
-// absolute inputs left centimetres of error.
-inline constexpr int64_t kObjectDims = 8;
+// absolute inputs left centimetres of error. Then the same offset 3 and the yaw
+// relative to the gripper's heading 2 (cos/sin), in the gripper's heading frame (the
+// frame SAF's heading axes decode in): a chunk's canonical shape depends on these, and
+// rotating a world offset by the gripper's yaw is a product the network would have to
+// learn from 200 demos.
+inline constexpr int64_t kObjectDims = 13;
 inline constexpr int64_t kInstructionTokens = 12;
 inline constexpr int64_t kInstructionVocabulary = 512;  // hashed word buckets; 0 pads
 
