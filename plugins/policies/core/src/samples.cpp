@@ -1,6 +1,9 @@
 #include "policy_core/samples.hpp"
 
+#include <Eigen/Geometry>
+#include <algorithm>
 #include <cctype>
+#include <deque>
 #include <cmath>
 #include <cstring>
 #include <gambench/speed_jitter.hpp>
@@ -104,30 +107,71 @@ ObservationTensors observation_tensors(const std::vector<const Observation*>& ob
   return out;
 }
 
+namespace {
+
+// A pose moved by `offset` and turned by `yaw` about the vertical through its position.
+struct PoseShift {
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+  double yaw = 0;
+
+  PoseShift scaled(double w) const { return {w * offset, w * yaw}; }
+  void apply(Vec3& position, Vec3& rotation) const {
+    for (int k = 0; k < 3; ++k) position[static_cast<std::size_t>(k)] += offset[k];
+    const Eigen::Vector3d r(rotation[0], rotation[1], rotation[2]);
+    const Eigen::Matrix3d matrix =
+        Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+        (r.norm() > 0 ? Eigen::AngleAxisd(r.norm(), r.normalized()).toRotationMatrix() : Eigen::Matrix3d::Identity());
+    const Eigen::AngleAxisd turned(matrix);
+    const Eigen::Vector3d v = turned.angle() * turned.axis();
+    rotation = {v.x(), v.y(), v.z()};
+  }
+};
+
+}  // namespace
+
 SampleSet build_samples(const Dataset& data, const SampleOptions& options, std::mt19937_64& rng) {
+  if (options.perturbed_copies < 0 || options.perturb_position < 0 || options.perturb_yaw < 0) {
+    throw std::invalid_argument("perturbed copies and their ranges must not be negative");
+  }
   std::vector<const Observation*> observations;
+  std::deque<Observation> perturbed;  // stable addresses for `observations`
   std::vector<float> values;
-  const auto push_waypoint = [&](const Vec3& position, const Vec3& rotation, double gripper) {
+  const auto push_waypoint = [&](Vec3 position, Vec3 rotation, double gripper, const PoseShift& shift) {
+    shift.apply(position, rotation);
     for (double v : position) values.push_back(static_cast<float>(v));
     for (double v : rotation) values.push_back(static_cast<float>(v));
     values.push_back(static_cast<float>(gripper));
   };
   std::uniform_real_distribution<double> beta(-options.jitter_delta, options.jitter_delta);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const auto push_sample = [&](const Demo& demo, std::size_t t, const Observation& observation, const PoseShift& shift) {
+    observations.push_back(&observation);
+    if (options.start_at_observed_pose) {
+      const Pose& ee = observation.proprio.end_effector;
+      push_waypoint(ee.position, ee.rotation, observation.proprio.gripper, {});
+    }
+    const double alpha = options.jitter_delta > 0 ? std::exp(beta(rng)) : 1.0;
+    int step = 1;
+    for (const auto& a : resample_chunk(demo.actions, t, static_cast<std::size_t>(options.horizon), alpha)) {
+      const double blend = std::max(0.0, 1.0 - static_cast<double>(step++) / kPerturbationBlendSteps);
+      push_waypoint(a.position, a.rotation, a.gripper, shift.scaled(blend));
+    }
+  };
   for (const auto& demo : data.demos) {
     if (demo.actions.size() != demo.observations.size() || demo.actions.empty()) {
       throw std::invalid_argument("demo of task '" + demo.task + "' has " + std::to_string(demo.observations.size()) +
                                   " observations for " + std::to_string(demo.actions.size()) + " actions");
     }
     for (std::size_t t = 0; t < demo.actions.size(); ++t) {
-      const Observation& observation = demo.observations[t];
-      observations.push_back(&observation);
-      if (options.start_at_observed_pose) {
-        const Pose& ee = observation.proprio.end_effector;
-        push_waypoint(ee.position, ee.rotation, observation.proprio.gripper);
-      }
-      const double alpha = options.jitter_delta > 0 ? std::exp(beta(rng)) : 1.0;
-      for (const auto& a : resample_chunk(demo.actions, t, static_cast<std::size_t>(options.horizon), alpha)) {
-        push_waypoint(a.position, a.rotation, a.gripper);
+      push_sample(demo, t, demo.observations[t], {});
+      if (demo.observations[t].proprio.gripper <= 0.5) continue;  // holding: the object would have to move too
+      for (int copy = 0; copy < options.perturbed_copies; ++copy) {
+        PoseShift shift;
+        shift.offset = options.perturb_position * Eigen::Vector3d(unit(rng), unit(rng), unit(rng));
+        shift.yaw = options.perturb_yaw * unit(rng);
+        Observation& moved = perturbed.emplace_back(demo.observations[t]);
+        shift.apply(moved.proprio.end_effector.position, moved.proprio.end_effector.rotation);
+        push_sample(demo, t, moved, shift);
       }
     }
   }

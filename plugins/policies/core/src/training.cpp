@@ -22,7 +22,10 @@ SampleSet training_samples(const Dataset& data, const Config& config, bool start
                          {.horizon = static_cast<int>(config.integer("horizon")),
                           .jitter_delta = config.real("train.speed_jitter"),
                           .with_images = rgb,
-                          .start_at_observed_pose = start_at_observed_pose},
+                          .start_at_observed_pose = start_at_observed_pose,
+                          .perturbed_copies = static_cast<int>(config.integer("train.perturbed_copies")),
+                          .perturb_position = config.real("train.perturb_position"),
+                          .perturb_yaw = config.real("train.perturb_yaw")},
                          rng);
   } catch (const std::invalid_argument& e) {
     if (rgb) throw ConfigError("observation", std::string("rgb observations need frames in every demo: ") + e.what());
@@ -44,6 +47,11 @@ void add_common_keys(ConfigSchema& schema, int64_t default_steps, int64_t defaul
   schema.real("train.cosine_floor", 0.05, 0.0, 1.0, "final learning rate as a fraction of the peak");
   schema.real("train.weight_decay", 0.1, 0.0, 10.0, "AdamW weight decay");
   schema.real("train.speed_jitter", 0.0, 0.0, 3.0, "speed jitter delta: alpha = e^U[-delta, delta] (0: none)");
+  schema.integer("train.perturbed_copies", 0, 0.0, 16.0,
+                 "recovery samples per open-gripper demo step: the observed end-effector pose moved and the "
+                 "chunk blended back onto the demo's path over its first waypoints");
+  schema.real("train.perturb_position", 0.02, 0.0, 0.2, "largest move per axis of a recovery sample's pose (m)");
+  schema.real("train.perturb_yaw", 0.6, 0.0, 3.2, "largest turn about the vertical of a recovery sample's pose (rad)");
   schema.integer("train.threads", 2, 1.0, 256.0, "CPU threads for libtorch (training and inference)");
   schema.integer("train.seed", 0, 0.0, {}, "initialisation, batch, noise and jitter seed");
 }

@@ -209,6 +209,48 @@ TEST(Samples, ObjectFeaturesIncludeTheOffsetFromTheEndEffector) {
   EXPECT_NEAR(object[7].item<float>(), -0.15f, 1e-6);
 }
 
+TEST(Samples, RecoveryCopiesMoveTheObservedPoseAndBlendBackOntoTheDemo) {
+  std::mt19937_64 plain_rng(3), rng(3);
+  const SampleOptions plain_options{.horizon = 7, .start_at_observed_pose = true};
+  SampleOptions options = plain_options;
+  options.perturbed_copies = 2;
+  options.perturb_position = 0.03;
+  options.perturb_yaw = 0.5;
+  const SampleSet plain = build_samples(three_step_demo(), plain_options, plain_rng);
+  const SampleSet samples = build_samples(three_step_demo(), options, rng);
+  // Only step 0 has the gripper open (1, 0, -1): two copies of it, after it.
+  ASSERT_EQ(samples.chunks.size(0), 3 + 2);
+  EXPECT_TRUE(torch::equal(samples.chunks[0], plain.chunks[0]));
+  EXPECT_TRUE(torch::equal(samples.chunks[3], plain.chunks[1]));
+  for (int copy = 1; copy <= 2; ++copy) {
+    const auto chunk = samples.chunks[copy];
+    const auto moved = samples.observations.proprio[copy], original = plain.observations.proprio[0];
+    const auto shift = (moved.narrow(0, 0, 3) - original.narrow(0, 0, 3)).abs();
+    EXPECT_GT(shift.max().item<float>(), 0.0f);
+    EXPECT_LE(shift.max().item<float>(), 0.03f + 1e-6f);
+    // Waypoint 0 is the moved pose; from kPerturbationBlendSteps on, the demo's own.
+    EXPECT_TRUE(torch::allclose(chunk[0].narrow(0, 0, 3), moved.narrow(0, 0, 3), 1e-6, 1e-6));
+    EXPECT_TRUE(torch::allclose(chunk.narrow(0, kPerturbationBlendSteps, 7 + 1 - kPerturbationBlendSteps),
+                                plain.chunks[0].narrow(0, kPerturbationBlendSteps, 7 + 1 - kPerturbationBlendSteps),
+                                1e-5, 1e-6));
+    // In between, part of the move is left: waypoint 1 keeps 1 - 1/blend of it.
+    const auto left = chunk[1].narrow(0, 0, 3) - plain.chunks[0][1].narrow(0, 0, 3);
+    const auto full = moved.narrow(0, 0, 3) - original.narrow(0, 0, 3);
+    EXPECT_TRUE(torch::allclose(left, full * (1.0 - 1.0 / kPerturbationBlendSteps), 1e-5, 1e-6));
+    // The turn is about the vertical only: both stored rotation columns keep their
+    // heights (proprio 5 and 8).
+    EXPECT_NEAR(moved[5].item<float>(), original[5].item<float>(), 1e-5);
+    EXPECT_NEAR(moved[8].item<float>(), original[8].item<float>(), 1e-5);
+  }
+  options.perturb_yaw = -0.1;
+  try {
+    build_samples(three_step_demo(), options, rng);
+    FAIL() << "a negative yaw range was taken";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("must not be negative"), std::string::npos) << e.what();
+  }
+}
+
 // A scene of an end effector and one object, yawed by `theta` about the vertical
 // through `pivot`.
 Observation yawed_scene(double theta, const std::array<double, 2>& pivot) {

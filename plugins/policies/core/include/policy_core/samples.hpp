@@ -53,7 +53,20 @@ struct SampleOptions {
   // Waypoint 0 of every chunk is the observed end-effector pose (and gripper opening),
   // so a policy can decode its chunk relative to where the arm is.
   bool start_at_observed_pose = false;
+  // Recovery samples: for every step where the gripper is open, `perturbed_copies` more
+  // samples whose observed end-effector pose is moved (position by up to
+  // perturb_position metres per axis, yaw about the vertical by up to perturb_yaw
+  // radians, uniform), with the same future waypoints, the first few blended from the
+  // moved pose back onto the demo's (kPerturbationBlendSteps). The scripted expert
+  // follows a plan fixed at its first step, so the demos never show a gripper off its
+  // path; a policy that drifts there (a wrist turned too little) was seen to hold the
+  // wrong yaw rather than turn on. Objects and the frame stay as recorded.
+  int perturbed_copies = 0;
+  double perturb_position = 0;
+  double perturb_yaw = 0;
 };
+
+inline constexpr int kPerturbationBlendSteps = 5;
 
 // Every step of every demo, with randomness from `rng`.
 SampleSet build_samples(const Dataset& data, const SampleOptions& options, std::mt19937_64& rng);
