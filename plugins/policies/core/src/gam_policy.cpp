@@ -89,7 +89,7 @@ GamPolicy::~GamPolicy() = default;
 
 ConfigSchema GamPolicy::config_schema() const {
   ConfigSchema schema;
-  add_common_keys(schema, 10000, 64);
+  add_common_keys(schema, 20000, 64);
   schema.integer("model.executor_blocks", 3, 1.0, 32.0, "DiT blocks of the executor");
   schema.integer("tokenizer.codebook_size", 1024, 2.0, 65536.0, "codebook size K of every RVQ level");
   schema.integer("tokenizer.levels", 3, 1.0, 8.0, "residual quantisation levels (schema tokens per chunk)");
