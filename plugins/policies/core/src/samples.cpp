@@ -3,8 +3,8 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cctype>
-#include <deque>
 #include <cmath>
+#include <deque>
 #include <cstring>
 #include <gambench/speed_jitter.hpp>
 #include <stdexcept>
@@ -79,7 +79,6 @@ ObservationTensors observation_tensors(const std::vector<const Observation*>& ob
   const auto object_position = position.narrow(1, 1, objects);
   const auto offset = object_position - position.narrow(1, 0, 1);
   const auto heading = heading_yaw(matrix.select(1, 0)).unsqueeze(-1);  // (n, 1), as SAF's heading axes
-
   const auto c = torch::cos(heading), s = torch::sin(heading);
   const auto dx = offset.select(-1, 0), dy = offset.select(-1, 1);
   const auto relative_yaw = yaw - heading;
@@ -167,7 +166,8 @@ SampleSet build_samples(const Dataset& data, const SampleOptions& options, std::
       if (demo.observations[t].proprio.gripper <= 0.5) continue;  // holding: the object would have to move too
       for (int copy = 0; copy < options.perturbed_copies; ++copy) {
         PoseShift shift;
-        shift.offset = options.perturb_position * Eigen::Vector3d(unit(rng), unit(rng), unit(rng));
+        // One draw per statement: the order of a constructor's arguments is unspecified.
+        for (int k = 0; k < 3; ++k) shift.offset[k] = options.perturb_position * unit(rng);
         shift.yaw = options.perturb_yaw * unit(rng);
         Observation& moved = perturbed.emplace_back(demo.observations[t]);
         shift.apply(moved.proprio.end_effector.position, moved.proprio.end_effector.rotation);
