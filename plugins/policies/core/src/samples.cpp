@@ -115,6 +115,8 @@ struct PoseShift {
 
   PoseShift scaled(double w) const { return {w * offset, w * yaw}; }
   void apply(Vec3& position, Vec3& rotation) const {
+    // Every plain sample's waypoints pass through here: no rotation round trip for them.
+    if (yaw == 0 && offset.isZero()) return;
     for (int k = 0; k < 3; ++k) position[static_cast<std::size_t>(k)] += offset[k];
     const Eigen::Vector3d r(rotation[0], rotation[1], rotation[2]);
     const Eigen::Matrix3d matrix =
