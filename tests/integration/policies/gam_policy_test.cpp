@@ -167,6 +167,12 @@ TEST_F(GamPolicies, EpisodeSeedDrivesTheFlowNoise) {
   EXPECT_TRUE(differ);
 }
 
+TEST_F(GamPolicies, ZeroNoiseScaleMakesActionsIndependentOfTheEpisodeSeed) {
+  // The flow's start is then the origin for every episode: only the observation decides.
+  auto policy = trained("gam_plain", {"inference.noise_scale=0"});
+  expect_same(act(*policy, 1), act(*policy, 2));
+}
+
 TEST_F(GamPolicies, EmbeddingIsHIntentOfTheLastAct) {
   auto policy = trained("gam_no_alp");
   policy->reset({"stack_block", "", 0, 5.0, 60});

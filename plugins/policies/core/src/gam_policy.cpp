@@ -107,6 +107,9 @@ ConfigSchema GamPolicy::config_schema() const {
   schema.real("train.trunk_learning_rate", 1e-3, 0.0, 1.0, "peak AdamW rate of the encoder, trunk and heads");
   schema.real("train.executor_learning_rate", 1e-3, 0.0, 1.0, "peak AdamW rate of the executor");
   schema.integer("inference.flow_steps", 10, 1.0, 1000.0, "Euler steps of the flow at inference");
+  schema.real("inference.noise_scale", 1.0, 0.0, 4.0,
+              "standard deviation of the flow's starting noise at inference (1: samples the trained distribution; "
+              "below 1 trades the samples' spread for staying near the flow's typical output)");
   schema.real("train.planned_code_rate", 0.5, 0.0, 1.0,
               "fraction of samples whose schema prefix is the planner's own greedy codes instead of the "
               "tokenizer's (scheduled sampling: at inference the executor is conditioned on planned codes)");
@@ -321,7 +324,8 @@ ActionChunk GamPolicy::act(const Observation& observation) {
                                 std::to_string(observation.rgb.width) + "x" + std::to_string(observation.rgb.height));
   }
   const PlannerOutput plan = model_->planner->plan(observation_tensors({&observation}, rgb));
-  const auto noise = torch::randn({1, model_->executor_rows(), kContinuousWaypointDims}, model_->noise, torch::kFloat32);
+  const auto noise = model_->config.real("inference.noise_scale") *
+                     torch::randn({1, model_->executor_rows(), kContinuousWaypointDims}, model_->noise, torch::kFloat32);
   const auto x1 = model_->executor->sample(noise, plan.h_intent, model_->config.integer("inference.flow_steps"));
   const int64_t shape_rows = model_->chunk_length();
   auto chunk = from_continuous_waypoints(model_->shape.invert(x1.narrow(1, 0, shape_rows)).to(torch::kFloat64));
