@@ -1,5 +1,7 @@
 // The four task plugins as the host loads them: their grids, their experts.
 #include <gtest/gtest.h>
+#include <algorithm>
+#include <map>
 #include <set>
 
 #include "core/rollout.hpp"
@@ -70,6 +72,35 @@ TEST_P(TaskPlugins, ExpertVariesStrategyAndSpeedWithItsSeed) {
   }
   EXPECT_GE(strategies.size(), 2u);
   EXPECT_GE(speeds.size(), 10u);
+}
+
+// Demonstrations are drawn by random_episode(); a grid position on the edge of (or
+// outside) their spread is extrapolation for every policy. stack_block's wide square
+// lay 2 cm outside it in x, and the spoon's and carrot's corners 5 mm inside.
+TEST_P(TaskPlugins, RandomEpisodesSurroundEveryGridPosition) {
+  auto task = make_task(registry_, GetParam(), {});
+  const double inset = 0.01;
+  std::map<std::string, std::pair<double, double>> spread;  // parameter -> min, max over random episodes
+  for (std::uint64_t seed = 0; seed < 2000; ++seed) {
+    for (const auto& p : task->random_episode(seed).parameters) {
+      auto [it, fresh] = spread.try_emplace(p.name, p.value, p.value);
+      it->second = {std::min(it->second.first, p.value), std::max(it->second.second, p.value)};
+    }
+  }
+  for (const auto& spec : task->episodes()) {
+    for (const auto& p : spec.parameters) {
+      if (p.name.find("yaw") != std::string::npos) continue;  // yaws are drawn around the grid's own
+      const auto [low, high] = spread.at(p.name);
+      if (low == high) {  // a fixed position (the eggplant's basket)
+        EXPECT_EQ(p.value, low) << GetParam() << " grid " << spec.index << " " << p.name;
+        continue;
+      }
+      EXPECT_GE(p.value - low, inset) << GetParam() << " grid " << spec.index << " " << p.name << " = " << p.value
+                                      << ", random episodes from " << low;
+      EXPECT_GE(high - p.value, inset) << GetParam() << " grid " << spec.index << " " << p.name << " = "
+                                       << p.value << ", random episodes up to " << high;
+    }
+  }
 }
 
 TEST_P(TaskPlugins, RgbObservationsWhenConfigured) {

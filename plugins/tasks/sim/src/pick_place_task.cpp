@@ -2,7 +2,9 @@
 
 #include <BulletCollision/CollisionShapes/btCollisionShape.h>
 #include <BulletDynamics/Dynamics/btRigidBody.h>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "sim/widowx.hpp"
@@ -185,6 +187,26 @@ std::vector<EpisodeSpec> corner_pair_grid(const std::string& task, const Vec3d& 
     }
   }
   return grid;
+}
+
+namespace {
+
+Eigen::Vector4d box_around_grid(const std::vector<EpisodeSpec>& grid, const std::string& object, double margin) {
+  if (grid.empty()) throw std::invalid_argument("demo_boxes_around_grid: the grid is empty");
+  Eigen::Vector4d box(std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+                      -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity());
+  for (const auto& spec : grid) {
+    const double x = parameter(spec, object + "_x"), y = parameter(spec, object + "_y");
+    box = {std::min(box[0], x), std::min(box[1], y), std::max(box[2], x), std::max(box[3], y)};
+  }
+  return box + Eigen::Vector4d(-margin, -margin, margin, margin);
+}
+
+}  // namespace
+
+void demo_boxes_around_grid(PickPlaceDefinition& definition, double margin) {
+  definition.source_box = box_around_grid(definition.grid, "source", margin);
+  definition.target_box = box_around_grid(definition.grid, "target", margin);
 }
 
 PickPlaceTask::PickPlaceTask(PickPlaceDefinition definition) : definition_(std::move(definition)) {

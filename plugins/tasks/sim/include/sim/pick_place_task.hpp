@@ -52,6 +52,12 @@ std::vector<EpisodeSpec> corner_pair_grid(const std::string& task, const Vec3d& 
                                           const std::vector<double>& yaws, std::uint32_t first_index = 0);
 double parameter(const EpisodeSpec& spec, const std::string& name);
 
+// Sets the definition's source and target boxes to the boxes around every grid
+// configuration's source and target positions, grown by `margin`: demonstrations drawn
+// from them surround the grid's corners instead of leaving them on the edge of the data.
+inline constexpr double kDemoBoxMargin = 0.03;
+void demo_boxes_around_grid(PickPlaceDefinition& definition, double margin = kDemoBoxMargin);
+
 class PickPlaceTask : public Task {
  public:
   explicit PickPlaceTask(PickPlaceDefinition definition);
