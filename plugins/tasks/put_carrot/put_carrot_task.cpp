@@ -19,7 +19,6 @@ gambench::sim::PickPlaceDefinition put_carrot() {
   d.gap_limit = 0.02;
   d.exclusive_contact = true;  // resting on the plate only, not on the table
   d.grid = gambench::sim::corner_pair_grid(d.name, {0.30, 0.0, 0.0}, 0.075, {M_PI, -M_PI / 2});
-  gambench::sim::demo_boxes_around_grid(d);
   d.source_yaws = {M_PI, -M_PI / 2};
   d.min_separation = 0.15;
   d.strategies = {{"thick_end_left_low", 0.0, 0.07}, {"thick_end_right_low", M_PI, 0.07},

@@ -17,7 +17,6 @@ gambench::sim::PickPlaceDefinition put_spoon() {
   d.source_material.friction = 0.9;
   d.gap_limit = 0.02;
   d.grid = gambench::sim::corner_pair_grid(d.name, {0.30, 0.0, 0.0}, 0.075, {0.0, M_PI / 2});
-  gambench::sim::demo_boxes_around_grid(d);
   d.source_yaws = {0.0, M_PI / 2};
   // Across the handle from either side, lifting low or high.
   d.strategies = {{"handle_left_low", 0.0, 0.06}, {"handle_right_low", M_PI, 0.06},

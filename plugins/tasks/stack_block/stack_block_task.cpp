@@ -24,7 +24,6 @@ gambench::sim::PickPlaceDefinition stack_block() {
   d.grid = gambench::sim::corner_pair_grid(d.name, {0.30, 0.0, 0.0}, 0.05, {0.0});
   const auto wide = gambench::sim::corner_pair_grid(d.name, {0.30, 0.0, 0.0}, 0.10, {0.0}, 12);
   d.grid.insert(d.grid.end(), wide.begin(), wide.end());
-  gambench::sim::demo_boxes_around_grid(d);
   d.min_separation = 0.08;
   d.source_yaws = {0.0};
   // A cube can be taken across either pair of faces.

@@ -83,8 +83,8 @@ TEST_P(TaskPlugins, RandomEpisodesSurroundEveryGridPosition) {
   std::map<std::string, std::pair<double, double>> spread;  // parameter -> min, max over random episodes
   for (std::uint64_t seed = 0; seed < 2000; ++seed) {
     for (const auto& p : task->random_episode(seed).parameters) {
-      auto [it, fresh] = spread.try_emplace(p.name, p.value, p.value);
-      it->second = {std::min(it->second.first, p.value), std::max(it->second.second, p.value)};
+      auto& range = spread.try_emplace(p.name, p.value, p.value).first->second;
+      range = {std::min(range.first, p.value), std::max(range.second, p.value)};
     }
   }
   for (const auto& spec : task->episodes()) {

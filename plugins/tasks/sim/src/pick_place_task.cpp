@@ -191,8 +191,11 @@ std::vector<EpisodeSpec> corner_pair_grid(const std::string& task, const Vec3d& 
 
 namespace {
 
+const double kDemoBoxMargin = 0.03;
+
+// The extent of every grid configuration's `object` ("source" or "target") position.
 Eigen::Vector4d box_around_grid(const std::vector<EpisodeSpec>& grid, const std::string& object, double margin) {
-  if (grid.empty()) throw std::invalid_argument("demo_boxes_around_grid: the grid is empty");
+  if (grid.empty()) throw std::invalid_argument("task definition: the grid is empty, so no demo box can surround it");
   Eigen::Vector4d box(std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
                       -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity());
   for (const auto& spec : grid) {
@@ -204,13 +207,10 @@ Eigen::Vector4d box_around_grid(const std::vector<EpisodeSpec>& grid, const std:
 
 }  // namespace
 
-void demo_boxes_around_grid(PickPlaceDefinition& definition, double margin) {
-  definition.source_box = box_around_grid(definition.grid, "source", margin);
-  definition.target_box = box_around_grid(definition.grid, "target", margin);
-}
-
 PickPlaceTask::PickPlaceTask(PickPlaceDefinition definition) : definition_(std::move(definition)) {
   max_steps_ = definition_.max_steps;
+  if (!definition_.source_box) definition_.source_box = box_around_grid(definition_.grid, "source", kDemoBoxMargin);
+  if (!definition_.target_box) definition_.target_box = box_around_grid(definition_.grid, "target", kDemoBoxMargin);
 }
 
 PickPlaceTask::~PickPlaceTask() = default;
@@ -252,8 +252,8 @@ std::vector<EpisodeSpec> PickPlaceTask::episodes() const { return definition_.gr
 EpisodeSpec PickPlaceTask::random_episode(std::uint64_t seed) const {
   std::mt19937_64 rng(seed * 0x2545F4914F6CDD1DULL + 17);
   auto uniform = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
-  const auto& s = definition_.source_box;
-  const auto& t = definition_.target_box;
+  const auto& s = *definition_.source_box;
+  const auto& t = *definition_.target_box;
   double sx, sy, tx, ty;
   do {
     sx = uniform(s[0], s[2]);

@@ -6,6 +6,7 @@
 
 #include <gambench/task.hpp>
 #include <memory>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -35,9 +36,10 @@ struct PickPlaceDefinition {
   bool below_rim_ok = false; // a basket: the source may rest below the target's top
   bool exclusive_contact = false;  // success also needs no contact but target and robot
   std::vector<EpisodeSpec> grid;   // 24 evaluation configurations
-  // Random episodes (demonstrations): uniform in these boxes, at least min_separation apart.
-  Eigen::Vector4d source_box{0.22, -0.08, 0.38, 0.08};  // xmin ymin xmax ymax
-  Eigen::Vector4d target_box{0.22, -0.08, 0.38, 0.08};
+  // Random episodes (demonstrations): uniform in these boxes (xmin ymin xmax ymax), at
+  // least min_separation apart. Unset, a box is the extent of the grid's positions grown
+  // by 3 cm, so demonstrations surround every grid corner instead of ending at it.
+  std::optional<Eigen::Vector4d> source_box, target_box;
   double min_separation = 0.12;
   std::vector<double> source_yaws;  // random episodes pick one, plus jitter
   std::vector<ExpertStrategy> strategies;
@@ -51,12 +53,6 @@ struct PickPlaceDefinition {
 std::vector<EpisodeSpec> corner_pair_grid(const std::string& task, const Vec3d& centre, double half_edge,
                                           const std::vector<double>& yaws, std::uint32_t first_index = 0);
 double parameter(const EpisodeSpec& spec, const std::string& name);
-
-// Sets the definition's source and target boxes to the boxes around every grid
-// configuration's source and target positions, grown by `margin`: demonstrations drawn
-// from them surround the grid's corners instead of leaving them on the edge of the data.
-inline constexpr double kDemoBoxMargin = 0.03;
-void demo_boxes_around_grid(PickPlaceDefinition& definition, double margin = kDemoBoxMargin);
 
 class PickPlaceTask : public Task {
  public:
