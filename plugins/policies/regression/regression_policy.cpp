@@ -51,6 +51,7 @@ class RegressionPolicy final : public Policy {
     const SampleSet samples = training_samples(data, config, false, seed);
     config_ = config;
     data_key_ = data.key;
+    control_hz_ = demonstration_rate(data);
     image_size_ = rgb ? static_cast<int>(samples.observations.images.size(1)) : 0;
     model_ = ChunkRegressor(config, rgb);
     model_->encoder->fit_normalization(samples.observations);
@@ -80,7 +81,8 @@ class RegressionPolicy final : public Policy {
     metrics_ = {{"final_mse", mse},
                 {"samples", static_cast<double>(y.size(0))},
                 {"train_seconds", meter.seconds()},
-                {"image_size", static_cast<double>(image_size_)}};
+                {"image_size", static_cast<double>(image_size_)},
+                {"control_hz", control_hz_}};
     return {metrics_};
   }
 
@@ -105,6 +107,7 @@ class RegressionPolicy final : public Policy {
       metrics_.push_back({name, value});
       if (name == "image_size") image_size_ = static_cast<int>(value);
     }
+    control_hz_ = checkpoint_rate(metrics_, directory);
     model_ = ChunkRegressor(config_, config_.string("observation") == "rgb");
     torch::serialize::InputArchive archive, weights;
     archive.load_from((std::filesystem::path(directory) / "weights.pt").string());
@@ -116,7 +119,10 @@ class RegressionPolicy final : public Policy {
     torch::set_num_threads(static_cast<int>(config_.integer("train.threads")));
   }
 
-  void reset(const EpisodeInfo&) override {}
+  void reset(const EpisodeInfo& episode) override {
+    if (!model_) throw std::runtime_error("regression: reset() before train() or load()");
+    check_episode_rate("regression", control_hz_, episode);
+  }
 
   ActionChunk act(const Observation& observation) override {
     if (!model_) throw std::runtime_error("regression: act() before train() or load()");
@@ -136,6 +142,7 @@ class RegressionPolicy final : public Policy {
   Config config_;
   std::string data_key_;
   int image_size_ = 0;
+  double control_hz_ = 0;  // of the demonstrations
   ChunkRegressor model_{nullptr};
   Normalizer chunks_;
   std::vector<NamedValue> metrics_;

@@ -1,9 +1,11 @@
 // The GAM variant plugins as the host drives them: they load and differ only where
 // they should, train on demos, keep their actions through save/load and seeds, expose
 // h_intent, refuse foreign checkpoints, and observe rgb frames.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -80,7 +82,7 @@ class GamPolicies : public ::testing::Test {
     return loaded;
   }
   static ActionChunk act(Policy& policy, std::uint64_t episode_seed) {
-    policy.reset({"stack_block", data_.demos[0].instruction, episode_seed, 5.0, 60});
+    policy.reset({"stack_block", data_.demos[0].instruction, episode_seed, data_.demos[0].control_hz, 60});
     return policy.act(data_.demos[0].observations[2]);
   }
   static PluginRegistry registry_;
@@ -128,11 +130,16 @@ TEST_F(GamPolicies, EverySafDecodingGivesFiniteChunksOfTheSameLength) {
   // not an action; decoded with the regressed frame, it has the horizon's.
   const ActionChunk reference = act(*trained("gam"), 3);
   for (const std::vector<std::string>& sets :
-       std::vector<std::vector<std::string>>{{"saf.anchor=none"}, {"saf.anchor=position"}, {"saf.axes=motion"},
-                                             {"saf.axes=motion", "saf.anchor=position"},
-                                             {"saf.zpose=flow", "saf.anchor=none"}, {"saf.zpose=flow"},
-                                             {"saf.axes=upright"}, {"saf.axes=upright", "saf.anchor=none"},
-                                             {"saf.axes=principal"}, {"saf.axes=principal", "saf.anchor=none"}}) {
+       std::vector<std::vector<std::string>>{{"saf.anchor=none", "saf.observations=world"},
+                                             {"saf.anchor=position", "saf.observations=world"},
+                                             {"saf.axes=motion"},
+                                             {"saf.axes=motion", "saf.anchor=position", "saf.observations=world"},
+                                             {"saf.zpose=flow", "saf.anchor=none", "saf.observations=world"},
+                                             {"saf.zpose=flow"},
+                                             {"saf.axes=upright"},
+                                             {"saf.axes=upright", "saf.anchor=none", "saf.observations=world"},
+                                             {"saf.axes=principal"},
+                                             {"saf.axes=principal", "saf.anchor=none", "saf.observations=world"}}) {
     const ActionChunk chunk = act(*trained("gam", sets), 3);
     ASSERT_EQ(chunk.size(), reference.size()) << sets.back();
     for (const Action& action : chunk) {
@@ -154,7 +161,7 @@ TEST_F(GamPolicies, SameSeedsGiveIdenticalActionsAndSaveLoadKeepsThem) {
 
 TEST_F(GamPolicies, FlowDrawnZposeSurvivesSaveLoad) {
   // The executor has one row more (z_pose) and the loaded model must rebuild it so.
-  auto a = trained("gam", {"saf.zpose=flow", "saf.anchor=none"});
+  auto a = trained("gam", {"saf.zpose=flow", "saf.anchor=none", "saf.observations=world"});
   const ActionChunk chunk = act(*a, 5);
   expect_same(chunk, act(*saved_and_loaded(*a, "gam", "gambench_gam_zflow_ckpt"), 5));
 }
@@ -175,7 +182,7 @@ TEST_F(GamPolicies, ZeroNoiseScaleMakesActionsIndependentOfTheEpisodeSeed) {
 
 TEST_F(GamPolicies, EmbeddingIsHIntentOfTheLastAct) {
   auto policy = trained("gam_no_alp");
-  policy->reset({"stack_block", "", 0, 5.0, 60});
+  policy->reset({"stack_block", "", 0, data_.demos[0].control_hz, 60});
   EXPECT_TRUE(policy->embedding().empty());
   policy->act(data_.demos[0].observations[0]);
   const auto first = policy->embedding();
@@ -217,6 +224,87 @@ TEST_F(GamPolicies, CheckpointMissingAConfigKeyIsRefusedNamingIt) {
   fs::remove_all(dir);
 }
 
+TEST_F(GamPolicies, EpisodeAtAnotherControlRateIsRefusedNamingBothRates) {
+  // The rate travels with the checkpoint: a loaded policy refuses as the trained one does.
+  const double rate = data_.demos[0].control_hz;
+  auto policy = saved_and_loaded(*trained("gam"), "gam", "gambench_gam_rate_ckpt");
+  EXPECT_NO_THROW(policy->reset({"stack_block", "", 0, rate, 60}));
+  try {
+    policy->reset({"stack_block", "", 0, 2 * rate, 60});
+    FAIL() << "expected a refusal";
+  } catch (const std::invalid_argument& e) {
+    std::ostringstream expected;
+    expected << "gam was trained on demonstrations at " << rate << " Hz, task 'stack_block' runs at " << 2 * rate
+             << " Hz (set the task's control_hz, or retrain)";
+    EXPECT_EQ(std::string(e.what()), expected.str());
+  }
+}
+
+TEST_F(GamPolicies, DemonstrationsAtDifferentControlRatesAreRefused) {
+  Dataset mixed = data_;
+  mixed.demos[1].control_hz = 3 * mixed.demos[0].control_hz;
+  auto policy = std::move(registry_.create_policy("gam_plain")).value();
+  Silent progress;
+  try {
+    policy->train(mixed, config("gam_plain", kTiny), progress);
+    FAIL() << "expected a refusal";
+  } catch (const std::invalid_argument& e) {
+    std::ostringstream expected;
+    expected << "demonstrations at different control rates: demo 0 (stack_block) at " << mixed.demos[0].control_hz
+             << " Hz, demo 1 (stack_block) at " << mixed.demos[1].control_hz << " Hz";
+    EXPECT_EQ(std::string(e.what()), expected.str());
+  }
+}
+
+// The largest change of any action position when the whole scene is shifted in the table
+// plane, once the shift itself is taken off.
+double largest_non_shift_change(Policy& policy, const Observation& observation, double dx, double dy, double rate) {
+  Observation shifted = observation;
+  shifted.proprio.end_effector.position[0] += dx;
+  shifted.proprio.end_effector.position[1] += dy;
+  for (auto& object : shifted.objects) {
+    object.pose.position[0] += dx;
+    object.pose.position[1] += dy;
+  }
+  policy.reset({"stack_block", "", 3, rate, 60});
+  const ActionChunk before = policy.act(observation);
+  policy.reset({"stack_block", "", 3, rate, 60});
+  const ActionChunk after = policy.act(shifted);
+  double largest = 0;
+  for (std::size_t i = 0; i < before.size(); ++i) {
+    largest = std::max({largest, std::abs(after[i].position[0] - before[i].position[0] - dx),
+                        std::abs(after[i].position[1] - before[i].position[1] - dy),
+                        std::abs(after[i].position[2] - before[i].position[2]),
+                        std::abs(after[i].gripper - before[i].gripper)});
+  }
+  return largest;
+}
+
+TEST_F(GamPolicies, GripperFrameObservationsMakeActionsMoveWithTheScene) {
+  const Observation& observation = data_.demos[0].observations[2];
+  const double rate = data_.demos[0].control_hz;
+  auto gripper = trained("gam", {"saf.observations=gripper"});
+  EXPECT_LT(largest_non_shift_change(*gripper, observation, 0.05, -0.03, rate), 1e-9);
+  // The world-frame policy sees the positions themselves, so its chunk changes shape.
+  auto world = trained("gam", {"saf.observations=world"});
+  EXPECT_GT(largest_non_shift_change(*world, observation, 0.05, -0.03, rate), 1e-6);
+}
+
+TEST_F(GamPolicies, GripperFrameObservationsNeedThePoseAnchor) {
+  auto policy = std::move(registry_.create_policy("gam")).value();
+  Silent progress;
+  std::vector<std::string> overrides = kTiny;
+  overrides.insert(overrides.end(), {"saf.observations=gripper", "saf.anchor=position"});
+  try {
+    policy->train(data_, config("gam", overrides), progress);
+    FAIL() << "expected a ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "saf.observations");
+    EXPECT_EQ(std::string(e.what()), "saf.observations=gripper needs saf.anchor=pose (it is 'position'); set "
+                                           "saf.observations=world to decode with another anchor");
+  }
+}
+
 TEST_F(GamPolicies, RgbPoliciesTrainOnFramesAndAskForThem) {
   for (const char* name : {"gam", "regression"}) {
     std::vector<std::string> overrides{"observation=rgb"};
@@ -232,7 +320,7 @@ TEST_F(GamPolicies, RgbPoliciesTrainOnFramesAndAskForThem) {
     EXPECT_EQ(policy->observed_image_size(), 32) << name;
     Observation without_frame = data_.demos[0].observations[1];
     without_frame.rgb = {};
-    policy->reset({"stack_block", "", 0, 5.0, 60});
+    policy->reset({"stack_block", "", 0, data_.demos[0].control_hz, 60});
     EXPECT_THROW(policy->act(without_frame), std::invalid_argument);
     EXPECT_EQ(policy->act(data_.demos[0].observations[1]).size(), 4u);
   }

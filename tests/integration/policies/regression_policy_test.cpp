@@ -82,6 +82,24 @@ TEST_F(RegressionPolicy, SameSeedGivesIdenticalActionsAndSaveLoadKeepsThem) {
   fs::remove_all(dir);
 }
 
+TEST_F(RegressionPolicy, LoadedCheckpointRefusesAnotherControlRate) {
+  const fs::path dir = fs::temp_directory_path() / "gambench_regression_rate";
+  fs::remove_all(dir);
+  trained({"train.steps=5"})->save(dir.string());
+  auto loaded = std::move(registry_.create_policy("regression")).value();
+  loaded->load(dir.string());
+  fs::remove_all(dir);
+  const double rate = data_.demos[0].control_hz;
+  EXPECT_NO_THROW(loaded->reset({"stack_block", "", 0, rate, 60}));
+  try {
+    loaded->reset({"stack_block", "", 0, rate / 2, 60});
+    FAIL() << "expected a refusal";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("regression was trained on demonstrations at "), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("(set the task's control_hz, or retrain)"), std::string::npos) << e.what();
+  }
+}
+
 TEST_F(RegressionPolicy, CheckpointOfAnotherVariantIsRefusedNamingBoth) {
   const fs::path dir = fs::temp_directory_path() / "gambench_regression_foreign";
   fs::remove_all(dir);

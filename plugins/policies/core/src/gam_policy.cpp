@@ -22,6 +22,7 @@ struct GamPolicy::Model {
   Executor executor{nullptr};
   Normalizer shape, z_pose, z_time;
   int64_t image_size = 0;
+  double control_hz = 0;  // of the demonstrations
   at::Generator noise = at::detail::createCPUGenerator(0);
   std::vector<float> h_intent;
 
@@ -59,7 +60,8 @@ struct GamPolicy::Model {
                                         .batch_size = c.integer("tokenizer.batch_size"),
                                         .learning_rate = c.real("tokenizer.learning_rate")});
     planner = Planner(PlannerOptions{width, c.integer("model.heads"), c.integer("model.trunk_layers"),
-                                     c.integer("tokenizer.levels"), c.integer("tokenizer.codebook_size"), rgb});
+                                     c.integer("tokenizer.levels"), c.integer("tokenizer.codebook_size"), rgb,
+                                     use_saf && c.string("saf.observations") == "gripper"});
     executor = Executor(ExecutorOptions{executor_rows(), width, c.integer("model.heads"),
                                         c.integer("model.executor_blocks"), width});
   }
@@ -121,6 +123,11 @@ ConfigSchema GamPolicy::config_schema() const {
     schema.choice("saf.zpose", "head", {"head", "flow"},
                   "where decoding takes z_pose from: the Modulation head's regression (the paper's), or flow: the "
                   "executor draws it jointly with the shape, as one more row of its output (the head still trains)");
+    schema.choice("saf.observations", "gripper", {"gripper", "world"},
+                  "the observation features the model sees: gripper: only those unchanged when the scene moves or "
+                  "turns about the vertical (heights, the gripper's opening, each object's offset and yaw in the "
+                  "gripper's heading frame), so that with saf.anchor=pose the whole policy moves and turns with the "
+                  "scene; or world: all of them (needed by the other anchors)");
     schema.choice("saf.axes", "heading", {"principal", "motion", "upright", "heading"},
                   "SAF basis U: principal axes of the positions (the paper's); motion: u1 along the chunk's "
                   "displacement and u2 its first orientation's approach axis; upright: u3 the table normal and u1 "
@@ -131,6 +138,12 @@ ConfigSchema GamPolicy::config_schema() const {
 }
 
 TrainSummary GamPolicy::train(const Dataset& data, const Config& config, Progress& progress) {
+  if (variant_.saf && config.string("saf.observations") == "gripper" && config.string("saf.anchor") != "pose") {
+    // Only the observed pose can place a chunk: nothing the model sees says where the arm is.
+    throw ConfigError("saf.observations", "saf.observations=gripper needs saf.anchor=pose (it is '" +
+                                              config.string("saf.anchor") +
+                                              "'); set saf.observations=world to decode with another anchor");
+  }
   const std::uint64_t seed = begin_training(config);
   const bool rgb = config.string("observation") == "rgb";
   const auto horizon = config.integer("horizon");
@@ -138,6 +151,7 @@ TrainSummary GamPolicy::train(const Dataset& data, const Config& config, Progres
   auto model = std::make_unique<Model>(config, rgb, variant_.saf);
   const SampleSet samples = training_samples(data, config, model->anchored(), seed);
   model->data_key = data.key;
+  model->control_hz = demonstration_rate(data);
   if (rgb) model->image_size = samples.observations.images.size(1);
   model->planner->encoder->fit_normalization(samples.observations);
 
@@ -254,6 +268,7 @@ TrainSummary GamPolicy::train(const Dataset& data, const Config& config, Progres
                     {"token_accuracy_greedy", token_accuracy},
                     {"train_seconds", meter.seconds()},
                     {"image_size", static_cast<double>(model->image_size)},
+                    {"control_hz", model->control_hz},
                     {"z_pose_dims", variant_.saf ? 10.0 : 0.0}};
   for (std::size_t level = 0; level < tokens.perplexity.size(); ++level) {
     model->metrics.push_back({"perplexity_level" + std::to_string(level + 1), tokens.perplexity[level]});
@@ -289,6 +304,7 @@ void GamPolicy::load(const std::string& directory) {
     model->metrics.push_back({name, value});
     if (name == "image_size") model->image_size = static_cast<int64_t>(value);
   }
+  model->control_hz = checkpoint_rate(model->metrics, directory);
   torch::serialize::InputArchive archive, tokenizer, planner, executor;
   archive.load_from((std::filesystem::path(directory) / "weights.pt").string());
   archive.read("tokenizer", tokenizer);
@@ -309,6 +325,7 @@ void GamPolicy::load(const std::string& directory) {
 
 void GamPolicy::reset(const EpisodeInfo& episode) {
   if (!model_) throw std::runtime_error(variant_.name + ": reset() before train() or load()");
+  check_episode_rate(variant_.name, model_->control_hz, episode);
   // The flow's noise comes from the episode seed alone: the same episode gives the same actions.
   model_->noise = at::detail::createCPUGenerator(episode.seed * 0x9E3779B97F4A7C15ull + 0x5EEDull);
   model_->h_intent.clear();

@@ -13,7 +13,24 @@ enum TokenKind : int64_t { kProprioToken = 0, kObjectToken = 1, kImageToken = 2,
 
 }  // namespace
 
-ObservationEncoderImpl::ObservationEncoderImpl(int64_t width, bool rgb_mode) : rgb(rgb_mode) {
+namespace {
+
+// Feature layouts (samples.cpp): proprio = end-effector position (3), rotation (6-D),
+// gripper (1); object = position (3), yaw cos/sin (2), offset from the end effector (3),
+// that offset in the gripper's heading frame (3), yaw relative to the heading cos/sin (2).
+torch::Tensor feature_mask(int64_t dims, const std::vector<int64_t>& kept_in_gripper_frame, bool gripper_frame) {
+  if (!gripper_frame) return torch::ones({dims});
+  auto mask = torch::zeros({dims});
+  for (int64_t i : kept_in_gripper_frame) mask[i] = 1.0;
+  return mask;
+}
+
+}  // namespace
+
+ObservationEncoderImpl::ObservationEncoderImpl(int64_t width, bool rgb_mode, bool gripper_frame) : rgb(rgb_mode) {
+  static_assert(kProprioDims == 10 && kObjectDims == 13, "update the gripper-frame feature masks");
+  proprio_mask = feature_mask(kProprioDims, {2, 9}, gripper_frame);
+  object_mask = feature_mask(kObjectDims, {2, 8, 9, 10, 11, 12}, gripper_frame);
   proprio = register_module("proprio", torch::nn::Linear(kProprioDims, width));
   words = register_module("words", torch::nn::Embedding(kInstructionVocabulary, width));
   kinds = register_module("kinds", torch::nn::Embedding(4, width));
@@ -69,7 +86,7 @@ void ObservationEncoderImpl::check_loaded_layout(const std::string& checkpoint) 
 torch::Tensor ObservationEncoderImpl::forward(const ObservationTensors& observations) {
   const int64_t batch = observations.size();
   std::vector<torch::Tensor> tokens;
-  tokens.push_back((proprio->forward((observations.proprio - proprio_mean) / proprio_std) +
+  tokens.push_back((proprio->forward(proprio_mask * (observations.proprio - proprio_mean) / proprio_std) +
                     kinds->weight[kProprioToken])
                        .unsqueeze(1));
   if (rgb) {
@@ -83,7 +100,7 @@ torch::Tensor ObservationEncoderImpl::forward(const ObservationTensors& observat
       throw std::invalid_argument("observations have " + std::to_string(objects) + " objects; the encoder takes at most " +
                                   std::to_string(kMaxObjects));
     }
-    tokens.push_back(object->forward((observations.objects - object_mean) / object_std) +
+    tokens.push_back(object->forward(object_mask * (observations.objects - object_mean) / object_std) +
                      object_slots.narrow(0, 0, objects) + kinds->weight[kObjectToken]);
   }
   tokens.push_back(words->forward(observations.instruction) + word_positions + kinds->weight[kWordToken]);

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <gambench/fingerprint.hpp>
 #include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
 
 namespace gambench::policy_core {
 
@@ -80,6 +82,42 @@ void set_learning_rates(torch::optim::AdamW& optimizer, const std::vector<double
   for (std::size_t i = 0; i < groups.size(); ++i) {
     static_cast<torch::optim::AdamWOptions&>(groups[i].options()).lr(peaks.at(i) * factor);
   }
+}
+
+namespace {
+std::string hertz(double rate) {
+  std::ostringstream text;
+  text << rate << " Hz";
+  return text.str();
+}
+}  // namespace
+
+double demonstration_rate(const Dataset& data) {
+  if (data.demos.empty()) throw std::invalid_argument("no demonstrations to train on");
+  const Demo& first = data.demos.front();
+  for (std::size_t i = 1; i < data.demos.size(); ++i) {
+    const Demo& demo = data.demos[i];
+    if (std::abs(demo.control_hz - first.control_hz) > 1e-9) {
+      throw std::invalid_argument("demonstrations at different control rates: demo 0 (" + first.task + ") at " +
+                                  hertz(first.control_hz) + ", demo " + std::to_string(i) + " (" + demo.task + ") at " +
+                                  hertz(demo.control_hz));
+    }
+  }
+  return first.control_hz;
+}
+
+double checkpoint_rate(const std::vector<NamedValue>& metrics, const std::string& directory) {
+  for (const auto& metric : metrics) {
+    if (metric.name == "control_hz" && metric.value > 0) return metric.value;
+  }
+  throw std::runtime_error(directory + ": checkpoint has no control_hz metric; it was written by another build");
+}
+
+void check_episode_rate(const std::string& policy, double trained_hz, const EpisodeInfo& episode) {
+  if (std::abs(episode.control_hz - trained_hz) <= 1e-9) return;
+  throw std::invalid_argument(policy + " was trained on demonstrations at " + hertz(trained_hz) + ", task '" +
+                              episode.task + "' runs at " + hertz(episode.control_hz) +
+                              " (set the task's control_hz, or retrain)");
 }
 
 Config manifest_config(const ConfigSchema& schema, const CheckpointManifest& manifest, const std::string& directory) {

@@ -2,7 +2,9 @@
 // observation becomes a sequence of width-D tokens, one for proprioception, one per
 // object (state mode, each with its own slot embedding) or a 4x4 grid of CNN features
 // of the frame (rgb mode), and one per instruction word. Input normalisation lives in buffers, so it is saved with the
-// weights.
+// weights. With gripper_frame, only the features that do not change when the whole
+// scene moves or turns about the vertical reach the model: heights, the gripper's
+// opening, and each object's offset and yaw in the gripper's heading frame.
 #pragma once
 
 #include <torch/torch.h>
@@ -12,7 +14,7 @@
 namespace gambench::policy_core {
 
 struct ObservationEncoderImpl : torch::nn::Module {
-  ObservationEncoderImpl(int64_t width, bool rgb);
+  ObservationEncoderImpl(int64_t width, bool rgb, bool gripper_frame = false);
 
   // Statistics of proprio and object features from the training observations.
   void fit_normalization(const ObservationTensors& observations);
@@ -23,6 +25,9 @@ struct ObservationEncoderImpl : torch::nn::Module {
   void check_loaded_layout(const std::string& checkpoint) const;
 
   bool rgb;
+  // 1 for every feature the model sees, 0 for the world-frame ones gripper_frame hides.
+  // Derived from the config, not saved: the weights keep one layout in both frames.
+  torch::Tensor proprio_mask, object_mask;
   torch::nn::Linear proprio{nullptr}, object{nullptr}, image_projection{nullptr};
   torch::nn::Sequential cnn{nullptr};
   torch::nn::Embedding words{nullptr}, kinds{nullptr};

@@ -18,6 +18,7 @@ struct PlannerOptions {
   int64_t levels = 3;
   int64_t codebook_size = 1024;
   bool rgb = false;
+  bool gripper_frame = false;  // the encoder's gripper-frame features only
 };
 
 struct PlannerOutput {

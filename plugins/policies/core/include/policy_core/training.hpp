@@ -31,6 +31,15 @@ std::uint64_t begin_training(const Config& config);
 // ConfigError on "observation".
 SampleSet training_samples(const Dataset& data, const Config& config, bool start_at_observed_pose, std::uint64_t seed);
 
+// The control rate every demo of `data` was recorded at. A chunk's waypoints are one
+// control period apart, so demos at different rates are refused, naming both rates.
+double demonstration_rate(const Dataset& data);
+// The rate a checkpoint's demos were recorded at: its "control_hz" metric.
+double checkpoint_rate(const std::vector<NamedValue>& metrics, const std::string& directory);
+// Refuses an episode whose task runs at another rate than the demos: the chunks would
+// be replayed faster or slower than they were learnt. Names the policy, task and rates.
+void check_episode_rate(const std::string& policy, double trained_hz, const EpisodeInfo& episode);
+
 // Linear warm-up to 1, then cosine decay to `floor` (fractions of the peak rate).
 double learning_rate_factor(int64_t step, int64_t steps, int64_t warmup, double floor);
 // Sets every parameter group's rate: group i gets peaks[i] * factor.
