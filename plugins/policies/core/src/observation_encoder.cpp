@@ -11,26 +11,20 @@ constexpr int64_t kImageGrid = 4;  // the frame becomes kImageGrid^2 tokens
 constexpr int64_t kMaxObjects = 8;
 enum TokenKind : int64_t { kProprioToken = 0, kObjectToken = 1, kImageToken = 2, kWordToken = 3 };
 
-}  // namespace
-
-namespace {
-
-// Feature layouts (samples.cpp): proprio = end-effector position (3), rotation (6-D),
-// gripper (1); object = position (3), yaw cos/sin (2), offset from the end effector (3),
-// that offset in the gripper's heading frame (3), yaw relative to the heading cos/sin (2).
-torch::Tensor feature_mask(int64_t dims, const std::vector<int64_t>& kept_in_gripper_frame, bool gripper_frame) {
+// 1 for every feature, or only for the gripper-frame ones.
+template <std::size_t N>
+torch::Tensor feature_mask(int64_t dims, const std::array<int64_t, N>& gripper_frame_features, bool gripper_frame) {
   if (!gripper_frame) return torch::ones({dims});
   auto mask = torch::zeros({dims});
-  for (int64_t i : kept_in_gripper_frame) mask[i] = 1.0;
+  for (int64_t i : gripper_frame_features) mask[i] = 1.0;
   return mask;
 }
 
 }  // namespace
 
 ObservationEncoderImpl::ObservationEncoderImpl(int64_t width, bool rgb_mode, bool gripper_frame) : rgb(rgb_mode) {
-  static_assert(kProprioDims == 10 && kObjectDims == 13, "update the gripper-frame feature masks");
-  proprio_mask = feature_mask(kProprioDims, {2, 9}, gripper_frame);
-  object_mask = feature_mask(kObjectDims, {2, 8, 9, 10, 11, 12}, gripper_frame);
+  proprio_mask = feature_mask(kProprioDims, kProprioGripperFrameFeatures, gripper_frame);
+  object_mask = feature_mask(kObjectDims, kObjectGripperFrameFeatures, gripper_frame);
   proprio = register_module("proprio", torch::nn::Linear(kProprioDims, width));
   words = register_module("words", torch::nn::Embedding(kInstructionVocabulary, width));
   kinds = register_module("kinds", torch::nn::Embedding(4, width));

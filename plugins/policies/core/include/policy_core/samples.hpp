@@ -5,6 +5,7 @@
 // normalisation statistics saved with a model.
 #pragma once
 
+#include <array>
 #include <gambench/dataset.hpp>
 #include <random>
 #include <torch/torch.h>
@@ -20,6 +21,11 @@ inline constexpr int64_t kProprioDims = 10;  // end effector position 3, rotatio
 // rotating a world offset by the gripper's yaw is a product the network would have to
 // learn from 200 demos.
 inline constexpr int64_t kObjectDims = 13;
+// The features that stay the same when the whole scene moves in the table plane or
+// turns about the vertical: the end effector's height and the gripper's opening; each
+// object's height, its offset in the gripper's heading frame and its relative yaw.
+inline constexpr std::array<int64_t, 2> kProprioGripperFrameFeatures{2, 9};
+inline constexpr std::array<int64_t, 6> kObjectGripperFrameFeatures{2, 8, 9, 10, 11, 12};
 inline constexpr int64_t kInstructionTokens = 12;
 inline constexpr int64_t kInstructionVocabulary = 512;  // hashed word buckets; 0 pads
 
@@ -29,7 +35,7 @@ std::vector<int64_t> instruction_tokens(const std::string& instruction);
 
 struct ObservationTensors {
   torch::Tensor proprio;      // (N, 10) float32
-  torch::Tensor objects;      // (N, O, 8) float32
+  torch::Tensor objects;      // (N, O, 13) float32
   torch::Tensor instruction;  // (N, 12) int64
   torch::Tensor images;       // (N, H, W, 3) uint8; undefined in state mode
 
