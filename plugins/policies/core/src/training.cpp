@@ -36,10 +36,7 @@ SampleSet training_samples(const Dataset& data, const Config& config, bool start
 }
 
 void add_common_keys(ConfigSchema& schema, int64_t default_steps, int64_t default_batch) {
-  // Not the paper's 30: at the tasks' 5 Hz that is 6 s, the whole demo, so a chunk
-  // near the grasp still spans the lift and the transport, and SAF's scale sigma (7.9 cm
-  // there at T 30, 3.0 cm at T 10) multiplies every canonical error (README, Results).
-  schema.integer("horizon", 10, 2.0, 200.0, "waypoints per predicted chunk (T)");
+  schema.integer("horizon", 30, 2.0, 200.0, "waypoints per predicted chunk (T)");
   schema.integer("execute_steps", 5, 1.0, 200.0, "actions executed from each chunk before replanning");
   schema.choice("observation", "state", {"state", "rgb"},
                 "what the policy observes: object poses, or the rendered frame (plus proprio and instruction)");
