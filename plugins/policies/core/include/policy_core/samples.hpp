@@ -5,6 +5,7 @@
 // normalisation statistics saved with a model.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <gambench/dataset.hpp>
 #include <random>
@@ -26,6 +27,9 @@ inline constexpr int64_t kObjectDims = 13;
 // object's height, its offset in the gripper's heading frame and its relative yaw.
 inline constexpr std::array<int64_t, 2> kProprioGripperFrameFeatures{2, 9};
 inline constexpr std::array<int64_t, 6> kObjectGripperFrameFeatures{2, 8, 9, 10, 11, 12};
+static_assert(std::ranges::all_of(kProprioGripperFrameFeatures, [](int64_t i) { return i >= 0 && i < kProprioDims; }) &&
+                  std::ranges::all_of(kObjectGripperFrameFeatures, [](int64_t i) { return i >= 0 && i < kObjectDims; }),
+              "a gripper-frame feature index lies outside its layout");
 inline constexpr int64_t kInstructionTokens = 12;
 inline constexpr int64_t kInstructionVocabulary = 512;  // hashed word buckets; 0 pads
 
