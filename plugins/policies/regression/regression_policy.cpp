@@ -63,6 +63,7 @@ class RegressionPolicy final : public Policy {
                                                             config.real("train.weight_decay")));
     const int64_t steps = config.integer("train.steps"), batch = config.integer("train.batch_size");
     auto generator = at::detail::createCPUGenerator(seed + 1);
+    ParameterAverage average(model_->parameters(), config.real("train.ema_decay"));
     TrainingMeter meter(progress, "regression", steps, batch);
     double mse = 0;
     model_->train();
@@ -74,9 +75,11 @@ class RegressionPolicy final : public Policy {
       optimizer.zero_grad();
       loss.backward();
       optimizer.step();
+      average.update(step);
       mse = loss.item<double>();
       meter.step(step, {{"mse", mse}});
     }
+    average.copy_to_parameters();
     model_->eval();
     metrics_ = {{"final_mse", mse},
                 {"samples", static_cast<double>(y.size(0))},

@@ -189,6 +189,9 @@ TrainSummary GamPolicy::train(const Dataset& data, const Config& config, Progres
   const double lambda_vel = config.real("loss.lambda_vel"), lambda_cls = config.real("loss.lambda_cls"),
                lambda_reg = config.real("loss.lambda_reg");
   auto generator = at::detail::createCPUGenerator(seed + 1);
+  std::vector<torch::Tensor> averaged = trunk_parameters;
+  for (const auto& parameter : model->executor->parameters()) averaged.push_back(parameter);
+  ParameterAverage average(std::move(averaged), config.real("train.ema_decay"));
   TrainingMeter meter(progress, "policy", steps, batch);
   double cls_value = 0, reg_value = 0, flow_value = 0, vel_value = 0;
   model->planner->train();
@@ -244,10 +247,12 @@ TrainSummary GamPolicy::train(const Dataset& data, const Config& config, Progres
     optimizer.zero_grad();
     loss.backward();
     optimizer.step();
+    average.update(step);
     reg_value = reg.item<double>();
     flow_value = flow.item<double>();
     meter.step(step, {{"cls", cls_value}, {"reg", reg_value}, {"flow", flow_value}, {"vel", vel_value}});
   }
+  average.copy_to_parameters();
   model->planner->eval();
   model->executor->eval();
   torch::NoGradGuard no_grad;

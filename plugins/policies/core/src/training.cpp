@@ -54,6 +54,8 @@ void add_common_keys(ConfigSchema& schema, int64_t default_steps, int64_t defaul
                  "chunk blended back onto the demo's path over its first waypoints");
   schema.real("train.perturb_position", 0.02, 0.0, 0.2, "largest move per axis of a recovery sample's pose (m)");
   schema.real("train.perturb_yaw", 0.6, 0.0, 3.2, "largest turn about the vertical of a recovery sample's pose (rad)");
+  schema.real("train.ema_decay", 0.0, 0.0, 0.99999,
+              "decay of the exponential moving average of the weights the checkpoint keeps (0: the last step's)");
   schema.integer("train.threads", 2, 1.0, 256.0, "CPU threads for libtorch (training and inference)");
   schema.integer("train.seed", 0, 0.0, {}, "initialisation, batch, noise and jitter seed");
 }
@@ -163,6 +165,29 @@ ActionChunk to_actions(const torch::Tensor& chunk, int64_t count) {
     out.push_back({{a[t][0], a[t][1], a[t][2]}, {a[t][3], a[t][4], a[t][5]}, a[t][6]});
   }
   return out;
+}
+
+ParameterAverage::ParameterAverage(std::vector<torch::Tensor> parameters, double decay)
+    : parameters_(std::move(parameters)), decay_(decay) {
+  torch::NoGradGuard no_grad;
+  if (decay_ > 0) {
+    for (const auto& parameter : parameters_) averages_.push_back(parameter.detach().clone());
+  }
+}
+
+void ParameterAverage::update(int64_t step) {
+  if (decay_ <= 0) return;
+  torch::NoGradGuard no_grad;
+  const double decay = std::min(decay_, (1.0 + static_cast<double>(step)) / (10.0 + static_cast<double>(step)));
+  for (std::size_t i = 0; i < parameters_.size(); ++i) {
+    averages_[i].mul_(decay).add_(parameters_[i].detach(), 1.0 - decay);
+  }
+}
+
+void ParameterAverage::copy_to_parameters() {
+  if (decay_ <= 0) return;
+  torch::NoGradGuard no_grad;
+  for (std::size_t i = 0; i < parameters_.size(); ++i) parameters_[i].copy_(averages_[i]);
 }
 
 void TrainingMeter::step(int64_t step, std::vector<NamedValue> metrics) {

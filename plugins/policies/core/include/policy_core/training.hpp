@@ -55,6 +55,23 @@ CheckpointManifest make_manifest(const std::string& variant, const std::string& 
 // The first `count` waypoints of a (T, 7) chunk as actions.
 ActionChunk to_actions(const torch::Tensor& chunk, int64_t count);
 
+// An exponential moving average of a model's parameters, updated after every
+// optimiser step; the weights a checkpoint keeps are the average's. Flow policies are
+// known to be sensitive to where the last steps leave the weights; the average is
+// that noise smoothed out. The decay ramps up as (1 + step) / (10 + step) so that
+// early weights, far from the final ones, do not linger. Decay 0 keeps the last step's.
+class ParameterAverage {
+ public:
+  ParameterAverage(std::vector<torch::Tensor> parameters, double decay);
+  void update(int64_t step);
+  // Writes the average into the parameters (once training ends).
+  void copy_to_parameters();
+
+ private:
+  std::vector<torch::Tensor> parameters_, averages_;
+  double decay_;
+};
+
 // Samples/s and step reports of a training loop.
 class TrainingMeter {
  public:
