@@ -54,7 +54,7 @@ void add_common_keys(ConfigSchema& schema, int64_t default_steps, int64_t defaul
                  "chunk blended back onto the demo's path over its first waypoints");
   schema.real("train.perturb_position", 0.02, 0.0, 0.2, "largest move per axis of a recovery sample's pose (m)");
   schema.real("train.perturb_yaw", 0.6, 0.0, 3.2, "largest turn about the vertical of a recovery sample's pose (rad)");
-  schema.real("train.ema_decay", 0.0, 0.0, 0.99999,
+  schema.real("train.ema_decay", 0.999, 0.0, 0.99999,
               "decay of the exponential moving average of the weights the checkpoint keeps (0: the last step's)");
   schema.integer("train.threads", 2, 1.0, 256.0, "CPU threads for libtorch (training and inference)");
   schema.integer("train.seed", 0, 0.0, {}, "initialisation, batch, noise and jitter seed");
