@@ -63,7 +63,7 @@ class RegressionPolicy final : public Policy {
                                                             config.real("train.weight_decay")));
     const int64_t steps = config.integer("train.steps"), batch = config.integer("train.batch_size");
     auto generator = at::detail::createCPUGenerator(seed + 1);
-    ParameterAverage average(model_->parameters(), config.real("train.ema_decay"));
+    ParameterAverage average(optimizer, config.real("train.ema_decay"));
     TrainingMeter meter(progress, "regression", steps, batch);
     double mse = 0;
     model_->train();

@@ -189,9 +189,7 @@ TrainSummary GamPolicy::train(const Dataset& data, const Config& config, Progres
   const double lambda_vel = config.real("loss.lambda_vel"), lambda_cls = config.real("loss.lambda_cls"),
                lambda_reg = config.real("loss.lambda_reg");
   auto generator = at::detail::createCPUGenerator(seed + 1);
-  std::vector<torch::Tensor> averaged = trunk_parameters;
-  for (const auto& parameter : model->executor->parameters()) averaged.push_back(parameter);
-  ParameterAverage average(std::move(averaged), config.real("train.ema_decay"));
+  ParameterAverage average(optimizer, config.real("train.ema_decay"));
   TrainingMeter meter(progress, "policy", steps, batch);
   double cls_value = 0, reg_value = 0, flow_value = 0, vel_value = 0;
   model->planner->train();

@@ -170,24 +170,36 @@ ActionChunk to_actions(const torch::Tensor& chunk, int64_t count) {
 ParameterAverage::ParameterAverage(std::vector<torch::Tensor> parameters, double decay)
     : parameters_(std::move(parameters)), decay_(decay) {
   torch::NoGradGuard no_grad;
+  // No copies when off: every loop below then runs over an empty list.
   if (decay_ > 0) {
     for (const auto& parameter : parameters_) averages_.push_back(parameter.detach().clone());
   }
 }
 
+namespace {
+std::vector<torch::Tensor> stepped_parameters(const torch::optim::Optimizer& optimizer) {
+  std::vector<torch::Tensor> parameters;
+  for (const auto& group : optimizer.param_groups()) {
+    parameters.insert(parameters.end(), group.params().begin(), group.params().end());
+  }
+  return parameters;
+}
+}  // namespace
+
+ParameterAverage::ParameterAverage(const torch::optim::Optimizer& optimizer, double decay)
+    : ParameterAverage(stepped_parameters(optimizer), decay) {}
+
 void ParameterAverage::update(int64_t step) {
-  if (decay_ <= 0) return;
   torch::NoGradGuard no_grad;
   const double decay = std::min(decay_, (1.0 + static_cast<double>(step)) / (10.0 + static_cast<double>(step)));
-  for (std::size_t i = 0; i < parameters_.size(); ++i) {
+  for (std::size_t i = 0; i < averages_.size(); ++i) {
     averages_[i].mul_(decay).add_(parameters_[i].detach(), 1.0 - decay);
   }
 }
 
 void ParameterAverage::copy_to_parameters() {
-  if (decay_ <= 0) return;
   torch::NoGradGuard no_grad;
-  for (std::size_t i = 0; i < parameters_.size(); ++i) parameters_[i].copy_(averages_[i]);
+  for (std::size_t i = 0; i < averages_.size(); ++i) parameters_[i].copy_(averages_[i]);
 }
 
 void TrainingMeter::step(int64_t step, std::vector<NamedValue> metrics) {

@@ -43,6 +43,21 @@ TEST(ParameterAverage, DecayZeroKeepsTheLastStep) {
   EXPECT_TRUE(torch::equal(parameter, torch::full({3}, 5.0)));
 }
 
+TEST(ParameterAverage, AveragesEveryParameterGroupTheOptimiserSteps) {
+  auto first = torch::zeros({1}, torch::requires_grad()), second = torch::zeros({1}, torch::requires_grad());
+  torch::optim::AdamW optimizer({torch::optim::OptimizerParamGroup({first}), torch::optim::OptimizerParamGroup({second})});
+  ParameterAverage average(optimizer, 0.9);
+  {
+    torch::NoGradGuard no_grad;
+    first.fill_(1.0);
+    second.fill_(2.0);
+  }
+  average.update(1);
+  average.copy_to_parameters();
+  EXPECT_NEAR(first.item<double>(), 1.0 - 2.0 / 11.0, 1e-6);
+  EXPECT_NEAR(second.item<double>(), 2.0 * (1.0 - 2.0 / 11.0), 1e-6);
+}
+
 TEST(ParameterAverage, LeavesTheParametersAloneUntilCopied) {
   auto parameter = torch::zeros({1});
   ParameterAverage average({parameter}, 0.99);

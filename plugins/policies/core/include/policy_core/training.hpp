@@ -63,6 +63,8 @@ ActionChunk to_actions(const torch::Tensor& chunk, int64_t count);
 class ParameterAverage {
  public:
   ParameterAverage(std::vector<torch::Tensor> parameters, double decay);
+  // The parameters of every group the optimiser steps.
+  ParameterAverage(const torch::optim::Optimizer& optimizer, double decay);
   void update(int64_t step);
   // Writes the average into the parameters (once training ends).
   void copy_to_parameters();
