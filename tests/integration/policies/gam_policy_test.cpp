@@ -121,7 +121,7 @@ TEST_F(GamPolicies, OnlyVariantsWithSafPredictZPose) {
   trained("gam_no_saf", {}, &without_saf);
   EXPECT_EQ(metric(with_saf, "z_pose_dims"), 10.0);
   EXPECT_EQ(metric(without_saf, "z_pose_dims"), 0.0);
-  EXPECT_EQ(metric(with_saf, "compression_ratio"), 10.0 * 7.0 / 3.0);  // the default horizon, 7 dims, 3 levels
+  EXPECT_EQ(metric(with_saf, "compression_ratio"), 30.0 * 7.0 / 3.0);  // the default horizon, 7 dims, 3 levels
   EXPECT_GT(metric(with_saf, "perplexity_level1"), 1.0);
 }
 

@@ -36,7 +36,7 @@ SampleSet training_samples(const Dataset& data, const Config& config, bool start
 }
 
 void add_common_keys(ConfigSchema& schema, int64_t default_steps, int64_t default_batch) {
-  schema.integer("horizon", 10, 2.0, 200.0, "waypoints per predicted chunk (T)");
+  schema.integer("horizon", 30, 2.0, 200.0, "waypoints per predicted chunk (T)");
   schema.integer("execute_steps", 5, 1.0, 200.0, "actions executed from each chunk before replanning");
   schema.choice("observation", "state", {"state", "rgb"},
                 "what the policy observes: object poses, or the rendered frame (plus proprio and instruction)");
