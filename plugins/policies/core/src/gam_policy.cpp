@@ -175,8 +175,7 @@ TrainSummary GamPolicy::train(const Dataset& data, const Config& config, Progres
   const auto flow_all = model->zpose_in_flow() ? torch::cat({x1_all, z_pose_all.unsqueeze(1)}, 1) : x1_all;
 
   // Stage 2: planner and executor, jointly.
-  std::vector<torch::Tensor> trunk_parameters = model->planner->parameters();
-  torch::optim::AdamW optimizer({torch::optim::OptimizerParamGroup(trunk_parameters),
+  torch::optim::AdamW optimizer({torch::optim::OptimizerParamGroup(model->planner->parameters()),
                                  torch::optim::OptimizerParamGroup(model->executor->parameters())},
                                 torch::optim::AdamWOptions(config.real("train.trunk_learning_rate"))
                                     .betas({0.9, 0.95})
