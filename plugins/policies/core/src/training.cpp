@@ -1,6 +1,9 @@
 #include "policy_core/training.hpp"
 
+#include <malloc.h>
+
 #include <cmath>
+#include <limits>
 #include <gambench/fingerprint.hpp>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -8,8 +11,19 @@
 
 namespace gambench::policy_core {
 
+// libtorch's CPU allocator caches nothing, and glibc serves blocks above 32 MB (a batch's
+// im2col buffers in rgb mode) with mmap and returns them at free, so every step faulted
+// its buffers in again: a quarter of the time went to the kernel and rgb training ran at
+// about half speed. Served from the heap and kept there, they are reused. It changes
+// where tensors live, never their values.
+static void keep_freed_memory_for_reuse() {
+  mallopt(M_MMAP_MAX, 0);
+  mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
+}
+
 std::uint64_t begin_training(const Config& config) {
   check_common_keys(config);
+  keep_freed_memory_for_reuse();
   torch::set_num_threads(static_cast<int>(config.integer("train.threads")));
   const auto seed = static_cast<std::uint64_t>(config.integer("train.seed"));
   torch::manual_seed(seed);
