@@ -62,6 +62,7 @@ class RegressionPolicy final : public Policy {
     torch::optim::AdamW optimizer(model_->parameters(), torch::optim::AdamWOptions(peak).betas({0.9, 0.95}).weight_decay(
                                                             config.real("train.weight_decay")));
     const int64_t steps = config.integer("train.steps"), batch = config.integer("train.batch_size");
+    const int64_t image_shift = config.integer("train.image_shift");
     auto generator = at::detail::createCPUGenerator(seed + 1);
     ParameterAverage average(optimizer, config.real("train.ema_decay"));
     TrainingMeter meter(progress, "regression", steps, batch);
@@ -71,7 +72,8 @@ class RegressionPolicy final : public Policy {
       set_learning_rates(optimizer, {peak},
                          learning_rate_factor(step, steps, config.integer("train.warmup"), config.real("train.cosine_floor")));
       const auto index = torch::randint(y.size(0), {batch}, generator, torch::kLong);
-      const auto loss = torch::mse_loss(model_->forward(samples.observations.rows(index)), y.index_select(0, index));
+      const auto observations = with_shifted_frames(samples.observations.rows(index), image_shift, generator);
+      const auto loss = torch::mse_loss(model_->forward(observations), y.index_select(0, index));
       optimizer.zero_grad();
       loss.backward();
       optimizer.step();

@@ -326,6 +326,25 @@ TEST_F(GamPolicies, RgbPoliciesTrainOnFramesAndAskForThem) {
   }
 }
 
+TEST_F(GamPolicies, ImageShiftChangesWhatRgbPoliciesLearnAndIsRefusedWithoutFrames) {
+  const auto plain = trained("gam", {"observation=rgb"});
+  const auto shifted = trained("gam", {"observation=rgb", "train.image_shift=3"});
+  EXPECT_NE(act(*plain, 0)[0].position, act(*shifted, 0)[0].position);
+  for (const char* name : {"gam", "regression"}) {
+    auto policy = std::move(registry_.create_policy(name)).value();
+    Silent progress;
+    try {
+      policy->train(data_, config(name, {"train.steps=2", "train.image_shift=2"}), progress);
+      ADD_FAILURE() << name << ": expected a ConfigError";
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.key(), "train.image_shift") << name;
+      EXPECT_EQ(std::string(e.what()), "train.image_shift (2) moves frames, and observation=state has none; set "
+                                       "observation=rgb or train.image_shift=0")
+          << name;
+    }
+  }
+}
+
 TEST_F(GamPolicies, PolicyEpisodeRunsToTheEndWithFiniteActions) {
   auto policy = trained("gam");
   auto task = make_task(registry_, "stack_block", {});

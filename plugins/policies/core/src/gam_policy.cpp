@@ -184,6 +184,7 @@ TrainSummary GamPolicy::train(const Dataset& data, const Config& config, Progres
   const int64_t steps = config.integer("train.steps"), batch = config.integer("train.batch_size");
   const int64_t k = config.integer("tokenizer.codebook_size");
   const double planned_code_rate = config.real("train.planned_code_rate");
+  const int64_t image_shift = config.integer("train.image_shift");
   const bool plan_loss = config.boolean("loss.plan"), vel_loss = config.boolean("loss.vel");
   const double lambda_vel = config.real("loss.lambda_vel"), lambda_cls = config.real("loss.lambda_cls"),
                lambda_reg = config.real("loss.lambda_reg");
@@ -199,7 +200,8 @@ TrainSummary GamPolicy::train(const Dataset& data, const Config& config, Progres
     const auto index = torch::randint(samples.observations.size(), {batch}, generator, torch::kLong);
     const auto codes = codes_all.index_select(0, index);
     const auto x1 = flow_all.index_select(0, index);
-    const ObservationTensors observations = samples.observations.rows(index);
+    const ObservationTensors observations =
+        with_shifted_frames(samples.observations.rows(index), image_shift, generator);
     auto given_codes = codes;
     if (planned_code_rate > 0) {
       // Only the sampled rows need the planner's own codes (rows are independent: no

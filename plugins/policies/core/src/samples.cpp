@@ -43,6 +43,26 @@ ObservationTensors ObservationTensors::rows(const torch::Tensor& index) const {
   return out;
 }
 
+ObservationTensors with_shifted_frames(const ObservationTensors& observations, int64_t max_shift,
+                                       at::Generator& generator) {
+  if (max_shift == 0 || !observations.images.defined()) return observations;
+  const int64_t n = observations.size(), height = observations.images.size(1), width = observations.images.size(2);
+  const auto offsets = torch::randint(-max_shift, max_shift + 1, {n, 2}, generator, torch::kLong);
+  const auto accessor = offsets.accessor<int64_t, 2>();
+  const auto rows = torch::arange(height, torch::kLong), columns = torch::arange(width, torch::kLong);
+  std::vector<torch::Tensor> frames;
+  frames.reserve(static_cast<std::size_t>(n));
+  for (int64_t i = 0; i < n; ++i) {
+    // Reading row y + dy (clamped) moves the picture up by dy: clamping repeats the border.
+    frames.push_back(observations.images[i]
+                         .index_select(0, (rows + accessor[i][0]).clamp(0, height - 1))
+                         .index_select(1, (columns + accessor[i][1]).clamp(0, width - 1)));
+  }
+  ObservationTensors out = observations;
+  out.images = torch::stack(frames);
+  return out;
+}
+
 ObservationTensors observation_tensors(const std::vector<const Observation*>& observations, bool with_images) {
   if (observations.empty()) throw std::invalid_argument("no observations");
   const auto n = static_cast<int64_t>(observations.size());

@@ -68,6 +68,9 @@ void add_common_keys(ConfigSchema& schema, int64_t default_steps, int64_t defaul
                  "chunk blended back onto the demo's path over its first waypoints");
   schema.real("train.perturb_position", 0.02, 0.0, 0.2, "largest move per axis of a recovery sample's pose (m)");
   schema.real("train.perturb_yaw", 0.6, 0.0, 3.2, "largest turn about the vertical of a recovery sample's pose (rad)");
+  schema.integer("train.image_shift", 0, 0.0, 16.0,
+                 "largest random shift in pixels of each training frame, per axis, border repeated (rgb only; 0: "
+                 "none)");
   schema.real("train.ema_decay", 0.999, 0.0, 0.99999,
               "decay of the exponential moving average of the weights the checkpoint keeps (0: the last step's)");
   schema.integer("train.threads", 2, 1.0, 256.0, "CPU threads for libtorch (training and inference)");
@@ -84,6 +87,11 @@ void check_common_keys(const Config& config) {
     throw ConfigError("model.heads", "model.width (" + std::to_string(config.integer("model.width")) +
                                          ") must be a multiple of model.heads (" +
                                          std::to_string(config.integer("model.heads")) + ")");
+  }
+  if (config.integer("train.image_shift") > 0 && config.string("observation") != "rgb") {
+    throw ConfigError("train.image_shift", "train.image_shift (" + std::to_string(config.integer("train.image_shift")) +
+                                               ") moves frames, and observation=" + config.string("observation") +
+                                               " has none; set observation=rgb or train.image_shift=0");
   }
 }
 

@@ -2,6 +2,7 @@
 // tokenizer overfits a handful of shapes, masks and tokens behave as specified.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -291,6 +292,51 @@ TEST(Samples, HeadingFrameObjectFeaturesAreInvariantToYawingTheScene) {
   EXPECT_NEAR(reference[10].item<float>(), -0.15f, 1e-6);
   EXPECT_NEAR(reference[11].item<float>(), std::cos(1.2 - h), 1e-5);
   EXPECT_NEAR(reference[12].item<float>(), std::sin(1.2 - h), 1e-5);
+}
+
+// Frames whose first channel names the pixel: 12 * row + column.
+ObservationTensors observations_with_numbered_pixels(int64_t n) {
+  ObservationTensors o = fixed_observations(n);
+  const auto numbers = (12 * torch::arange(10).view({10, 1}) + torch::arange(12).view({1, 12})).to(torch::kUInt8);
+  o.images = torch::zeros({n, 10, 12, 3}, torch::kUInt8);
+  o.images.select(3, 0).copy_(numbers.expand({n, 10, 12}));
+  return o;
+}
+
+TEST(Samples, ShiftedFramesMoveWithinTheLimitRepeatTheBorderAndLeaveTheRest) {
+  const ObservationTensors o = observations_with_numbered_pixels(16);
+  auto generator = at::detail::createCPUGenerator(5);
+  const ObservationTensors shifted = with_shifted_frames(o, 2, generator);
+  ASSERT_EQ(shifted.images.sizes(), o.images.sizes());
+  EXPECT_TRUE(torch::equal(shifted.proprio, o.proprio));
+  EXPECT_TRUE(torch::equal(shifted.objects, o.objects));
+  EXPECT_TRUE(torch::equal(shifted.instruction, o.instruction));
+  int moved = 0;
+  for (int64_t i = 0; i < 16; ++i) {
+    const auto frame = shifted.images[i].select(2, 0).to(torch::kLong);
+    // The centre pixel shows which source pixel the frame starts from.
+    const int64_t centre = frame[5][5].item<int64_t>(), dy = centre / 12 - 5, dx = centre % 12 - 5;
+    ASSERT_LE(std::abs(dy), 2) << "frame " << i;
+    ASSERT_LE(std::abs(dx), 2) << "frame " << i;
+    moved += dy != 0 || dx != 0;
+    for (int64_t y = 0; y < 10; ++y) {
+      for (int64_t x = 0; x < 12; ++x) {
+        const int64_t expected = 12 * std::clamp<int64_t>(y + dy, 0, 9) + std::clamp<int64_t>(x + dx, 0, 11);
+        ASSERT_EQ(frame[y][x].item<int64_t>(), expected) << "frame " << i << " pixel " << y << "," << x;
+      }
+    }
+    EXPECT_TRUE(torch::equal(shifted.images[i].narrow(2, 1, 2), o.images[i].narrow(2, 1, 2)));
+  }
+  EXPECT_GT(moved, 8);
+  auto again = at::detail::createCPUGenerator(5);
+  EXPECT_TRUE(torch::equal(with_shifted_frames(o, 2, again).images, shifted.images));
+}
+
+TEST(Samples, ZeroShiftKeepsTheFramesAndDrawsNothing) {
+  const ObservationTensors o = observations_with_numbered_pixels(4);
+  auto used = at::detail::createCPUGenerator(9), fresh = at::detail::createCPUGenerator(9);
+  EXPECT_TRUE(with_shifted_frames(o, 0, used).images.is_same(o.images));
+  EXPECT_TRUE(torch::equal(torch::randint(1000, {8}, used, torch::kLong), torch::randint(1000, {8}, fresh, torch::kLong)));
 }
 
 TEST(ObservationEncoder, ALoadedLayoutOfOtherFeatureSizesIsRefusedWithBothSizes) {

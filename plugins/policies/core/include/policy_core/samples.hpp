@@ -47,6 +47,13 @@ struct ObservationTensors {
   ObservationTensors rows(const torch::Tensor& index) const;
 };
 
+// Every frame moved by its own whole-pixel offset of up to `max_shift` in x and in y,
+// the border repeated into the gap (the random-shift augmentation of image policies
+// trained on few demos). Only the frames change; offsets come from `generator`, and
+// none is drawn when max_shift is 0 or there are no frames.
+ObservationTensors with_shifted_frames(const ObservationTensors& observations, int64_t max_shift,
+                                       at::Generator& generator);
+
 // Throws std::invalid_argument when observations disagree on their object count, or
 // when `with_images` and a frame is missing or of another size than the first.
 ObservationTensors observation_tensors(const std::vector<const Observation*>& observations, bool with_images);
