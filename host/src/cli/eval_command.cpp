@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iostream>
 #include <optional>
+#include <unistd.h>
 
 #include "cli/command.hpp"
 #include "cli/text_columns.hpp"
@@ -199,15 +200,21 @@ int evaluate(const GlobalOptions& options, const EvalOptions& eval) {
       trace->write(episode, spec, step);
     };
   }
+  const bool tty = isatty(STDERR_FILENO);
   const auto records = host::evaluate_policy(
       registry, *policy, request,
       [&](const host::EpisodeRecord& record, std::size_t done, std::size_t total) {
         running_success += record.outcome.success;
         if (!record.outcome.error.empty()) std::cerr << "\n" << record.task << ": " << record.outcome.error << "\n";
-        std::cerr << "\r" << done << "/" << total << " episodes, " << running_success << " successes" << std::flush;
+        // On a terminal the count updates in place; in a log file it is a line per grid.
+        if (tty) {
+          std::cerr << "\r" << done << "/" << total << " episodes, " << running_success << " successes" << std::flush;
+        } else if (done % 24 == 0 || done == total) {
+          std::cerr << done << "/" << total << " episodes, " << running_success << " successes\n";
+        }
       },
       on_step);
-  std::cerr << "\n";
+  if (tty) std::cerr << "\n";
   if (trace) trace->finish();
   TextColumns table({"TASK", "SUCCESS", "GRASP", "STRICT", "FAILED EPISODES"});
   nlohmann::json episodes = nlohmann::json::array();
