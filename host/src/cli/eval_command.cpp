@@ -6,7 +6,6 @@
 #include <fstream>
 #include <iostream>
 #include <optional>
-#include <unistd.h>
 
 #include "cli/command.hpp"
 #include "cli/text_columns.hpp"
@@ -191,7 +190,6 @@ int evaluate(const GlobalOptions& options, const EvalOptions& eval) {
     throw host::ConfigErrors({host::ConfigDiagnostic{"--shift", e.what()}});
   }
   request.task_overrides = eval.task_overrides;
-  std::int64_t running_success = 0;
   std::optional<TraceWriter> trace;
   host::EvaluationStepObserver on_step;
   if (!eval.trace.empty()) {
@@ -200,21 +198,7 @@ int evaluate(const GlobalOptions& options, const EvalOptions& eval) {
       trace->write(episode, spec, step);
     };
   }
-  const bool tty = isatty(STDERR_FILENO);
-  const auto records = host::evaluate_policy(
-      registry, *policy, request,
-      [&](const host::EpisodeRecord& record, std::size_t done, std::size_t total) {
-        running_success += record.outcome.success;
-        if (!record.outcome.error.empty()) std::cerr << "\n" << record.task << ": " << record.outcome.error << "\n";
-        // On a terminal the count updates in place; in a log file it is a line per grid.
-        if (tty) {
-          std::cerr << "\r" << done << "/" << total << " episodes, " << running_success << " successes" << std::flush;
-        } else if (done % 24 == 0 || done == total) {
-          std::cerr << done << "/" << total << " episodes, " << running_success << " successes\n";
-        }
-      },
-      on_step);
-  if (tty) std::cerr << "\n";
+  const auto records = host::evaluate_policy(registry, *policy, request, host::episode_counter_on_stderr(), on_step);
   if (trace) trace->finish();
   TextColumns table({"TASK", "SUCCESS", "GRASP", "STRICT", "FAILED EPISODES"});
   nlohmann::json episodes = nlohmann::json::array();

@@ -1,6 +1,9 @@
 #include "core/evaluation.hpp"
 
+#include <iostream>
+#include <memory>
 #include <sstream>
+#include <unistd.h>
 
 #include "core/demo_file.hpp"
 
@@ -40,6 +43,22 @@ std::string shift_name(const Shift& shift) {
   std::ostringstream out;
   out << kind << ":" << shift.magnitude;
   return out.str();
+}
+
+std::function<void(const EpisodeRecord&, std::size_t, std::size_t)> episode_counter_on_stderr() {
+  constexpr std::size_t kGridEpisodes = 24;
+  auto successes = std::make_shared<std::int64_t>(0);
+  const bool tty = isatty(STDERR_FILENO);
+  return [successes, tty](const EpisodeRecord& record, std::size_t done, std::size_t total) {
+    *successes += record.outcome.success;
+    if (!record.outcome.error.empty()) {
+      std::cerr << (tty ? "\n" : "") << record.task << ": " << record.outcome.error << "\n";
+    }
+    const bool last = done == total;
+    if (!tty && done % kGridEpisodes != 0 && !last) return;
+    std::cerr << (tty ? "\r" : "") << "evaluate " << done << "/" << total << " episodes, " << *successes
+              << " successes" << (tty && !last ? "" : "\n") << std::flush;
+  };
 }
 
 std::vector<EpisodeRecord> evaluate_policy(

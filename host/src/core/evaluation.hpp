@@ -40,6 +40,11 @@ std::vector<EpisodeRecord> evaluate_policy(
     const std::function<void(const EpisodeRecord&, std::size_t done, std::size_t total)>& on_episode = {},
     const EvaluationStepObserver& on_step = {});
 
+// The on_episode of a command: "evaluate N/M episodes, K successes" on stderr, in place
+// on a terminal and a line per 24-episode grid in a log file (where `gambench run`
+// reads a cell's progress back); an episode's error on a line of its own.
+std::function<void(const EpisodeRecord&, std::size_t done, std::size_t total)> episode_counter_on_stderr();
+
 nlohmann::json to_json(const EpisodeRecord& record);
 
 }  // namespace gambench::host

@@ -140,15 +140,7 @@ void run_cell(const PipelinePlan& plan, const CellPlan& cell, const PluginRegist
   request.shifts.clear();
   for (const auto& shift : plan.experiment.shifts) request.shifts.push_back(parse_shift(shift));
   const auto start = std::chrono::steady_clock::now();
-  std::int64_t successes = 0;
-  const auto records = evaluate_policy(plugins, *policy, request,
-                                       [&](const EpisodeRecord& record, std::size_t done, std::size_t total) {
-                                         successes += record.outcome.success;
-                                         if (done % 24 == 0 || done == total) {
-                                           std::cerr << "evaluate " << done << "/" << total << " episodes, "
-                                                     << successes << " successes\n";
-                                         }
-                                       });
+  const auto records = evaluate_policy(plugins, *policy, request, episode_counter_on_stderr());
   nlohmann::json episodes = nlohmann::json::array();
   for (const auto& record : records) episodes.push_back(to_json(record));
   context.end = std::chrono::system_clock::now();
