@@ -31,9 +31,13 @@ add_library(gambench_host STATIC
   src/core/atomic_file.cpp
   src/core/config_loader.cpp
   src/core/demo_file.cpp
+  src/core/episode_journal.cpp
+  src/core/episode_watch.cpp
   src/core/evaluation.cpp
+  src/core/file_lock.cpp
   src/core/experiment.cpp
   src/core/job_pool.cpp
+  src/core/output_paths.cpp
   src/core/pipeline.cpp
   src/core/plugin_registry.cpp
   src/core/png_file.cpp

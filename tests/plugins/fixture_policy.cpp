@@ -1,7 +1,17 @@
 // A working policy for the host's tests: it learns the mean demonstrated action and
 // replays it. Its schema exercises every value kind the config loader checks.
+//
+// On request it misbehaves, so tests can check that the host survives it: `fault`
+// (nan, throw, segfault, hang) in act() or train() (`fault_in`), in every episode or
+// only in fixture_task's grid episode `fault_episode` (known by its goal's x = 0.1 i).
+// The fault is saved in the checkpoint, so `eval` and `run` meet it as users would.
+#include <chrono>
+#include <cmath>
+#include <cstdint>
 #include <fstream>
+#include <limits>
 #include <stdexcept>
+#include <thread>
 
 #include <gambench/plugin.hpp>
 
@@ -19,12 +29,19 @@ class FixturePolicy final : public gambench::Policy {
     schema.add({"horizon", gambench::ValueKind::integer, std::nullopt, 1.0, 100.0, {}, "chunk length (required)"});
     schema.add({"loss_weights", gambench::ValueKind::real_list,
                 gambench::ConfigValue{std::vector<double>{1.0, 2.0}}, 0.0, {}, {}, "per-term weights"});
+    schema.choice("fault", "none", {"none", "nan", "throw", "segfault", "hang"}, "misbehave on purpose (tests)");
+    schema.choice("fault_in", "act", {"act", "train"}, "where the fault happens");
+    schema.integer("fault_episode", -1, -1.0, {}, "fixture_task grid episode of the fault (-1: every episode)");
     return schema;
   }
 
   gambench::TrainSummary train(const gambench::Dataset& data, const gambench::Config& config,
                                gambench::Progress& progress) override {
     horizon_ = static_cast<int>(config.integer("horizon"));
+    fault_ = config.string("fault");
+    fault_in_ = config.string("fault_in");
+    fault_episode_ = config.integer("fault_episode");
+    if (fault_in_ == "train") misbehave();
     double count = 0;
     mean_ = {};
     mean_.gripper = 0;
@@ -46,24 +63,53 @@ class FixturePolicy final : public gambench::Policy {
   void save(const std::string& directory) const override {
     std::ofstream out(directory + "/fixture_policy.txt");
     out << horizon_ << " " << mean_.position[0] << " " << mean_.position[1] << " " << mean_.position[2] << " "
-        << mean_.gripper << "\n";
+        << mean_.gripper << " " << fault_ << " " << fault_in_ << " " << fault_episode_ << "\n";
   }
   void load(const std::string& directory) override {
     std::ifstream in(directory + "/fixture_policy.txt");
-    if (!(in >> horizon_ >> mean_.position[0] >> mean_.position[1] >> mean_.position[2] >> mean_.gripper)) {
+    if (!(in >> horizon_ >> mean_.position[0] >> mean_.position[1] >> mean_.position[2] >> mean_.gripper >> fault_ >>
+          fault_in_ >> fault_episode_)) {
       throw std::runtime_error("fixture_policy: no checkpoint in " + directory);
     }
   }
 
-  void reset(const gambench::EpisodeInfo&) override {}
-  gambench::ActionChunk act(const gambench::Observation&) override {
-    return gambench::ActionChunk(static_cast<std::size_t>(horizon_), mean_);
+  void reset(const gambench::EpisodeInfo&) override { first_act_ = true; }
+  gambench::ActionChunk act(const gambench::Observation& observation) override {
+    if (first_act_) {
+      first_act_ = false;
+      in_fault_episode_ = fault_episode_ < 0;
+      for (const auto& object : observation.objects) {
+        if (object.name == "goal" && std::lround(object.pose.position[0] / 0.1) == fault_episode_) {
+          in_fault_episode_ = true;
+        }
+      }
+    }
+    gambench::ActionChunk chunk(static_cast<std::size_t>(horizon_), mean_);
+    if (fault_in_ == "act" && in_fault_episode_) {
+      if (fault_ == "nan") chunk.back().position[1] = std::numeric_limits<double>::quiet_NaN();
+      misbehave();
+    }
+    return chunk;
   }
   std::vector<float> embedding() const override { return {}; }
 
  private:
+  void misbehave() const {
+    if (fault_ == "throw") throw std::runtime_error("fixture_policy: the requested fault");
+    if (fault_ == "segfault") {
+      volatile std::uintptr_t address = 0;  // volatile: the compiler cannot see it is null
+      *reinterpret_cast<volatile int*>(address) = 1;
+    }
+    if (fault_ == "hang") {
+      for (;;) std::this_thread::sleep_for(std::chrono::seconds(1));
+    }
+  }
+
   int horizon_ = 1;
   gambench::Action mean_;
+  std::string fault_ = "none", fault_in_ = "act";
+  std::int64_t fault_episode_ = -1;
+  bool first_act_ = true, in_fault_episode_ = false;
 };
 
 }  // namespace

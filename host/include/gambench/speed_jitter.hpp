@@ -1,4 +1,4 @@
-// Speed jitter (paper RQ2, DESIGN 5): a demonstration replayed faster or slower along
+// Speed jitter (paper RQ2): a demonstration replayed faster or slower along
 // the same path. Header-only so the host's tests and every policy plugin share it.
 #pragma once
 

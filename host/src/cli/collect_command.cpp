@@ -5,6 +5,7 @@
 
 #include "cli/command.hpp"
 #include "core/demo_file.hpp"
+#include "core/output_paths.hpp"
 #include "core/plugin_registry.hpp"
 #include "core/rollout.hpp"
 #include "core/run_metadata.hpp"
@@ -19,9 +20,11 @@ struct CollectOptions {
   std::uint64_t seed = 0;
   int image_size = 0;
   std::vector<std::string> overrides;
+  bool force = false;
 };
 
 int collect(const GlobalOptions& options, const CollectOptions& collect) {
+  host::check_output_path(collect.out, host::OutputKind::demo_file, {}, collect.force, "--out " + collect.out.string());
   const host::PluginRegistry registry = load_plugins(options);
   std::vector<std::string> overrides = collect.overrides;
   overrides.push_back("image_size=" + std::to_string(collect.image_size));
@@ -87,6 +90,7 @@ void add_collect_command(CLI::App& app, const GlobalOptions& options, Runner& ru
   command->add_option("--image-size", collect_options->image_size, "square RGB frames to record (0: state only)")
       ->check(CLI::Range(0, 1024));
   command->add_option("--set", collect_options->overrides, "task config override key=value (repeatable)");
+  command->add_flag("--force", collect_options->force, "replace an --out file that is not an HDF5 file");
   command->callback([&options, &run, collect_options] {
     run = [&options, collect_options] { return collect(options, *collect_options); };
   });

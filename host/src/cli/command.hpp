@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/episode_watch.hpp"
 #include "core/plugin_registry.hpp"
 
 namespace gambench::cli {
@@ -19,6 +20,9 @@ struct GlobalOptions {
 
 // Scans the build's plugin folder, GAMBENCH_PLUGIN_PATH and --plugin-dir.
 host::PluginRegistry load_plugins(const GlobalOptions& options);
+
+// --call-timeout and --episode-timeout (seconds), for the commands that run episodes.
+void add_time_limit_options(CLI::App* command, host::TimeLimits& limits);
 
 // Each subcommand registers itself and, when chosen, sets `run`.
 using Runner = std::function<int()>;

@@ -11,8 +11,12 @@
 #include "cli/text_columns.hpp"
 #include "core/config_loader.hpp"
 #include "core/demo_file.hpp"
+#include "core/episode_journal.hpp"
+#include "core/episode_watch.hpp"
 #include "core/evaluation.hpp"
+#include "core/output_paths.hpp"
 #include "core/result_tables.hpp"
+#include "core/training_run.hpp"
 
 namespace gambench::cli {
 namespace {
@@ -27,6 +31,9 @@ struct EvalOptions {
   std::string shift = "none";
   std::filesystem::path offline;
   std::filesystem::path trace;
+  bool resume = false;
+  bool force = false;
+  host::TimeLimits limits;
 };
 
 nlohmann::json pose_json(const Vec3& position, const Vec3& rotation) {
@@ -68,13 +75,14 @@ class TraceWriter final {
         {"objects", objects},
         {"action", action_json(*step.action)}};
     if (demonstrated != nullptr) line["demonstrated"] = action_json(*demonstrated);
-    stream_ << line.dump() << '\n';
+    // Flushed per line: a crashing policy must not take the steps before it along.
+    stream_ << line.dump() << '\n' << std::flush;
   }
 
   void finish() {
     stream_.close();
     if (!stream_) throw std::runtime_error("--trace: writing " + partial_.string() + " failed");
-    std::filesystem::rename(partial_, path_);
+    host::rename_into_place(partial_, path_);
   }
 
  private:
@@ -168,9 +176,37 @@ int offline(Policy& policy, const EvalOptions& eval) {
   return kExitOk;
 }
 
+// Which evaluation a journal belongs to: resuming another one would mix results.
+nlohmann::json journal_header(const EvalOptions& eval, const host::EvaluationRequest& request) {
+  nlohmann::json shifts = nlohmann::json::array();
+  for (const auto& shift : request.shifts) shifts.push_back(host::shift_name(shift));
+  return {{"command", "gambench eval"},
+          {"policy", eval.policy},
+          {"checkpoint", std::filesystem::absolute(eval.checkpoint).lexically_normal().string()},
+          {"checkpoint_record", host::file_content_key({eval.checkpoint / host::kCheckpointRecord})},
+          {"tasks", request.tasks},
+          {"noise_seeds", request.noise_seeds},
+          {"shifts", shifts},
+          {"task_overrides", request.task_overrides}};
+}
+
 int evaluate(const GlobalOptions& options, const EvalOptions& eval) {
   host::RunContext context;
   const host::PluginRegistry registry = load_plugins(options);
+  host::check_checkpoint(eval.checkpoint, eval.policy, "--checkpoint " + eval.checkpoint.string());
+  // Outputs are checked before the first episode, not after the last.
+  if (!eval.out.empty()) {
+    host::check_output_path(eval.out, host::OutputKind::json_result, {eval.checkpoint}, eval.force,
+                            "--out " + eval.out.string());
+  }
+  if (!eval.trace.empty()) {
+    host::check_output_path(eval.trace, host::OutputKind::json_lines, {eval.checkpoint, eval.offline}, eval.force,
+                            "--trace " + eval.trace.string());
+  }
+  if (eval.resume && eval.out.empty()) {
+    throw host::ConfigErrors({host::ConfigDiagnostic{"--resume", "needs --out: the finished episodes are kept in "
+                                                                 "OUT.partial"}});
+  }
   auto created = registry.create_policy(eval.policy);
   if (!created.ok()) throw host::ConfigErrors({{"--policy " + eval.policy, created.error().details}});
   auto policy = std::move(created).value();
@@ -190,6 +226,17 @@ int evaluate(const GlobalOptions& options, const EvalOptions& eval) {
     throw host::ConfigErrors({host::ConfigDiagnostic{"--shift", e.what()}});
   }
   request.task_overrides = eval.task_overrides;
+  std::optional<host::EpisodeJournal> journal;
+  std::string crash_note = "give --out FILE to keep finished episodes";
+  if (!eval.out.empty()) {
+    journal.emplace(host::journal_path_for(eval.out), journal_header(eval, request), eval.resume);
+    if (!journal->finished().empty()) {
+      std::cerr << "resuming: " << journal->finished().size() << " episode(s) already finished in "
+                << journal->path().string() << "\n";
+    }
+    crash_note = "the finished episodes are in " + journal->path().string() +
+                 "; the same command with --resume runs the rest";
+  }
   std::optional<TraceWriter> trace;
   host::EvaluationStepObserver on_step;
   if (!eval.trace.empty()) {
@@ -198,7 +245,15 @@ int evaluate(const GlobalOptions& options, const EvalOptions& eval) {
       trace->write(episode, spec, step);
     };
   }
-  const auto records = host::evaluate_policy(registry, *policy, request, host::episode_counter_on_stderr(), on_step);
+  host::EpisodeWatch watch(eval.limits, crash_note);
+  host::EvaluationSafeguards safeguards;
+  safeguards.watch = &watch;
+  if (journal) {
+    safeguards.journal = &*journal;
+    safeguards.finished = journal->finished();
+  }
+  const auto records =
+      host::evaluate_policy(registry, *policy, request, host::episode_counter_on_stderr(), on_step, safeguards);
   if (trace) trace->finish();
   TextColumns table({"TASK", "SUCCESS", "GRASP", "STRICT", "FAILED EPISODES"});
   nlohmann::json episodes = nlohmann::json::array();
@@ -224,10 +279,16 @@ int evaluate(const GlobalOptions& options, const EvalOptions& eval) {
     context.command = "gambench eval --policy " + eval.policy + " --checkpoint " + eval.checkpoint.string();
     context.seeds = request.noise_seeds;
     host::write_json_result(eval.out, context, {{"policy", eval.policy}, {"episodes", episodes}});
+    journal->remove();
     std::cout << "wrote " << eval.out.string() << "\n";
   }
   if (trace) std::cout << "wrote " << eval.trace.string() << "\n";
-  return kExitOk;
+  const auto unmeasured = host::tasks_without_a_measurement(records);
+  for (const auto& [task, error] : unmeasured) {
+    std::cerr << "gambench eval: every episode of task '" << task << "' failed with a plugin error, so it measured "
+              << "nothing (first: " << error << ")\n";
+  }
+  return unmeasured.empty() ? kExitOk : kExitRunFailure;
 }
 
 }  // namespace
@@ -252,6 +313,10 @@ void add_eval_command(CLI::App& app, const GlobalOptions& options, Runner& run) 
   command->add_option("--shift", eval_options->shift,
                       "evaluation shift kind[:magnitude]: none, visual, camera or dynamics (magnitude 0..1, default 1)");
   command->add_option("--set", eval_options->task_overrides, "task config override key=value (repeatable)");
+  command->add_flag("--resume", eval_options->resume,
+                    "continue an evaluation that was interrupted: skip the episodes already in OUT.partial");
+  command->add_flag("--force", eval_options->force, "replace an --out or --trace file that is not of its kind");
+  add_time_limit_options(command, eval_options->limits);
   command->callback([&options, &run, eval_options] { run = [&options, eval_options] { return evaluate(options, *eval_options); }; });
 }
 

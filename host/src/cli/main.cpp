@@ -13,6 +13,17 @@ host::PluginRegistry load_plugins(const GlobalOptions& options) {
   return registry;
 }
 
+void add_time_limit_options(CLI::App* command, host::TimeLimits& limits) {
+  command->add_option("--call-timeout", limits.call_seconds,
+                      "seconds one policy.act() (or any plugin call of an episode) may take before the episode "
+                      "is recorded as timed out and the command stops")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  command->add_option("--episode-timeout", limits.episode_seconds, "seconds one episode may take, likewise")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+}
+
 }  // namespace gambench::cli
 
 int main(int argc, char** argv) {

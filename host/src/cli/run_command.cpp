@@ -1,17 +1,20 @@
-// gambench run / cell / report: the experiment pipeline (DESIGN 3, 7). `run` collects
+// gambench run / cell / report: the experiment pipeline. `run` collects
 // the missing demo sets and runs the missing cells as child processes of
 // `gambench cell`, then writes the tables; `report` rebuilds them from a results
 // directory alone.
 #include <algorithm>
 #include <chrono>
 #include <iostream>
+#include <optional>
 #include <set>
+#include <sstream>
 #include <thread>
 #include <unistd.h>
 
 #include "cli/command.hpp"
 #include "core/atomic_file.hpp"
 #include "core/config_loader.hpp"
+#include "core/file_lock.hpp"
 #include "core/job_pool.hpp"
 #include "core/pipeline.hpp"
 #include "core/report.hpp"
@@ -36,6 +39,8 @@ struct PipelineOptions {
   std::int64_t demos_per_task = 0;
   std::vector<std::int64_t> training_seeds, noise_seeds;
   bool from_cache = false;  // write the tables from finished cells only; run nothing
+  // Time limits given on the command line (else the file's [limits]).
+  std::optional<double> call_timeout, episode_timeout, cell_timeout;
 };
 
 fs::path self_executable() { return fs::read_symlink("/proc/self/exe"); }
@@ -57,6 +62,9 @@ host::PipelinePlan plan_of(const GlobalOptions& global, const PipelineOptions& o
   if (options.demos_per_task > 0) experiment.demos_per_task = options.demos_per_task;
   if (!options.training_seeds.empty()) experiment.training_seeds = options.training_seeds;
   if (!options.noise_seeds.empty()) experiment.noise_seeds = options.noise_seeds;
+  if (options.call_timeout) experiment.limits.call_seconds = *options.call_timeout;
+  if (options.episode_timeout) experiment.limits.episode_seconds = *options.episode_timeout;
+  if (options.cell_timeout) experiment.limits.cell_seconds = *options.cell_timeout;
   return host::plan_pipeline(experiment, registry, fs::absolute(options.cache), options.results);
 }
 
@@ -84,6 +92,13 @@ std::vector<std::string> scale_arguments(const PipelineOptions& o) {
     args.push_back(flag);
     args.push_back(list);
   }
+  for (auto [flag, value] : {std::pair{"--call-timeout", &o.call_timeout}, std::pair{"--episode-timeout", &o.episode_timeout}}) {
+    if (!*value) continue;
+    std::ostringstream text;
+    text << **value;
+    args.push_back(flag);
+    args.push_back(text.str());
+  }
   return args;
 }
 
@@ -109,10 +124,17 @@ int run_pipeline(const GlobalOptions& global, const PipelineOptions& options) {
                  "results that name their code.\n";
   }
 
-  // 1. Demo sets, one child `gambench collect` per missing task.
+  // 1. Demo sets, one child `gambench collect` per missing task. This process holds
+  // each set's lock while its child collects, so a second run waits instead of
+  // collecting it again.
   std::vector<host::Job> collect;
+  std::vector<host::FileLock> demo_locks;
   for (const auto& demos : plan.demos) {
     if (fs::exists(demos.path) || options.from_cache) continue;
+    demo_locks.emplace_back(demos.path, [&](long holder) {
+      std::cerr << "demo set " << demos.path.string() << " is being collected by process " << holder << "; waiting\n";
+    });
+    if (fs::exists(demos.path)) continue;
     auto argv = child_prefix(global);
     for (const std::string& a :
          {std::string("collect"), std::string("--task"), demos.task, std::string("--episodes"),
@@ -127,15 +149,18 @@ int run_pipeline(const GlobalOptions& global, const PipelineOptions& options) {
     std::cerr << "collecting " << collect.size() << " demo set(s) of " << e.demos_per_task << " demos\n";
     for (const auto& result : host::run_jobs(collect, options.jobs, {})) {
       if (!result.ok()) {
-        std::cerr << result.name << " failed (exit " << result.exit_code << "):\n";
         for (const auto& job : collect) {
-          if (job.name == result.name) std::cerr << host::tail_of(job.log, 8);
+          if (job.name != result.name) continue;
+          std::cerr << result.name << " failed: " << host::describe_failure(result, job) << ", log "
+                    << job.log.string() << ":\n"
+                    << host::tail_of(job.log, 8);
         }
         std::cerr << "no cell can run without its demonstrations\n";
         return kExitRunFailure;
       }
     }
   }
+  demo_locks.clear();
 
   // 2. Cells not finished yet.
   std::vector<host::Job> cells;
@@ -153,7 +178,7 @@ int run_pipeline(const GlobalOptions& global, const PipelineOptions& options) {
       argv.push_back(a);
     }
     for (const auto& a : scale_arguments(options)) argv.push_back(a);
-    cells.push_back({cell.name(), argv, cell.log});
+    cells.push_back({cell.name(), argv, cell.log, e.limits.cell_seconds});
   }
   std::cerr << cached << "/" << plan.cells.size() << " cells already finished (cache)\n";
   const bool tty = isatty(STDERR_FILENO);
@@ -185,7 +210,8 @@ int run_pipeline(const GlobalOptions& global, const PipelineOptions& options) {
     ++failed;
     for (const auto& job : cells) {
       if (job.name != r.name) continue;
-      std::cerr << "cell " << r.name << " failed (exit " << r.exit_code << "), log " << job.log.string() << ":\n"
+      std::cerr << "cell " << r.name << " failed: " << host::describe_failure(r, job) << ", log " << job.log.string()
+                << ":\n"
                 << host::tail_of(job.log, 8);
     }
   }
@@ -232,6 +258,14 @@ int run_single_cell(const GlobalOptions& global, const PipelineOptions& options)
     std::cout << "cell " << cell->name() << " already finished: " << cell->result.string() << "\n";
     return kExitOk;
   }
+  // One process computes a cell; another run of the same experiment waits, then finds it.
+  const host::FileLock lock(cell->result, [&](long holder) {
+    std::cerr << "cell " << cell->name() << " is being computed by process " << holder << "; waiting for it\n";
+  });
+  if (fs::exists(cell->result)) {
+    std::cout << "cell " << cell->name() << " finished by another process: " << cell->result.string() << "\n";
+    return kExitOk;
+  }
   host::run_cell(plan, *cell, registry,
                  command_line(options, "cell") + " --variant " + options.variant + " --training-seed " +
                      std::to_string(options.training_seed));
@@ -259,6 +293,12 @@ void add_pipeline_options(CLI::App* command, PipelineOptions& o) {
       ->check(CLI::Range(1, 100000));
   command->add_option("--training-seeds", o.training_seeds, "override the training seeds, e.g. 0,1")->delimiter(',');
   command->add_option("--noise-seeds", o.noise_seeds, "override the evaluation noise seeds, e.g. 0")->delimiter(',');
+  command->add_option("--call-timeout", o.call_timeout,
+                      "seconds one policy.act() may take (default: the file's [limits] call_seconds, else 300)")
+      ->check(CLI::PositiveNumber);
+  command->add_option("--episode-timeout", o.episode_timeout,
+                      "seconds one episode may take (default: [limits] episode_seconds, else 1800)")
+      ->check(CLI::PositiveNumber);
 }
 
 }  // namespace
@@ -270,6 +310,10 @@ void add_pipeline_commands(CLI::App& app, const GlobalOptions& options, Runner& 
   run_command->add_option("--jobs", run_options->jobs, "cells run at once as child processes (default: cores)")
       ->check(CLI::Range(1, 256));
   run_command->add_option("--results", run_options->results, "where results/<experiment>/ goes (default results)");
+  run_command->add_option("--cell-timeout", run_options->cell_timeout,
+                          "seconds one cell may take before it is killed (default: [limits] cell_seconds, else "
+                          "43200)")
+      ->check(CLI::PositiveNumber);
   run_command->add_flag("--from-cache", run_options->from_cache,
                         "write the tables from the cells already finished; run nothing (unfinished cells show as missing)");
   run_command->callback([&options, &run, run_options] {

@@ -15,6 +15,7 @@ struct TrainOptions {
   std::filesystem::path out;
   std::filesystem::path config;
   std::vector<std::string> overrides;
+  bool force = false;
 };
 
 int train(const GlobalOptions& options, const TrainOptions& train) {
@@ -27,7 +28,7 @@ int train(const GlobalOptions& options, const TrainOptions& train) {
   {
     host::ConsoleProgress progress;
     trained = host::train_checkpoint(registry, train.policy, config, train.data, train.out,
-                                     "gambench train --policy " + train.policy, progress);
+                                     "gambench train --policy " + train.policy, progress, train.force);
   }
   std::cout << "wrote checkpoint " << train.out.string();
   for (const auto& m : trained.summary.metrics) std::cout << " " << m.name << "=" << m.value;
@@ -45,6 +46,9 @@ void add_train_command(CLI::App& app, const GlobalOptions& options, Runner& run)
   command->add_option("--out", train_options->out, "checkpoint directory to write")->required();
   command->add_option("--config", train_options->config, "TOML file of the policy's config keys");
   command->add_option("--set", train_options->overrides, "config override key=value (repeatable)");
+  command->add_flag("--force", train_options->force,
+                    "replace whatever is at --out (a checkpoint or an empty folder is replaced without it; an "
+                    "input file never is)");
   command->callback([&options, &run, train_options] { run = [&options, train_options] { return train(options, *train_options); }; });
 }
 

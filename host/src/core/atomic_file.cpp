@@ -1,5 +1,7 @@
 #include "core/atomic_file.hpp"
 
+#include "core/output_paths.hpp"
+
 #include <fstream>
 #include <stdexcept>
 #include <string>
@@ -21,7 +23,7 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
       throw std::runtime_error("writing " + temporary.string() + " failed (disk full?)");
     }
   }
-  fs::rename(temporary, path);
+  rename_into_place(temporary, path);
 }
 
 }  // namespace gambench::host

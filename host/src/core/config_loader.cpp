@@ -170,19 +170,22 @@ std::string unknown_key_message(const std::string& name, const ConfigSchema& sch
 // Converts every key of table (recursing into sections); `seen` collects the schema
 // keys present, valid or not, so an invalid key is not also reported as missing.
 void walk(const toml::table& table, const std::string& prefix, const ConfigSchema& schema, const std::string& subject,
-          Config& config, std::set<std::string>& seen, std::vector<ConfigDiagnostic>& diagnostics) {
+          Config& config, std::set<std::string>& seen, std::vector<ConfigDiagnostic>& diagnostics,
+          const std::set<std::string>& ignored) {
   for (auto&& [key, node] : table) {
     const std::string name = prefix.empty() ? std::string(key.str()) : prefix + "." + std::string(key.str());
+    if (ignored.contains(name)) continue;
     if (const ConfigKeySpec* spec = schema.find(name)) {
       seen.insert(name);
       Converted converted = convert(*spec, node);
       if (converted.value) {
         config.set(name, std::move(*converted.value), location_of(node));
       } else {
-        diagnostics.push_back({location_of(node), "key '" + name + "' " + converted.error});
+        const std::string whose = subject.empty() ? std::string() : " for " + subject;
+        diagnostics.push_back({location_of(node), "key '" + name + "'" + whose + " " + converted.error});
       }
     } else if (node.is_table() && is_section(schema, name)) {
-      walk(*node.as_table(), name, schema, subject, config, seen, diagnostics);
+      walk(*node.as_table(), name, schema, subject, config, seen, diagnostics, ignored);
     } else {
       diagnostics.push_back({location_of(key.source()), unknown_key_message(name, schema, subject)});
     }
@@ -269,10 +272,10 @@ Config defaults_of(const ConfigSchema& schema, const std::string& location, cons
 
 Config validate_table(const toml::table& table, const ConfigSchema& schema, const std::string& table_location,
                       const std::string& subject, std::vector<ConfigDiagnostic>& diagnostics,
-                      const std::set<std::string>& supplied) {
+                      const std::set<std::string>& supplied, const std::set<std::string>& ignored) {
   Config config;
   std::set<std::string> seen = supplied;
-  walk(table, "", schema, subject, config, seen, diagnostics);
+  walk(table, "", schema, subject, config, seen, diagnostics, ignored);
   fill_defaults(config, schema, seen, table_location, subject, diagnostics);
   return in_schema_order(config, schema);
 }
@@ -302,6 +305,11 @@ void apply_override(Config& config, const ConfigSchema& schema, const std::strin
       return;
     }
     parsed.insert_or_assign("value", value_text);  // a bare word is a string
+  }
+  // A string key takes the word as written: "nan", "inf" or "true" are TOML values of
+  // other types, but `--set mode=nan` means the string.
+  if (spec->kind == ValueKind::string && !parsed.get("value")->is_string()) {
+    parsed.insert_or_assign("value", value_text);
   }
   Converted converted = convert(*spec, *parsed.get("value"));
   if (!converted.value) {

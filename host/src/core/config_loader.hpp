@@ -44,10 +44,11 @@ toml::table parse_toml_text(std::string_view text, const std::string& source_nam
 // suggested), wrong types, out-of-range values and bad choices go to diagnostics;
 // keys not in the table take their defaults, and a missing required key is reported
 // at table_location unless `supplied` (keys that overrides will set) has it. `subject`
-// names what the table configures, for messages.
+// names what the table configures, for messages. Keys in `ignored` are left to the
+// caller (a sub-table it validates against another schema).
 Config validate_table(const toml::table& table, const ConfigSchema& schema, const std::string& table_location,
                       const std::string& subject, std::vector<ConfigDiagnostic>& diagnostics,
-                      const std::set<std::string>& supplied = {});
+                      const std::set<std::string>& supplied = {}, const std::set<std::string>& ignored = {});
 
 // Applies one "key=value" assignment with the same checks; the value is TOML
 // (64, 0.5, true, [1, 2], "text"), and a bare word is taken as a string.

@@ -4,8 +4,11 @@
 #include <array>
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <unistd.h>
+
+#include "core/output_paths.hpp"
 
 namespace gambench::host {
 namespace {
@@ -80,6 +83,16 @@ struct Reader {
     for (hsize_t d : dims) count *= d;
     Matrix values(count);
     set.read(values.data(), H5::PredType::NATIVE_DOUBLE);
+    // Training on a NaN turns every weight into NaN and still writes a checkpoint.
+    if (dims.size() <= 2) {
+      const std::size_t cols = dims.size() == 2 ? static_cast<std::size_t>(dims[1]) : 1;
+      for (std::size_t i = 0; i < values.size(); ++i) {
+        if (!std::isfinite(values[i])) {
+          fail("dataset " + name + " row " + std::to_string(i / cols) + " column " + std::to_string(i % cols) +
+               " is " + (std::isnan(values[i]) ? "NaN" : "infinite") + "; a demonstration must hold finite values");
+        }
+      }
+    }
     return values;
   }
 
@@ -221,7 +234,7 @@ void write_demo_file(const std::filesystem::path& path, const DemoFileInfo& info
     std::filesystem::remove(temporary);
     throw;
   }
-  std::filesystem::rename(temporary, path);
+  rename_into_place(temporary, path);
 }
 
 Dataset read_demo_file(const std::filesystem::path& path) {
@@ -247,6 +260,21 @@ Dataset read_demo_file(const std::filesystem::path& path) {
       }
     }
     const std::string task = reader.string_attribute(data, "task").value_or("");
+    // LIBERO and robosuite keep the control rate in env_args.env_kwargs.control_freq;
+    // our files also write it per demo. A rate that is only assumed would let a policy
+    // run at the wrong speed in closed loop.
+    std::optional<double> file_control_hz;
+    if (auto env_args = reader.string_attribute(data, "env_args")) {
+      const nlohmann::json args = nlohmann::json::parse(*env_args, nullptr, false);
+      if (args.is_object()) {
+        const nlohmann::json kwargs = args.value("env_kwargs", nlohmann::json::object());
+        if (kwargs.is_object() && kwargs.contains("control_freq") && kwargs.at("control_freq").is_number()) {
+          file_control_hz = kwargs.at("control_freq").get<double>();
+        } else if (args.contains("control_hz") && args.at("control_hz").is_number()) {
+          file_control_hz = args.at("control_hz").get<double>();
+        }
+      }
+    }
     std::vector<std::string> demo_names;
     for (hsize_t i = 0; i < data.getNumObjs(); ++i) {
       const std::string name = data.getObjnameByIdx(i);
@@ -296,7 +324,15 @@ Dataset read_demo_file(const std::filesystem::path& path) {
       if (auto spec = reader.string_attribute(group, "episode_spec")) demo.spec = episode_spec_from_json(*spec);
       demo.strategy = reader.string_attribute(group, "strategy").value_or("");
       demo.speed_scale = reader.number_attribute(group, "speed_scale").value_or(1.0);
-      demo.control_hz = reader.number_attribute(group, "control_hz").value_or(delta ? 20.0 : 5.0);
+      const std::optional<double> control_hz = reader.number_attribute(group, "control_hz");
+      if (!control_hz && !file_control_hz) {
+        reader.fail("control rate unknown: " + base + " has no control_hz attribute and /data's env_args has no "
+                    "env_kwargs.control_freq");
+      }
+      demo.control_hz = control_hz ? *control_hz : *file_control_hz;
+      if (!(demo.control_hz > 0) || !std::isfinite(demo.control_hz)) {
+        reader.fail(base + ": control rate " + std::to_string(demo.control_hz) + " Hz is not a positive number");
+      }
       for (std::size_t i = 0; i < n; ++i) {
         Observation o;
         o.instruction = instruction;

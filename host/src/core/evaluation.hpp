@@ -30,6 +30,18 @@ struct EpisodeRecord {
   EpisodeOutcome outcome;  // outcome.spec carries the seed and shift
 };
 
+class EpisodeJournal;
+class EpisodeWatch;
+
+// What guards an evaluation against losing work: episodes finished by an earlier run
+// (not run again; matched by task, shift, noise seed and grid index), a journal every
+// new episode is written to as it ends, and a watchdog over every plugin call.
+struct EvaluationSafeguards {
+  std::vector<EpisodeRecord> finished;
+  EpisodeJournal* journal = nullptr;
+  EpisodeWatch* watch = nullptr;
+};
+
 // Every episode of the request in a fixed order (task, shift, noise seed, grid index).
 // The task renders frames at the policy's observed_image_size(). on_episode sees each
 // finished episode with the count done so far and the total; on_step every action of
@@ -38,7 +50,11 @@ using EvaluationStepObserver = std::function<void(std::size_t episode, const Epi
 std::vector<EpisodeRecord> evaluate_policy(
     const PluginRegistry& plugins, Policy& policy, const EvaluationRequest& request,
     const std::function<void(const EpisodeRecord&, std::size_t done, std::size_t total)>& on_episode = {},
-    const EvaluationStepObserver& on_step = {});
+    const EvaluationStepObserver& on_step = {}, const EvaluationSafeguards& safeguards = {});
+
+// The tasks of which every episode ended in a plugin error, each with its first error:
+// such a task measured nothing, and a command must not report it as a 0% result.
+std::vector<std::pair<std::string, std::string>> tasks_without_a_measurement(const std::vector<EpisodeRecord>& records);
 
 // The on_episode of a command: "evaluate N/M episodes, K successes" on stderr, in place
 // on a terminal and a line per 24-episode grid in a log file (where `gambench run`
@@ -46,5 +62,6 @@ std::vector<EpisodeRecord> evaluate_policy(
 std::function<void(const EpisodeRecord&, std::size_t done, std::size_t total)> episode_counter_on_stderr();
 
 nlohmann::json to_json(const EpisodeRecord& record);
+EpisodeRecord episode_record_from_json(const nlohmann::json& json);  // inverse of to_json
 
 }  // namespace gambench::host

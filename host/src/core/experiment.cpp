@@ -53,7 +53,16 @@ ConfigSchema variant_schema() {
   return schema;
 }
 
-const std::vector<std::string> kTopLevelKeys = {"experiment", "data", "smoke", "variant"};
+ConfigSchema limits_schema() {
+  const TimeLimits defaults;
+  ConfigSchema schema;
+  schema.real("call_seconds", defaults.call_seconds, 0.001, {}, "seconds one policy.act() (or other plugin call) may take");
+  schema.real("episode_seconds", defaults.episode_seconds, 0.001, {}, "seconds one evaluation episode may take");
+  schema.real("cell_seconds", defaults.cell_seconds, 0.001, {}, "seconds one cell (training and evaluation) may take");
+  return schema;
+}
+
+const std::vector<std::string> kTopLevelKeys = {"experiment", "data", "smoke", "limits", "variant"};
 
 std::vector<std::string> names_of(const PluginRegistry& plugins, PluginKind kind) {
   std::vector<std::string> names;
@@ -78,13 +87,16 @@ std::string unknown_plugin(PluginKind kind, const std::string& name, const Plugi
   return message;
 }
 
-// The sub-table `key` of table, or an empty table; a non-table is reported.
-toml::table section(const toml::table& root, const std::string& key, std::vector<ConfigDiagnostic>& diagnostics) {
+// The sub-table `key` of root, or an empty table; a non-table is reported. A pointer
+// into root, never a copy: toml++ does not copy source regions, and every diagnostic
+// must cite file:line:column.
+const toml::table& section(const toml::table& root, const std::string& key, std::vector<ConfigDiagnostic>& diagnostics) {
+  static const toml::table empty;
   const toml::node* node = root.get(key);
-  if (node == nullptr) return {};
+  if (node == nullptr) return empty;
   if (!node->is_table()) {
     diagnostics.push_back({location_of(*node), "'" + key + "' must be a table ([" + key + "])"});
-    return {};
+    return empty;
   }
   return *node->as_table();
 }
@@ -117,6 +129,12 @@ Experiment load_experiment(const std::filesystem::path& path, const PluginRegist
                                      diagnostics);
   const Config smoke_config = validate_table(section(root, "smoke", diagnostics), smoke_schema(), file_location,
                                              "[smoke]", diagnostics);
+  const Config limits = validate_table(section(root, "limits", diagnostics), limits_schema(), file_location,
+                                       "[limits]", diagnostics);
+  if (limits.contains("call_seconds")) experiment.limits.call_seconds = limits.real("call_seconds");
+  if (limits.contains("episode_seconds")) experiment.limits.episode_seconds = limits.real("episode_seconds");
+  if (limits.contains("cell_seconds")) experiment.limits.cell_seconds = limits.real("cell_seconds");
+  // A key that failed validation is reported and absent; the rest is still checked.
   if (!meta.contains("name") || !meta.contains("tasks") || !meta.contains("reference")) {
     throw_if_any(std::move(diagnostics));
   }
@@ -124,13 +142,13 @@ Experiment load_experiment(const std::filesystem::path& path, const PluginRegist
   experiment.title = meta.string("title");
   experiment.tasks = meta.string_list("tasks");
   experiment.reference = meta.string("reference");
-  experiment.observation = meta.string("observation");
-  experiment.training_seeds = meta.integer_list("training_seeds");
-  experiment.noise_seeds = meta.integer_list("noise_seeds");
-  experiment.shifts = meta.string_list("shifts");
-  experiment.demos_per_task = data.integer("demos_per_task");
-  experiment.data_seed = data.integer("seed");
-  experiment.image_size = data.integer("image_size");
+  if (meta.contains("observation")) experiment.observation = meta.string("observation");
+  if (meta.contains("training_seeds")) experiment.training_seeds = meta.integer_list("training_seeds");
+  if (meta.contains("noise_seeds")) experiment.noise_seeds = meta.integer_list("noise_seeds");
+  if (meta.contains("shifts")) experiment.shifts = meta.string_list("shifts");
+  if (data.contains("demos_per_task")) experiment.demos_per_task = data.integer("demos_per_task");
+  if (data.contains("seed")) experiment.data_seed = data.integer("seed");
+  if (data.contains("image_size")) experiment.image_size = data.integer("image_size");
   for (std::size_t i = 0; i < experiment.shifts.size(); ++i) {
     try {
       parse_shift(experiment.shifts[i]);
@@ -138,14 +156,16 @@ Experiment load_experiment(const std::filesystem::path& path, const PluginRegist
       diagnostics.push_back({location_of(*root.at_path("experiment.shifts").as_array()->get(i)), e.what()});
     }
   }
-  if (experiment.shifts.empty()) diagnostics.push_back({file_location, "'shifts' lists no shift (use [\"none\"])"});
-  if (experiment.observation == "rgb" && experiment.image_size == 0) {
+  if (meta.contains("shifts") && experiment.shifts.empty()) {
+    diagnostics.push_back({file_location, "'shifts' lists no shift (use [\"none\"])"});
+  }
+  if (experiment.observation == "rgb" && experiment.image_size == 0 && data.contains("image_size")) {
     diagnostics.push_back({file_location, "rgb experiments need [data] image_size > 0 (frames to record)"});
   }
   if (smoke) {
-    experiment.training_seeds = smoke_config.integer_list("training_seeds");
-    experiment.noise_seeds = smoke_config.integer_list("noise_seeds");
-    experiment.demos_per_task = smoke_config.integer("demos_per_task");
+    if (smoke_config.contains("training_seeds")) experiment.training_seeds = smoke_config.integer_list("training_seeds");
+    if (smoke_config.contains("noise_seeds")) experiment.noise_seeds = smoke_config.integer_list("noise_seeds");
+    if (smoke_config.contains("demos_per_task")) experiment.demos_per_task = smoke_config.integer("demos_per_task");
   }
 
   const toml::node* tasks_node = root.at_path("experiment.tasks").node();
@@ -158,8 +178,12 @@ Experiment load_experiment(const std::filesystem::path& path, const PluginRegist
                              unknown_plugin(PluginKind::task, experiment.tasks[i], plugins)});
     }
   }
-  if (experiment.training_seeds.empty()) diagnostics.push_back({file_location, "no training seed"});
-  if (experiment.noise_seeds.empty()) diagnostics.push_back({file_location, "no noise seed"});
+  if (meta.contains("training_seeds") && experiment.training_seeds.empty()) {
+    diagnostics.push_back({file_location, "no training seed"});
+  }
+  if (meta.contains("noise_seeds") && experiment.noise_seeds.empty()) {
+    diagnostics.push_back({file_location, "no noise seed"});
+  }
 
   const toml::node* variants_node = root.get("variant");
   const toml::array* variants = variants_node != nullptr ? variants_node->as_array() : nullptr;
@@ -173,9 +197,7 @@ Experiment load_experiment(const std::filesystem::path& path, const PluginRegist
   for (const toml::node& element : *variants) {
     const toml::table& table = *element.as_table();
     const std::string where = location_of(table);
-    toml::table without_config = table;
-    without_config.erase("config");
-    const Config fields = validate_table(without_config, variant_schema(), where, "[[variant]]", diagnostics);
+    const Config fields = validate_table(table, variant_schema(), where, "[[variant]]", diagnostics, {}, {"config"});
     if (!fields.contains("id") || !fields.contains("policy")) continue;
 
     ExperimentVariant variant;
@@ -191,16 +213,17 @@ Experiment load_experiment(const std::filesystem::path& path, const PluginRegist
       continue;
     }
     const std::string subject = "policy '" + variant.policy + "' (variant '" + variant.id + "')";
-    toml::table config_table;
+    static const toml::table no_config;
+    const toml::table* config_table = &no_config;
     if (const toml::node* config_node = table.get("config")) {
       if (config_node->is_table()) {
-        config_table = *config_node->as_table();
+        config_table = config_node->as_table();
       } else {
         diagnostics.push_back({location_of(*config_node), "'config' must be a table"});
       }
     }
-    variant.config = validate_table(config_table, record->schema, where, subject, diagnostics);
-    if (record->schema.find("observation") != nullptr) {
+    variant.config = validate_table(*config_table, record->schema, where, subject, diagnostics);
+    if (record->schema.find("observation") != nullptr && !experiment.observation.empty()) {
       apply_override(variant.config, record->schema, "observation=" + experiment.observation,
                      subject + " from [experiment] observation", diagnostics);
     }

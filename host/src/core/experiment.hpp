@@ -10,6 +10,7 @@
 #include <gambench/config.hpp>
 
 #include "core/plugin_registry.hpp"
+#include "core/time_limits.hpp"
 
 namespace gambench::host {
 
@@ -35,6 +36,7 @@ struct Experiment {
   std::int64_t data_seed = 0;
   std::int64_t image_size = 0;  // frames recorded in the demos (rgb experiments)
   std::vector<ExperimentVariant> variants;
+  TimeLimits limits;  // [limits]: per plugin call, episode and cell
 };
 
 // Parses and checks an experiment file against the loaded plugins. `overrides` are

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <csignal>
+#include <cstring>
 #include <deque>
 #include <fcntl.h>
 #include <fstream>
@@ -10,9 +11,14 @@
 #include <map>
 #include <regex>
 #include <stdexcept>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <thread>
+#include <sstream>
 #include <unistd.h>
+
+#include "core/episode_watch.hpp"
+#include "core/run_metadata.hpp"
 
 namespace gambench::host {
 namespace {
@@ -24,11 +30,18 @@ void remember_signal(int signal) { g_signal = signal; }
 
 pid_t start(const Job& job) {
   std::filesystem::create_directories(job.log.parent_path());
+  // Formatted before fork: the child only makes async-signal-safe calls until exec.
+  const std::string banner = "== " + job.name + ": " + iso8601_utc(std::chrono::system_clock::now()) + " ==\n";
+  const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
   if (pid < 0) throw std::runtime_error("fork failed for job " + job.name);
   if (pid == 0) {
-    const int fd = ::open(job.log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (::getppid() != parent) ::_exit(127);  // the parent died before prctl took effect
+    // Appended: a log keeps every attempt at the job, e.g. of two runs over one cache.
+    const int fd = ::open(job.log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
     if (fd >= 0) {
+      [[maybe_unused]] const ssize_t written = ::write(fd, banner.data(), banner.size());
       ::dup2(fd, STDOUT_FILENO);
       ::dup2(fd, STDERR_FILENO);
       ::close(fd);
@@ -52,6 +65,8 @@ std::vector<JobResult> run_jobs(const std::vector<Job>& jobs, int parallel,
   struct Running {
     const Job* job;
     std::chrono::steady_clock::time_point start;
+    bool timed_out = false;
+    std::chrono::steady_clock::time_point kill_at{};
   };
   std::map<pid_t, Running> running;
   std::vector<JobResult> finished;
@@ -91,10 +106,24 @@ std::vector<JobResult> run_jobs(const std::vector<Job>& jobs, int parallel,
       running.erase(pid);
       const int code = WIFEXITED(wstatus) ? WEXITSTATUS(wstatus) : WIFSIGNALED(wstatus) ? -WTERMSIG(wstatus) : 1;
       finished.push_back({r.job->name, code,
-                          std::chrono::duration<double>(std::chrono::steady_clock::now() - r.start).count()});
+                          std::chrono::duration<double>(std::chrono::steady_clock::now() - r.start).count(),
+                          r.timed_out});
       changed = true;
     } else {
       std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    }
+    // Over its limit: asked to stop, then killed if it does not within a grace period.
+    const auto now = std::chrono::steady_clock::now();
+    for (auto& [child, r] : running) {
+      const double limit = r.job->time_limit_seconds;
+      if (limit <= 0) continue;
+      if (!r.timed_out && std::chrono::duration<double>(now - r.start).count() > limit) {
+        r.timed_out = true;
+        r.kill_at = now + std::chrono::seconds(10);
+        ::kill(child, SIGTERM);
+      } else if (r.timed_out && now > r.kill_at) {
+        ::kill(child, SIGKILL);
+      }
     }
     if (changed || std::chrono::steady_clock::now() - last_report > std::chrono::seconds(10)) {
       report();
@@ -104,6 +133,20 @@ std::vector<JobResult> run_jobs(const std::vector<Job>& jobs, int parallel,
   ::sigaction(SIGINT, &old_int, nullptr);
   ::sigaction(SIGTERM, &old_term, nullptr);
   return finished;
+}
+
+std::string describe_failure(const JobResult& result, const Job& job) {
+  if (result.timed_out) {
+    std::ostringstream limit;
+    limit << job.time_limit_seconds;
+    return "exceeded its time limit of " + limit.str() + " s and was killed";
+  }
+  if (result.exit_code < 0) {
+    const int signal = -result.exit_code;
+    return "died of " + signal_name(signal) + " (" + strsignal(signal) + ")";
+  }
+  if (result.exit_code == kExitTimedOut) return "stopped by its watchdog (exit " + std::to_string(kExitTimedOut) + ")";
+  return "exit " + std::to_string(result.exit_code);
 }
 
 std::string progress_of(const std::filesystem::path& log) {

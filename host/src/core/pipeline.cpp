@@ -6,7 +6,10 @@
 #include <iostream>
 #include <map>
 
+#include "core/episode_journal.hpp"
+#include "core/episode_watch.hpp"
 #include "core/evaluation.hpp"
+#include "core/file_lock.hpp"
 #include "core/result_tables.hpp"
 #include "core/run_metadata.hpp"
 #include "core/training_run.hpp"
@@ -107,19 +110,27 @@ void run_cell(const PipelinePlan& plan, const CellPlan& cell, const PluginRegist
     files.push_back(demos.path);
   }
   nlohmann::json train = {{"checkpoint_key", cell.checkpoint_key}};
-  if (std::filesystem::exists(cell.checkpoint / "manifest.json")) {
-    train["reused"] = true;
-    std::cerr << "cell " << cell.name() << ": reusing checkpoint " << cell.checkpoint.string() << "\n";
-  } else {
-    std::filesystem::create_directories(cell.checkpoint.parent_path());
-    ConsoleProgress progress;
-    const TrainedCheckpoint trained =
-        train_checkpoint(plugins, cell.policy, cell.config, files, cell.checkpoint, command, progress);
-    train["reused"] = false;
-    train["seconds"] = trained.seconds;
-  }
   {
-    std::ifstream in(cell.checkpoint / "host.json");
+    // Cells of other experiments may share this checkpoint: one trains, the rest wait.
+    const FileLock checkpoint_lock(cell.checkpoint, [&](long holder) {
+      std::cerr << "cell " << cell.name() << ": checkpoint " << cell.checkpoint.string()
+                << " is being trained by process " << holder << "; waiting\n";
+    });
+    if (std::filesystem::exists(cell.checkpoint / kCheckpointRecord)) {
+      train["reused"] = true;
+      std::cerr << "cell " << cell.name() << ": reusing checkpoint " << cell.checkpoint.string() << "\n";
+    } else {
+      std::filesystem::create_directories(cell.checkpoint.parent_path());
+      ConsoleProgress progress;
+      const TrainedCheckpoint trained =
+          train_checkpoint(plugins, cell.policy, cell.config, files, cell.checkpoint, command, progress);
+      train["reused"] = false;
+      train["seconds"] = trained.seconds;
+    }
+  }
+  check_checkpoint(cell.checkpoint, cell.policy, "cell " + cell.name() + " checkpoint " + cell.checkpoint.string());
+  {
+    std::ifstream in(cell.checkpoint / kCheckpointRecord);
     nlohmann::json host_record = nlohmann::json::parse(in, nullptr, false);
     if (!host_record.is_discarded()) {
       train["metrics"] = host_record.value("metrics", nlohmann::json::object());
@@ -139,8 +150,20 @@ void run_cell(const PipelinePlan& plan, const CellPlan& cell, const PluginRegist
   request.noise_seeds = plan.experiment.noise_seeds;
   request.shifts.clear();
   for (const auto& shift : plan.experiment.shifts) request.shifts.push_back(parse_shift(shift));
+  // The cell key fixes the evaluation, so a journal under it always resumes.
+  EpisodeJournal journal(journal_path_for(cell.result), {{"cell_key", cell.cell_key}}, true);
+  if (!journal.finished().empty()) {
+    std::cerr << "cell " << cell.name() << ": resuming after " << journal.finished().size()
+              << " finished episode(s) in " << journal.path().string() << "\n";
+  }
+  EpisodeWatch watch(plan.experiment.limits,
+                     "the finished episodes are in " + journal.path().string() + "; a rerun continues after them");
+  EvaluationSafeguards safeguards;
+  safeguards.finished = journal.finished();
+  safeguards.journal = &journal;
+  safeguards.watch = &watch;
   const auto start = std::chrono::steady_clock::now();
-  const auto records = evaluate_policy(plugins, *policy, request, episode_counter_on_stderr());
+  const auto records = evaluate_policy(plugins, *policy, request, episode_counter_on_stderr(), {}, safeguards);
   nlohmann::json episodes = nlohmann::json::array();
   for (const auto& record : records) episodes.push_back(to_json(record));
   context.end = std::chrono::system_clock::now();
@@ -157,6 +180,7 @@ void run_cell(const PipelinePlan& plan, const CellPlan& cell, const PluginRegist
                      {"train", train},
                      {"evaluation_seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()},
                      {"episodes", episodes}});
+  journal.remove();
 }
 
 nlohmann::json experiment_description(const PipelinePlan& plan) {

@@ -1,4 +1,4 @@
-// The experiment pipeline of DESIGN 3: an experiment expands to demo sets and cells
+// The experiment pipeline: an experiment expands to demo sets and cells
 // (variant x training seed); each artefact lives in the cache under a key that hashes
 // everything that determines it (plugin name, build fingerprint and the plugin
 // library's bytes, config, seeds, data keys), so a finished artefact is never

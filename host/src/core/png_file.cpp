@@ -4,6 +4,8 @@
 #include <png.h>
 #include <stdexcept>
 
+#include "core/output_paths.hpp"
+
 namespace gambench::host {
 
 void write_png(const std::filesystem::path& file, const Image& image) {
@@ -32,7 +34,7 @@ void write_png(const std::filesystem::path& file, const Image& image) {
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
   std::fclose(out);
-  std::filesystem::rename(temporary, file);
+  rename_into_place(temporary, file);
 }
 
 }  // namespace gambench::host

@@ -14,16 +14,33 @@ bool finite(const Action& a) {
   return std::isfinite(a.gripper);
 }
 
+// Tells the monitor (if any) that a plugin call runs for as long as it lives.
+class MonitoredCall final {
+ public:
+  MonitoredCall(PluginCallMonitor* monitor, const char* call) : monitor_(monitor) {
+    if (monitor_ != nullptr) monitor_->enter(call);
+  }
+  ~MonitoredCall() {
+    if (monitor_ != nullptr) monitor_->leave();
+  }
+  MonitoredCall(const MonitoredCall&) = delete;
+  MonitoredCall& operator=(const MonitoredCall&) = delete;
+
+ private:
+  PluginCallMonitor* monitor_;
+};
+
 // Runs fn, turning any exception into outcome.error with the plugin call named.
 template <typename Fn>
-bool guarded(EpisodeOutcome& outcome, const std::string& call, Fn&& fn) {
+bool guarded(EpisodeOutcome& outcome, const char* call, Fn&& fn, PluginCallMonitor* monitor = nullptr) {
   try {
+    const MonitoredCall monitored(monitor, call);
     fn();
     return true;
   } catch (const std::exception& e) {
-    outcome.error = call + ": " + e.what();
+    outcome.error = std::string(call) + ": " + e.what();
   } catch (...) {
-    outcome.error = call + ": unknown exception";
+    outcome.error = std::string(call) + ": unknown exception";
   }
   outcome.success = outcome.success_strict = false;
   return false;
@@ -103,21 +120,21 @@ EpisodeOutcome run_expert_episode(Task& task, const EpisodeSpec& spec, std::uint
 }
 
 EpisodeOutcome run_policy_episode(Task& task, Policy& policy, const EpisodeSpec& spec,
-                                  const PolicyStepObserver& on_step) {
+                                  const PolicyStepObserver& on_step, PluginCallMonitor* monitor) {
   EpisodeOutcome outcome;
   outcome.spec = spec;
   Observation observation;
-  if (!guarded(outcome, "task.reset()", [&] { observation = task.reset(spec); })) return outcome;
+  if (!guarded(outcome, "task.reset()", [&] { observation = task.reset(spec); }, monitor)) return outcome;
   const TaskInfo info = task.info();
-  if (!guarded(outcome, "policy.reset()", [&] {
-        policy.reset({info.name, info.instruction, spec.seed, info.control_hz, info.max_steps});
-      })) {
+  if (!guarded(
+          outcome, "policy.reset()",
+          [&] { policy.reset({info.name, info.instruction, spec.seed, info.control_hz, info.max_steps}); }, monitor)) {
     return outcome;
   }
   StepResult step;
   for (int replan = 0; !step.done; ++replan) {
     ActionChunk chunk;
-    if (!guarded(outcome, "policy.act()", [&] { chunk = policy.act(observation); })) return outcome;
+    if (!guarded(outcome, "policy.act()", [&] { chunk = policy.act(observation); }, monitor)) return outcome;
     if (chunk.empty()) {
       outcome.error = "policy.act() returned an empty chunk";
       return outcome;
@@ -129,7 +146,7 @@ EpisodeOutcome run_policy_episode(Task& task, Policy& policy, const EpisodeSpec&
         return outcome;
       }
       if (on_step) on_step({outcome.steps, replan, i, &observation, &chunk[i]});
-      if (!guarded(outcome, "task.step()", [&] { step = task.step(chunk[i]); })) return outcome;
+      if (!guarded(outcome, "task.step()", [&] { step = task.step(chunk[i]); }, monitor)) return outcome;
       observation = step.observation;
       ++outcome.steps;
       outcome.grasped = outcome.grasped || step.grasped;

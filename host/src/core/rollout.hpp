@@ -49,11 +49,20 @@ struct PolicyStep {
 };
 using PolicyStepObserver = std::function<void(const PolicyStep&)>;
 
+// Told of every plugin call of an episode as it starts and ends, so a watchdog can
+// time it and a crash report can name it. `call` is a string literal.
+class PluginCallMonitor {
+ public:
+  virtual ~PluginCallMonitor() = default;
+  virtual void enter(const char* call) = 0;
+  virtual void leave() = 0;
+};
+
 // A trained policy on one episode: every action of each returned chunk is executed
 // (the policy returns as many as it wants executed before it replans). on_step sees
 // every action just before the task executes it.
 EpisodeOutcome run_policy_episode(Task& task, Policy& policy, const EpisodeSpec& spec,
-                                  const PolicyStepObserver& on_step = {});
+                                  const PolicyStepObserver& on_step = {}, PluginCallMonitor* monitor = nullptr);
 
 // The task's grid repeated once per noise seed.
 std::vector<EpisodeSpec> evaluation_episodes(Task& task, const std::vector<std::int64_t>& noise_seeds);

@@ -9,6 +9,7 @@
 #include "core/atomic_file.hpp"
 #include "core/config_loader.hpp"
 #include "core/demo_file.hpp"
+#include "core/output_paths.hpp"
 #include "core/run_metadata.hpp"
 
 namespace gambench::host {
@@ -70,9 +71,10 @@ ConsoleProgress::~ConsoleProgress() {
 
 TrainedCheckpoint train_checkpoint(const PluginRegistry& plugins, const std::string& policy_name, const Config& config,
                                    const std::vector<std::filesystem::path>& files, const std::filesystem::path& out,
-                                   const std::string& command, Progress& progress) {
+                                   const std::string& command, Progress& progress, bool force) {
   RunContext context;
   const std::string subject = "policy '" + policy_name + "'";
+  check_output_path(out, OutputKind::checkpoint_directory, files, force, "--out " + out.string());
   const Dataset data = read_demo_files(files);
   std::size_t steps = 0;
   for (const auto& demo : data.demos) steps += demo.actions.size();
@@ -105,15 +107,40 @@ TrainedCheckpoint train_checkpoint(const PluginRegistry& plugins, const std::str
   for (const auto& f : files) file_names.push_back(f.string());
   nlohmann::json metrics = nlohmann::json::object();
   for (const auto& m : result.summary.metrics) metrics[m.name] = m.value;
-  write_file_atomically(temporary / "host.json",
-                        nlohmann::json{{"context", context_block(context)},
+  write_file_atomically(temporary / kCheckpointRecord,
+                        nlohmann::json{{"policy", policy_name},
+                                       {"plugin_fingerprint", plugins.find(PluginKind::policy, policy_name)->fingerprint},
+                                       {"context", context_block(context)},
                                        {"data", {{"files", file_names}, {"key", data.key}, {"demos", data.demos.size()}}},
                                        {"metrics", metrics}}
                             .dump(2));
+  // Only a checkpoint, an empty folder or (with force) what the user chose is here.
   std::filesystem::remove_all(out);
-  std::filesystem::rename(temporary, out);
+  rename_into_place(temporary, out);
   result.seconds = std::chrono::duration<double>(context.end - context.start).count();
   return result;
+}
+
+void check_checkpoint(const std::filesystem::path& dir, const std::string& policy_name, const std::string& option) {
+  if (!std::filesystem::is_directory(dir)) {
+    throw ConfigErrors({{option, std::filesystem::exists(dir) ? "is not a directory (a checkpoint is a folder)"
+                                                              : "no such directory"}});
+  }
+  const std::filesystem::path record_path = dir / kCheckpointRecord;
+  if (!std::filesystem::exists(record_path)) {
+    throw ConfigErrors({{option, "is not a gambench checkpoint: it has no " + std::string(kCheckpointRecord) +
+                                     " ('gambench train' writes one)"}});
+  }
+  std::ifstream in(record_path);
+  const nlohmann::json record = nlohmann::json::parse(in, nullptr, false);
+  if (record.is_discarded() || !record.is_object() || !record.contains("policy") || !record.at("policy").is_string()) {
+    throw ConfigErrors({{record_path.string(), "unreadable checkpoint record: expected a JSON object naming its "
+                                               "\"policy\" (written by 'gambench train')"}});
+  }
+  const std::string trained = record.at("policy").get<std::string>();
+  if (trained != policy_name) {
+    throw ConfigErrors({{option, "is a checkpoint of policy '" + trained + "', not of '" + policy_name + "'"}});
+  }
 }
 
 }  // namespace gambench::host

@@ -45,10 +45,20 @@ struct TrainedCheckpoint {
 
 // Trains `policy_name` with `config` on the files and saves to `out` through a
 // temporary sibling renamed into place, so a killed run leaves no half checkpoint.
-// Plugin ConfigErrors are located against `config`; other plugin failures name the
-// call (train() or save()).
+// Before any work, `out` is checked: never one of the files, only a checkpoint (or
+// empty folder) is replaced unless `force`, and its folder must be writable. Plugin
+// ConfigErrors are located against `config`; other plugin failures name the call
+// (train() or save()).
 TrainedCheckpoint train_checkpoint(const PluginRegistry& plugins, const std::string& policy_name, const Config& config,
                                    const std::vector<std::filesystem::path>& files, const std::filesystem::path& out,
-                                   const std::string& command, Progress& progress);
+                                   const std::string& command, Progress& progress, bool force = false);
+
+// The host's record of a checkpoint (host.json): written by train_checkpoint.
+inline constexpr const char* kCheckpointRecord = "host.json";
+
+// Checks that `dir` is a checkpoint the host wrote for `policy_name` before a plugin's
+// load() sees it: the folder exists, holds a readable host.json, and that record names
+// the same policy. Throws ConfigErrors located at `option` otherwise.
+void check_checkpoint(const std::filesystem::path& dir, const std::string& policy_name, const std::string& option);
 
 }  // namespace gambench::host

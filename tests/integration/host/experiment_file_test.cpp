@@ -132,6 +132,38 @@ TEST_F(ExperimentFile, BadOverrideNamesTheArgument) {
             "--set model.width=0: key 'model.width' must be >= 1\n--set model.width=0: key 'model.width' must be >= 1");
 }
 
+// A value of the wrong type is reported where it was written, with the key and the
+// table it belongs to, and never as a key that does not exist.
+TEST_F(ExperimentFile, WrongTypesCiteTheirPositionAndKey) {
+  EXPECT_EQ(errors_of(replace(kValid, "training_seeds = [0, 1]", "training_seeds = [0, 1]\nnoise_seeds = \"zero\"")),
+            "F:6:15: key 'noise_seeds' for [experiment] must be a list of integers, got the string \"zero\"");
+  EXPECT_EQ(errors_of(replace(kValid, "training_seeds = [0, 1]", "training_seeds = 3")),
+            "F:5:18: key 'training_seeds' for [experiment] must be a list of integers, got the integer 3");
+  EXPECT_EQ(errors_of(replace(kValid, "demos_per_task = 10", "demos_per_task = \"five\"")),
+            "F:8:18: key 'demos_per_task' for [data] must be an integer, got the string \"five\"");
+  EXPECT_EQ(errors_of(replace(kValid, "demos_per_task = 10", "demos_per_task = 10\nseed = 1.5")),
+            "F:9:8: key 'seed' for [data] must be an integer, got the number 1.5");
+  EXPECT_EQ(errors_of(replace(kValid, "tasks = [\"fixture_task\"]", "tasks = \"fixture_task\"")),
+            "F:3:9: key 'tasks' for [experiment] must be a list of strings, got the string \"fixture_task\"");
+}
+
+TEST_F(ExperimentFile, ABadValueInAVariantConfigNamesTheVariantOnce) {
+  EXPECT_EQ(errors_of(replace(kValid, "horizon = 30\nmodel.width = 32", "horizon = \"long\"\nmodel.width = 32")),
+            "F:19:11: key 'horizon' for policy 'fixture_policy' (variant 'full') must be an integer, got the string "
+            "\"long\"");
+}
+
+TEST_F(ExperimentFile, LimitsTableSetsTheTimeLimits) {
+  const Experiment e = load_experiment(
+      write(replace(kValid, "[smoke]", "[limits]\ncall_seconds = 2\nepisode_seconds = 30\n\n[smoke]")), registry_,
+      false, {});
+  EXPECT_EQ(e.limits.call_seconds, 2.0);
+  EXPECT_EQ(e.limits.episode_seconds, 30.0);
+  EXPECT_EQ(e.limits.cell_seconds, TimeLimits{}.cell_seconds);
+  EXPECT_EQ(errors_of(replace(kValid, "[smoke]", "[limits]\ncall_seconds = 0\n\n[smoke]")),
+            "F:11:16: key 'call_seconds' for [limits] must be >= 0.001");
+}
+
 TEST_F(ExperimentFile, MissingVariantsAreReported) {
   const std::string text = std::string(kValid).substr(0, std::string(kValid).find("[[variant]]"));
   EXPECT_EQ(errors_of(text), "F:1:1: expected one or more [[variant]] tables");

@@ -61,7 +61,7 @@ TEST(ConfigLoader, UnknownSectionIsReportedOnce) {
 TEST(ConfigLoader, WrongTypeNamesExpectedAndActual) {
   const auto errors = problems("horizon = \"thirty\"\n");
   ASSERT_EQ(errors.size(), 1u);
-  EXPECT_EQ(errors[0], "c.toml:1:11: key 'horizon' must be an integer, got the string \"thirty\"");
+  EXPECT_EQ(errors[0], "c.toml:1:11: key 'horizon' for policy 'p' must be an integer, got the string \"thirty\"");
 }
 
 TEST(ConfigLoader, IntegerIsAcceptedWhereANumberIsExpected) {
@@ -73,21 +73,21 @@ TEST(ConfigLoader, IntegerIsAcceptedWhereANumberIsExpected) {
 TEST(ConfigLoader, OutOfRangeValueCitesTheBound) {
   const auto errors = problems("horizon = 101\ntrain.learning_rate = -0.5\n");
   ASSERT_EQ(errors.size(), 2u);
-  EXPECT_EQ(errors[0], "c.toml:1:11: key 'horizon' must be <= 100");
-  EXPECT_EQ(errors[1], "c.toml:2:23: key 'train.learning_rate' must be >= 0");
+  EXPECT_EQ(errors[0], "c.toml:1:11: key 'horizon' for policy 'p' must be <= 100");
+  EXPECT_EQ(errors[1], "c.toml:2:23: key 'train.learning_rate' for policy 'p' must be >= 0");
 }
 
 TEST(ConfigLoader, BadChoiceListsChoicesAndSuggests) {
   const auto errors = problems("horizon = 1\nobservation = \"stat\"\n");
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_EQ(errors[0],
-            "c.toml:2:15: key 'observation' must be one of \"rgb\", \"state\" (did you mean \"state\"?)");
+            "c.toml:2:15: key 'observation' for policy 'p' must be one of \"rgb\", \"state\" (did you mean \"state\"?)");
 }
 
 TEST(ConfigLoader, ListElementsAreCheckedOneByOne) {
   const auto errors = problems("horizon = 1\nseeds = [0, -1]\n");
   ASSERT_EQ(errors.size(), 1u);
-  EXPECT_EQ(errors[0], "c.toml:2:9: key 'seeds' element 1 must be >= 0");
+  EXPECT_EQ(errors[0], "c.toml:2:9: key 'seeds' for policy 'p' element 1 must be >= 0");
 }
 
 TEST(ConfigLoader, MissingRequiredKeyIsReported) {
@@ -156,6 +156,26 @@ TEST_F(Overrides, GoThroughTheSameChecksAsFiles) {
             std::vector<std::string>{"--set observation=rbg: key 'observation' must be one of \"rgb\", \"state\" "
                                      "(did you mean \"rgb\"?)"});
   EXPECT_EQ(apply("width"), std::vector<std::string>{"--set width: expected key=value"});
+}
+
+// "nan", "inf" and "true" are TOML values of other types; a string key takes the word.
+TEST(OverridesOfStrings, TakeABareWordEvenWhenItReadsAsAnotherTomlValue) {
+  ConfigSchema schema;
+  schema.string("mode", "plain", "a free-text key");
+  schema.choice("observation", "state", {"rgb", "state"}, "observation mode");
+  for (const std::string word : {"nan", "inf", "true", "12"}) {
+    Config config;
+    std::vector<ConfigDiagnostic> diagnostics;
+    apply_override(config, schema, "mode=" + word, "policy 'p'", diagnostics);
+    ASSERT_TRUE(diagnostics.empty()) << diagnostics.front().text();
+    EXPECT_EQ(config.string("mode"), word);
+  }
+  Config config;
+  std::vector<ConfigDiagnostic> diagnostics;
+  apply_override(config, schema, "observation=nan", "policy 'p'", diagnostics);
+  ASSERT_EQ(diagnostics.size(), 1u);
+  EXPECT_EQ(diagnostics[0].text(),
+            "--set observation=nan: key 'observation' must be one of \"rgb\", \"state\"");
 }
 
 TEST(BuildConfig, ARequiredKeyMayComeFromSetAloneAndKeepsTheSchemaOrder) {

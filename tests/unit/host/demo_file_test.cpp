@@ -1,6 +1,7 @@
 #include "core/demo_file.hpp"
 
 #include <H5Cpp.h>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
@@ -132,6 +133,8 @@ TEST_F(DemoFile, LiberoDeltaFileBecomesAbsoluteWaypointsWithImagesUpright) {
     data.createAttribute("problem_info", text, H5::DataSpace(H5S_SCALAR))
         .write(text, std::string(R"({"language_instruction": "open the drawer"})"));
     data.createAttribute("macros_image_convention", text, H5::DataSpace(H5S_SCALAR)).write(text, std::string("opengl"));
+    data.createAttribute("env_args", text, H5::DataSpace(H5S_SCALAR))
+        .write(text, std::string(R"({"env_name": "Libero_Tabletop_Manipulation", "env_kwargs": {"control_freq": 20}})"));
     H5::Group demo = data.createGroup("demo_0");
     H5::Group obs = demo.createGroup("obs");
     auto put = [](H5::Group& g, const char* name, std::vector<hsize_t> dims, const std::vector<double>& values) {
@@ -159,6 +162,40 @@ TEST_F(DemoFile, LiberoDeltaFileBecomesAbsoluteWaypointsWithImagesUpright) {
   EXPECT_DOUBLE_EQ(demo.actions[1].gripper, -1.0);
   EXPECT_EQ(demo.observations[0].rgb.rgb[0], 0);    // flipped upright: top row first
   EXPECT_EQ(demo.observations[0].rgb.rgb[3], 200);
+}
+
+// A minimal delta-action file of one demo; env_args as given (empty: no attribute).
+void write_libero_like(const fs::path& path, const std::string& env_args, double first_action = 0.01) {
+  H5::H5File file(path.string(), H5F_ACC_TRUNC);
+  H5::Group data = file.createGroup("/data");
+  H5::StrType text(H5::PredType::C_S1, H5T_VARIABLE);
+  if (!env_args.empty()) data.createAttribute("env_args", text, H5::DataSpace(H5S_SCALAR)).write(text, env_args);
+  H5::Group demo = data.createGroup("demo_0");
+  H5::Group obs = demo.createGroup("obs");
+  auto put = [](H5::Group& g, const char* name, std::vector<hsize_t> dims, const std::vector<double>& values) {
+    g.createDataSet(name, H5::PredType::IEEE_F64LE, H5::DataSpace(static_cast<int>(dims.size()), dims.data()))
+        .write(values.data(), H5::PredType::NATIVE_DOUBLE);
+  };
+  put(demo, "actions", {2, 7}, {first_action, 0, 0, 0, 0, 0, -1, 0, 0, 0, 0, 0, 0, 1});
+  put(obs, "ee_pos", {2, 3}, {0.5, 0, 0.2, 0.51, 0, 0.2});
+  put(obs, "ee_ori", {2, 3}, {3.1, 0, 0, 3.1, 0, 0});
+  put(obs, "gripper_states", {2, 2}, {0.04, -0.04, 0.04, -0.04});
+}
+
+TEST_F(DemoFile, ControlRateComesFromEnvArgsAndIsNeverAssumed) {
+  write_libero_like(dir_ / "ten.hdf5", R"({"env_kwargs": {"control_freq": 10}})");
+  EXPECT_DOUBLE_EQ(read_demo_file(dir_ / "ten.hdf5").demos.at(0).control_hz, 10.0);
+  write_libero_like(dir_ / "none.hdf5", "");
+  EXPECT_EQ(error_reading(dir_ / "none.hdf5"),
+            (dir_ / "none.hdf5").string() + ": control rate unknown: /data/demo_0 has no control_hz attribute and "
+                                            "/data's env_args has no env_kwargs.control_freq");
+}
+
+TEST_F(DemoFile, ANonFiniteValueIsRefusedNamingDatasetRowAndColumn) {
+  write_libero_like(dir_ / "nan.hdf5", R"({"env_kwargs": {"control_freq": 20}})", std::nan(""));
+  EXPECT_EQ(error_reading(dir_ / "nan.hdf5"),
+            (dir_ / "nan.hdf5").string() + ": dataset /data/demo_0/actions row 0 column 0 is NaN; a demonstration "
+                                           "must hold finite values");
 }
 
 TEST(EpisodeSpecJson, RoundTrips) {

@@ -5,7 +5,7 @@
 namespace gambench::host {
 namespace {
 
-// DESIGN §7's test vectors, in percent to two decimals.
+// The Wilson test vectors of the statistics rules, in percent to two decimals.
 TEST(WilsonInterval, MatchesPublishedVectors) {
   struct Vector { int k, n; double low, high; };
   for (const Vector& v : {Vector{9, 10, 59.58, 98.21}, Vector{7, 10, 39.68, 89.22}, Vector{14, 20, 48.10, 85.45}}) {

@@ -1,6 +1,7 @@
 #include "chunk_csv.hpp"
 
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -84,6 +85,12 @@ ChunkFile read_chunk_csv(const std::filesystem::path& path) {
       if (file.waypoints.empty() && line.find_first_of("0123456789") == std::string::npos) continue;
       throw std::runtime_error(where + ": not a number in '" + line + "'");
     }
+    for (std::size_t i = 0; i < 7; ++i) {
+      if (!std::isfinite(waypoint[i])) {
+        throw std::runtime_error(where + ": column " + std::to_string(i + 1) + " (" + split(kHeader, ',')[i] +
+                                 ") is not a finite number: '" + fields[i] + "'");
+      }
+    }
     file.waypoints.push_back(waypoint);
   }
   if (file.waypoints.empty()) throw std::runtime_error(path.string() + ": no waypoints");
@@ -114,7 +121,12 @@ void write_chunk_csv(const std::filesystem::path& path, const ChunkFile& file) {
     stream << out.str();
     if (!stream) throw std::runtime_error(path.string() + ": write failed");
   }
-  std::filesystem::rename(temporary, path);
+  std::error_code error;
+  std::filesystem::rename(temporary, path, error);
+  if (error) {
+    std::filesystem::remove(temporary);
+    throw std::runtime_error(path.string() + ": cannot move " + temporary + " into place: " + error.message());
+  }
 }
 
 }  // namespace gambench::policy_core

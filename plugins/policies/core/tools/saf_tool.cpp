@@ -81,6 +81,11 @@ int main(int argc, char** argv) {
       if (!input.frame) throw std::runtime_error(in_path + ": no '# saf' frame lines; was it written by gambench saf?");
       output.waypoints = to_waypoints(decanonicalize(to_tensor(input.waypoints), from_csv_frame(*input.frame)));
     } else {
+      // A frame needs a centroid, a spread and axes: one waypoint has none of them.
+      if (input.waypoints.size() < 2) {
+        throw std::runtime_error(in_path + ": a chunk needs at least 2 waypoints to define its frame, got " +
+                                 std::to_string(input.waypoints.size()));
+      }
       SafOptions options;
       options.axes = saf_axes_named(axes);
       const SafResult result = saf(to_tensor(input.waypoints), options);

@@ -1,4 +1,4 @@
-// Arc-Length Parameterizer (paper §3.3.1, DESIGN §6) and the velocity loss.
+// Arc-Length Parameterizer (paper §3.3.1) and the velocity loss.
 #pragma once
 
 #include <torch/torch.h>

@@ -1,4 +1,4 @@
-// GAM's executor (paper §3.3, DESIGN 6): a small diffusion transformer over the T
+// GAM's executor (paper §3.3): a small diffusion transformer over the T
 // waypoints of a chunk shape, conditioned on (flow time t, h_intent) through
 // adaptive layer norm with zero-initialised gates (adaLN-Zero). It predicts the flow
 // velocity v of the straight path x_t = (1 - t) x0 + t x1.

@@ -1,4 +1,4 @@
-// The GAM policy (paper §3, DESIGN 6) and its ablations, one class parameterised by
+// The GAM policy (paper §3) and its ablations, one class parameterised by
 // which of SAF and ALP it uses. Each variant plugin is this class with its flags.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Stage 2 of GAM, the planner (paper §3.2, DESIGN 6): observation tokens, then a
+// Stage 2 of GAM, the planner (paper §3.2): observation tokens, then a
 // start token and the schema codes, through a transformer that is causal over the
 // codes. Code level l is predicted at the position before it (teacher forcing);
 // h_intent is the hidden state at the last code, where the whole schema is known.

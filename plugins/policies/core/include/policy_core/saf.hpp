@@ -1,4 +1,4 @@
-// Schema-Affine Factorization (paper §3.3.2, DESIGN §6): a chunk of T waypoints
+// Schema-Affine Factorization (paper §3.3.2): a chunk of T waypoints
 // (position 3, rotation vector 3, gripper 1) factors into a frame (mu, U, sigma) and a
 // canonical shape that is invariant to rotating, translating and scaling the chunk.
 #pragma once

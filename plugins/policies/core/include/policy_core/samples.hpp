@@ -1,4 +1,4 @@
-// Training samples from demonstrations (DESIGN 5, 6): for every step, the observation
+// Training samples from demonstrations: for every step, the observation
 // as tensors (proprio, object states, instruction tokens, and the frame in rgb mode)
 // and the next `horizon` absolute waypoints (held at the demo's end), optionally
 // re-timed by speed jitter and preceded by the observed end-effector pose; and the

@@ -1,4 +1,4 @@
-// Stage 1 of GAM (paper §3.2, DESIGN 6): a residual-vector-quantised autoencoder over
+// Stage 1 of GAM (paper §3.2): a residual-vector-quantised autoencoder over
 // chunk shapes (SAF canonical shapes, or raw chunks for the variants without SAF).
 // Each chunk becomes `levels` code indices; the codes label the planner's targets.
 #pragma once
