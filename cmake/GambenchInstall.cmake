@@ -1,5 +1,6 @@
-# Installs the SDK (headers, generated build config, CMake package) and the host, so a
-# user can build a plugin out of tree with find_package(gambench) + gambench_add_plugin.
+# Installs the SDK (headers, generated build config, CMake package), the host and the
+# assets, so a user can build a plugin out of tree with find_package(gambench) +
+# gambench_add_plugin and run the installed tasks.
 include(CMakePackageConfigHelpers)
 
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/host/include/gambench"
@@ -8,6 +9,8 @@ install(FILES "${GAMBENCH_GENERATED_INCLUDE_DIR}/gambench/build_config.hpp"
         DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/gambench")
 install(TARGETS gambench_sdk EXPORT gambenchTargets)
 install(TARGETS gambench RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+# The task plugins' URDFs, meshes and textures, found relative to the installed plugins.
+install(DIRECTORY "${PROJECT_SOURCE_DIR}/assets/" DESTINATION "${GAMBENCH_ASSET_INSTALL_DIR}")
 
 set(GAMBENCH_CMAKE_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/gambench")
 install(EXPORT gambenchTargets NAMESPACE gambench:: DESTINATION "${GAMBENCH_CMAKE_INSTALL_DIR}")

@@ -2,6 +2,7 @@ add_executable(host_integration_tests
   host/plugin_loading_test.cpp
   host/experiment_file_test.cpp
   host/pipeline_plan_test.cpp
+  host/robustness_test.cpp
   host/cli_test.cpp)
 target_link_libraries(host_integration_tests PRIVATE gambench_host GTest::gtest_main)
 target_compile_definitions(host_integration_tests PRIVATE
@@ -36,6 +37,10 @@ add_test(NAME out_of_tree_example_plugin
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree_example.sh"
           "${CMAKE_BINARY_DIR}" "${PROJECT_SOURCE_DIR}/examples/nearest_neighbour_policy" "${CMAKE_BUILD_TYPE}")
 set_tests_properties(out_of_tree_example_plugin PROPERTIES LABELS integration TIMEOUT 600)
+add_test(NAME installed_tasks_find_their_assets
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/installed_assets.sh" "${CMAKE_BINARY_DIR}" "${PROJECT_SOURCE_DIR}")
+set_tests_properties(installed_tasks_find_their_assets PROPERTIES LABELS integration TIMEOUT 600 SKIP_RETURN_CODE 77)
+
 if(TARGET gambench-saf)
   add_dependencies(host_integration_tests gambench-saf)
 endif()

@@ -32,6 +32,7 @@ class FixturePolicy final : public gambench::Policy {
     schema.choice("fault", "none", {"none", "nan", "throw", "segfault", "hang"}, "misbehave on purpose (tests)");
     schema.choice("fault_in", "act", {"act", "train"}, "where the fault happens");
     schema.integer("fault_episode", -1, -1.0, {}, "fixture_task grid episode of the fault (-1: every episode)");
+    schema.real("train_seconds", 0.0, 0.0, 60.0, "seconds train() sleeps, as a long training would take (tests)");
     return schema;
   }
 
@@ -42,6 +43,7 @@ class FixturePolicy final : public gambench::Policy {
     fault_in_ = config.string("fault_in");
     fault_episode_ = config.integer("fault_episode");
     if (fault_in_ == "train") misbehave();
+    std::this_thread::sleep_for(std::chrono::duration<double>(config.real("train_seconds")));
     double count = 0;
     mean_ = {};
     mean_.gripper = 0;

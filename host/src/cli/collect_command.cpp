@@ -27,7 +27,11 @@ int collect(const GlobalOptions& options, const CollectOptions& collect) {
   host::check_output_path(collect.out, host::OutputKind::demo_file, {}, collect.force, "--out " + collect.out.string());
   const host::PluginRegistry registry = load_plugins(options);
   std::vector<std::string> overrides = collect.overrides;
-  overrides.push_back("image_size=" + std::to_string(collect.image_size));
+  // A state-only task has no image_size key; asking it for frames is still an error.
+  const host::PluginRecord* record = registry.find(PluginKind::task, collect.task);
+  if (collect.image_size > 0 || (record != nullptr && record->schema.find("image_size") != nullptr)) {
+    overrides.push_back("image_size=" + std::to_string(collect.image_size));
+  }
   auto task = host::make_task(registry, collect.task, overrides);
   const TaskInfo info = task->info();
   Dataset dataset;

@@ -16,6 +16,7 @@
 #include "core/config_loader.hpp"
 #include "core/file_lock.hpp"
 #include "core/job_pool.hpp"
+#include "core/output_paths.hpp"
 #include "core/pipeline.hpp"
 #include "core/report.hpp"
 #include "core/run_metadata.hpp"
@@ -222,7 +223,11 @@ int run_pipeline(const GlobalOptions& global, const PipelineOptions& options) {
   for (const auto& cell : plan.cells) {
     planned.insert(cell.result.filename());
     if (fs::exists(cell.result)) {
-      fs::copy_file(cell.result, plan.results / "cells" / cell.result.filename(), fs::copy_options::overwrite_existing);
+      // Through a temporary: another run writing the same tables may be reading it.
+      const fs::path target = plan.results / "cells" / cell.result.filename();
+      const fs::path temporary = target.string() + ".tmp." + std::to_string(::getpid());
+      fs::copy_file(cell.result, temporary, fs::copy_options::overwrite_existing);
+      host::rename_into_place(temporary, target);
     }
   }
   // Cells of an earlier plan (another scale or config) do not belong with these tables;

@@ -18,6 +18,11 @@ target_include_directories(gambench_sim PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/incl
                                         PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src")
 target_include_directories(gambench_sim SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(gambench_sim PUBLIC gambench::sdk Eigen3::Eigen PkgConfig::BULLET PRIVATE ${urdfdom_LIBRARIES} assimp::assimp ${CMAKE_DL_LIBS})
-target_compile_definitions(gambench_sim PUBLIC "GAMBENCH_ASSET_DIR=\"${PROJECT_SOURCE_DIR}/assets\"")
+# Assets: found beside an installed plugin (share/gambench/assets, relative to the
+# plugin folder), else in the source tree; GAMBENCH_ASSET_PATH comes first.
+set(GAMBENCH_ASSET_INSTALL_DIR "${CMAKE_INSTALL_DATADIR}/gambench/assets" CACHE INTERNAL "")
+file(RELATIVE_PATH installed_asset_dir "/prefix/${GAMBENCH_PLUGIN_INSTALL_DIR}" "/prefix/${GAMBENCH_ASSET_INSTALL_DIR}")
+target_compile_definitions(gambench_sim PRIVATE "GAMBENCH_SOURCE_ASSET_DIR=\"${PROJECT_SOURCE_DIR}/assets\""
+                                                "GAMBENCH_INSTALLED_ASSET_DIR=\"${installed_asset_dir}\"")
 gambench_set_warnings(gambench_sim)
 

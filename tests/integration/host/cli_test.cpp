@@ -9,33 +9,16 @@
 #include <nlohmann/json.hpp>
 #include <sys/wait.h>
 
+#include "command_runner.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandRun {
-  int exit_code;
-  std::string output;  // stdout and stderr
-};
-
-CommandRun run(const std::string& arguments) {
-  const std::string command = std::string(GAMBENCH_EXECUTABLE) + " " + arguments + " 2>&1";
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) throw std::runtime_error("popen failed");
-  std::string output;
-  std::array<char, 4096> buffer;
-  while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) output += buffer.data();
-  const int status = ::pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
-
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
-
-// A temporary path of the running test's own: ctest runs tests as parallel processes.
-fs::path test_temp_path(const std::string& stem) {
-  const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
-  return fs::temp_directory_path() / (stem + "_" + test->test_suite_name() + "_" + test->name());
-}
+using gambench::test::CommandRun;
+using gambench::test::contains;
+using gambench::test::run;
+using gambench::test::test_temp_path;
 
 TEST(Cli, NoSubcommandIsAUsageError) {
   const CommandRun r = run("");
@@ -206,6 +189,19 @@ TEST_F(CliSaf, MalformedRowIsRefusedWithFileAndLine) {
   const CommandRun r = run("saf --in " + (dir_ / "bad.csv").string() + " --out " + (dir_ / "o.csv").string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_TRUE(contains(r.output, (dir_ / "bad.csv").string() + ":3: expected 7 columns")) << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "o.csv"));
+}
+
+TEST_F(CliSaf, NonFiniteValuesAndASingleWaypointAreRefused) {
+  std::ofstream(dir_ / "nan.csv") << "0,0,0,0,0,0,1\n0.1,nan,0,0,0,0,1\n0.2,0,0,0,0,0,1\n";
+  const CommandRun nan = run("saf --in " + (dir_ / "nan.csv").string() + " --out " + (dir_ / "o.csv").string());
+  EXPECT_EQ(nan.exit_code, 2) << nan.output;
+  EXPECT_TRUE(contains(nan.output, (dir_ / "nan.csv").string() + ":2: column 2 (y) is not a finite number: 'nan'"))
+      << nan.output;
+  std::ofstream(dir_ / "one.csv") << "0.3,0.1,0.2,0,3.1,0,1\n";
+  const CommandRun one = run("saf --in " + (dir_ / "one.csv").string() + " --out " + (dir_ / "o.csv").string());
+  EXPECT_EQ(one.exit_code, 2) << one.output;
+  EXPECT_TRUE(contains(one.output, "a chunk needs at least 2 waypoints to define its frame, got 1")) << one.output;
   EXPECT_FALSE(fs::exists(dir_ / "o.csv"));
 }
 

@@ -1,12 +1,15 @@
 #include "sim/widowx.hpp"
 
 #include <cstdlib>
+#include <dlfcn.h>
 #include <sstream>
 #include <stdexcept>
 
 namespace gambench::sim {
 
-std::filesystem::path asset_path(const std::string& relative) {
+namespace {
+
+std::vector<std::filesystem::path> asset_roots() {
   std::vector<std::filesystem::path> roots;
   if (const char* env = std::getenv("GAMBENCH_ASSET_PATH")) {
     std::stringstream stream(env);
@@ -15,11 +18,28 @@ std::filesystem::path asset_path(const std::string& relative) {
       if (!item.empty()) roots.emplace_back(item);
     }
   }
-  roots.emplace_back(GAMBENCH_ASSET_DIR);
+  // Installed: the assets sit at a fixed place relative to the plugin library that
+  // holds this code, wherever the prefix was moved.
+  Dl_info library{};
+  if (::dladdr(reinterpret_cast<const void*>(&asset_roots), &library) != 0 && library.dli_fname != nullptr) {
+    roots.push_back((std::filesystem::path(library.dli_fname).parent_path() / GAMBENCH_INSTALLED_ASSET_DIR)
+                        .lexically_normal());
+  }
+  roots.emplace_back(GAMBENCH_SOURCE_ASSET_DIR);  // the build tree
+  return roots;
+}
+
+}  // namespace
+
+std::filesystem::path asset_path(const std::string& relative) {
+  const auto roots = asset_roots();
   for (const auto& root : roots) {
     if (std::filesystem::exists(root / relative)) return root / relative;
   }
-  throw std::runtime_error("asset '" + relative + "' not found under GAMBENCH_ASSET_PATH or " GAMBENCH_ASSET_DIR);
+  std::string tried;
+  for (const auto& root : roots) tried += (tried.empty() ? "" : ", ") + root.string();
+  throw std::runtime_error("asset '" + relative + "' not found under " + tried +
+                           " (set GAMBENCH_ASSET_PATH to the folder holding gambench's assets)");
 }
 
 ArmSpec widowx_arm_spec() {

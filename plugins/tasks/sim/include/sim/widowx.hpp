@@ -8,7 +8,8 @@
 
 namespace gambench::sim {
 
-// An asset under assets/: GAMBENCH_ASSET_PATH folders first, then the source tree's.
+// An asset under assets/: GAMBENCH_ASSET_PATH folders first, then the installed
+// share/gambench/assets beside the plugin library, then the source tree's.
 std::filesystem::path asset_path(const std::string& relative);
 
 ArmSpec widowx_arm_spec();

@@ -1,0 +1,41 @@
+// The gambench executable run as a user runs it, for the CLI tests: its exit status
+// and everything it printed.
+#pragma once
+
+#include <array>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <gtest/gtest.h>
+#include <stdexcept>
+#include <string>
+#include <sys/wait.h>
+
+namespace gambench::test {
+
+struct CommandRun {
+  int exit_code;       // the exit status; 128 + N when a signal N ended the command
+  std::string output;  // stdout and stderr
+};
+
+// `arguments` go to gambench through the shell, stderr merged into stdout.
+inline CommandRun run(const std::string& arguments) {
+  const std::string command = std::string(GAMBENCH_EXECUTABLE) + " " + arguments + " 2>&1";
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (pipe == nullptr) throw std::runtime_error("popen failed");
+  std::string output;
+  std::array<char, 4096> buffer;
+  while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) output += buffer.data();
+  const int status = ::pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : WIFSIGNALED(status) ? 128 + WTERMSIG(status) : -1, output};
+}
+
+inline bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+// A temporary path of the running test's own: ctest runs tests as parallel processes.
+inline std::filesystem::path test_temp_path(const std::string& stem) {
+  const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
+  return std::filesystem::temp_directory_path() / (stem + "_" + test->test_suite_name() + "_" + test->name());
+}
+
+}  // namespace gambench::test
