@@ -20,7 +20,7 @@ kill -TERM "$parent"
 wait "$parent" || true
 sleep 1
 if pgrep -f "cell .*--cache $work/cache" > /dev/null; then echo "cells outlived the killed run"; exit 1; fi
-[ "$(ls "$work/cache/demos" | wc -l)" = 4 ] || { echo "demo sets lost"; exit 1; }
+[ "$(ls "$work/cache/demos"/*.hdf5 | wc -l)" = 4 ] || { echo "demo sets lost"; exit 1; }
 
 "$gambench" run "$experiment" --smoke --jobs 2 --cache "$work/cache" --results "$work/results" \
   > "$work/first.out" 2> "$work/first.err" || { cat "$work/first.err"; exit 1; }

@@ -122,15 +122,7 @@ std::vector<std::vector<double>> read_rows(const fs::path& path) {
   return rows;
 }
 
-class CliSaf : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = test_temp_path("gambench_cli_saf");
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
-};
+class CliSaf : public gambench::test::ScratchDirectoryTest {};
 
 TEST_F(CliSaf, CanonicaliseThenInvertReproducesTheInput) {
   {

@@ -38,4 +38,16 @@ inline std::filesystem::path test_temp_path(const std::string& stem) {
   return std::filesystem::temp_directory_path() / (stem + "_" + test->test_suite_name() + "_" + test->name());
 }
 
+// A fresh folder of the running test's own, removed afterwards.
+class ScratchDirectoryTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = test_temp_path("gambench");
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::filesystem::path dir_;
+};
+
 }  // namespace gambench::test

@@ -21,7 +21,6 @@ namespace fs = std::filesystem;
 using gambench::test::CommandRun;
 using gambench::test::contains;
 using gambench::test::run;
-using gambench::test::test_temp_path;
 
 const std::string kPlugins = std::string(" --plugin-dir ") + GAMBENCH_TEST_FIXTURE_PLUGIN_DIR;
 
@@ -37,18 +36,15 @@ std::vector<nlohmann::json> json_lines(const fs::path& path) {
   return lines;
 }
 
-class Robustness : public ::testing::Test {
+class Robustness : public gambench::test::ScratchDirectoryTest {
  protected:
   void SetUp() override {
-    dir_ = test_temp_path("gambench_robustness");
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    ScratchDirectoryTest::SetUp();
     demos_ = dir_ / "demos.hdf5";
     const CommandRun collected = run("collect --task fixture_task --episodes 2 --out " + demos_.string() + kPlugins);
     ASSERT_EQ(collected.exit_code, 0) << collected.output;
+    EXPECT_TRUE(contains(collected.output, "wrote " + demos_.string() + ": 2 demos")) << collected.output;
   }
-  void TearDown() override { fs::remove_all(dir_); }
-
   // A fixture_policy checkpoint with the given extra --set options.
   fs::path checkpoint(const std::string& name, const std::string& sets = "") {
     const fs::path out = dir_ / name;
@@ -62,7 +58,7 @@ class Robustness : public ::testing::Test {
                kPlugins);
   }
 
-  fs::path dir_, demos_;
+  fs::path demos_;
 };
 
 TEST_F(Robustness, TrainNeverWritesOverItsInput) {
@@ -244,14 +240,8 @@ demos_per_task = 2
   return text;
 }
 
-class RunRobustness : public ::testing::Test {
+class RunRobustness : public gambench::test::ScratchDirectoryTest {
  protected:
-  void SetUp() override {
-    dir_ = test_temp_path("gambench_run_robustness");
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   std::string run_arguments(const std::string& text, const std::string& extra = "") {
     std::ofstream(dir_ / "experiment.toml") << text;
     return "run " + (dir_ / "experiment.toml").string() + " --cache " + (dir_ / "cache").string() + " --results " +
@@ -271,7 +261,6 @@ class RunRobustness : public ::testing::Test {
     }
     return pids;
   }
-  fs::path dir_;
 };
 
 TEST_F(RunRobustness, ACellThatSegfaultsFailsAloneAndIsNamedWithItsSignal) {
