@@ -30,7 +30,8 @@ json cell(const std::string& variant, int solved, int n) {
 class Report : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / "gambench_report_test";
+    // Per test: ctest may run the tests of this suite at once.
+    dir_ = fs::temp_directory_path() / ("gambench_report_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_ / "cells");
   }
