@@ -34,18 +34,22 @@ add_library(gambench_host STATIC
   src/core/episode_journal.cpp
   src/core/episode_watch.cpp
   src/core/evaluation.cpp
+  src/core/experiment_run.cpp
   src/core/file_lock.cpp
   src/core/experiment.cpp
   src/core/job_pool.cpp
   src/core/output_paths.cpp
   src/core/pipeline.cpp
+  src/core/pipeline_executor.cpp
   src/core/plugin_registry.cpp
   src/core/png_file.cpp
   src/core/report.cpp
   src/core/result_tables.cpp
   src/core/rollout.cpp
   src/core/run_metadata.cpp
+  src/core/slurm_executor.cpp
   src/core/statistics.cpp
+  src/core/subprocess.cpp
   src/core/suggest.cpp
   src/core/training_run.cpp
   "${GIT_INFO_CPP}")

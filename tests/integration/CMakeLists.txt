@@ -37,6 +37,12 @@ add_test(NAME out_of_tree_example_plugin
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree_example.sh"
           "${CMAKE_BINARY_DIR}" "${PROJECT_SOURCE_DIR}/examples/nearest_neighbour_policy" "${CMAKE_BUILD_TYPE}")
 set_tests_properties(out_of_tree_example_plugin PROPERTIES LABELS integration TIMEOUT 600)
+# The smoke ablation through a private single-node Slurm the script starts and stops.
+add_test(NAME slurm_executor_matches_local
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/slurm_pipeline.sh" "$<TARGET_FILE:gambench>"
+          "${PROJECT_SOURCE_DIR}/experiments/ablation.toml")
+set_tests_properties(slurm_executor_matches_local PROPERTIES LABELS integration TIMEOUT 1800)
+
 add_test(NAME installed_tasks_find_their_assets
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/installed_assets.sh" "${CMAKE_BINARY_DIR}" "${PROJECT_SOURCE_DIR}")
 set_tests_properties(installed_tasks_find_their_assets PROPERTIES LABELS integration TIMEOUT 600 SKIP_RETURN_CODE 77)

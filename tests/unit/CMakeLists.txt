@@ -9,7 +9,8 @@ add_executable(host_unit_tests
   host/speed_jitter_test.cpp
   host/report_test.cpp
   host/training_progress_test.cpp
-  host/job_progress_test.cpp)
+  host/job_progress_test.cpp
+  host/slurm_executor_test.cpp)
 target_link_libraries(host_unit_tests PRIVATE gambench_host GTest::gtest_main)
 gambench_set_warnings(host_unit_tests)
 gtest_discover_tests(host_unit_tests PROPERTIES LABELS unit)

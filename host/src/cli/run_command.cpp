@@ -12,14 +12,12 @@
 #include <unistd.h>
 
 #include "cli/command.hpp"
-#include "core/atomic_file.hpp"
 #include "core/config_loader.hpp"
-#include "core/file_lock.hpp"
-#include "core/job_pool.hpp"
-#include "core/output_paths.hpp"
+#include "core/experiment_run.hpp"
 #include "core/pipeline.hpp"
 #include "core/report.hpp"
 #include "core/run_metadata.hpp"
+#include "core/slurm_executor.hpp"
 
 namespace gambench::cli {
 namespace {
@@ -42,19 +40,16 @@ struct PipelineOptions {
   bool from_cache = false;  // write the tables from finished cells only; run nothing
   // Time limits given on the command line (else the file's [limits]).
   std::optional<double> call_timeout, episode_timeout, cell_timeout;
+  std::string executor = "local";
+  bool detach = false, demos_locally = false;
+  std::optional<std::string> slurm_partition, slurm_time, slurm_mem;
+  std::optional<std::int64_t> slurm_cpus;
+  std::vector<std::string> sbatch_args;
+  bool list = false;               // gambench cell --list
+  bool training_seed_given = false;
 };
 
 fs::path self_executable() { return fs::read_symlink("/proc/self/exe"); }
-
-// The arguments every child needs to see the same plugins, experiment and scale.
-std::vector<std::string> child_prefix(const GlobalOptions& global) {
-  std::vector<std::string> argv{self_executable().string()};
-  for (const auto& dir : global.plugin_dirs) {
-    argv.push_back("--plugin-dir");
-    argv.push_back(fs::absolute(dir).string());
-  }
-  return argv;
-}
 
 host::PipelinePlan plan_of(const GlobalOptions& global, const PipelineOptions& options,
                            host::PluginRegistry& registry) {
@@ -66,6 +61,12 @@ host::PipelinePlan plan_of(const GlobalOptions& global, const PipelineOptions& o
   if (options.call_timeout) experiment.limits.call_seconds = *options.call_timeout;
   if (options.episode_timeout) experiment.limits.episode_seconds = *options.episode_timeout;
   if (options.cell_timeout) experiment.limits.cell_seconds = *options.cell_timeout;
+  if (options.slurm_partition) experiment.slurm.partition = *options.slurm_partition;
+  if (options.slurm_time) experiment.slurm.time = *options.slurm_time;
+  if (options.slurm_cpus) experiment.slurm.cpus = *options.slurm_cpus;
+  if (options.slurm_mem) experiment.slurm.mem = *options.slurm_mem;
+  experiment.slurm.sbatch_args.insert(experiment.slurm.sbatch_args.end(), options.sbatch_args.begin(),
+                                      options.sbatch_args.end());
   return host::plan_pipeline(experiment, registry, fs::absolute(options.cache), options.results);
 }
 
@@ -109,148 +110,62 @@ std::string command_line(const PipelineOptions& o, const char* verb) {
   return text;
 }
 
+host::ChildInvocation invocation_of(const GlobalOptions& global, const PipelineOptions& options) {
+  host::ChildInvocation invocation;
+  invocation.executable = self_executable();
+  for (const auto& dir : global.plugin_dirs) invocation.plugin_dirs.push_back(fs::absolute(dir));
+  invocation.experiment_file = fs::absolute(options.file);
+  invocation.scale_arguments = scale_arguments(options);
+  return invocation;
+}
+
 int run_pipeline(const GlobalOptions& global, const PipelineOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   host::PluginRegistry registry;
   const host::PipelinePlan plan = plan_of(global, options, registry);
-  const host::Experiment& e = plan.experiment;
-  std::cerr << "experiment '" << e.name << "'" << (e.smoke ? " (smoke)" : "") << ": " << plan.cells.size()
-            << " cells, " << e.tasks.size() << " tasks, cache " << plan.cache.string() << ", " << options.jobs
-            << " jobs\n";
-  // The commit is stamped at build time: results from a dirty build cannot be traced
-  // to code. Said before hours of work, not only in the tables' footer.
-  if (host::git_dirty()) {
-    std::cerr << "warning: this gambench was built from commit " << host::git_commit()
-              << " with uncommitted changes; the tables will say '(dirty)'. Commit, rebuild and rerun for "
-                 "results that name their code.\n";
+  std::unique_ptr<host::PipelineExecutor> executor;
+  host::LocalExecutor local(invocation_of(global, options), options.jobs);
+  if (options.executor == "slurm") {
+    executor = std::make_unique<host::SlurmExecutor>(invocation_of(global, options), plan.experiment.slurm,
+                                                     options.detach);
   }
-
-  // 1. Demo sets, one child `gambench collect` per missing task. This process holds
-  // each set's lock while its child collects, so a second run waits instead of
-  // collecting it again.
-  std::vector<host::Job> collect;
-  std::vector<host::FileLock> demo_locks;
-  for (const auto& demos : plan.demos) {
-    if (fs::exists(demos.path) || options.from_cache) continue;
-    demo_locks.emplace_back(demos.path, [&](long holder) {
-      std::cerr << "demo set " << demos.path.string() << " is being collected by process " << holder << "; waiting\n";
-    });
-    if (fs::exists(demos.path)) continue;
-    auto argv = child_prefix(global);
-    for (const std::string& a :
-         {std::string("collect"), std::string("--task"), demos.task, std::string("--episodes"),
-          std::to_string(e.demos_per_task), std::string("--seed"), std::to_string(e.data_seed),
-          std::string("--image-size"), std::to_string(e.image_size), std::string("--out"), demos.path.string()}) {
-      argv.push_back(a);
-    }
-    collect.push_back({"collect " + demos.task, argv, plan.cache / "logs" / (demos.task + "-" + demos.key + ".log")});
+  // Demo sets can be collected here while the cells go to the cluster.
+  std::optional<host::CombinedExecutor> combined;
+  host::PipelineExecutor* chosen = &local;
+  if (executor) {
+    chosen = executor.get();
+    if (options.demos_locally) chosen = &combined.emplace(local, *executor);
   }
-  if (!collect.empty()) {
-    fs::create_directories(plan.cache / "demos");
-    std::cerr << "collecting " << collect.size() << " demo set(s) of " << e.demos_per_task << " demos\n";
-    for (const auto& result : host::run_jobs(collect, options.jobs, {})) {
-      if (!result.ok()) {
-        for (const auto& job : collect) {
-          if (job.name != result.name) continue;
-          std::cerr << result.name << " failed: " << host::describe_failure(result, job) << ", log "
-                    << job.log.string() << ":\n"
-                    << host::tail_of(job.log, 8);
-        }
-        std::cerr << "no cell can run without its demonstrations\n";
-        return kExitRunFailure;
-      }
-    }
-  }
-  demo_locks.clear();
-
-  // 2. Cells not finished yet.
-  std::vector<host::Job> cells;
-  std::size_t cached = 0;
-  for (const auto& cell : plan.cells) {
-    if (fs::exists(cell.result)) {
-      ++cached;
-      continue;
-    }
-    if (options.from_cache) continue;
-    auto argv = child_prefix(global);
-    for (const std::string& a : {std::string("cell"), fs::absolute(options.file).string(), std::string("--variant"),
-                                 cell.variant, std::string("--training-seed"), std::to_string(cell.training_seed),
-                                 std::string("--cache"), plan.cache.string()}) {
-      argv.push_back(a);
-    }
-    for (const auto& a : scale_arguments(options)) argv.push_back(a);
-    cells.push_back({cell.name(), argv, cell.log, e.limits.cell_seconds});
-  }
-  std::cerr << cached << "/" << plan.cells.size() << " cells already finished (cache)\n";
-  const bool tty = isatty(STDERR_FILENO);
-  std::vector<host::JobResult> results = host::run_jobs(
-      cells, options.jobs, [&](const std::vector<host::JobResult>& done, const std::vector<std::string>& running) {
-        double busy = 0;
-        for (const auto& r : done) busy += r.seconds;
-        const std::size_t remaining = cells.size() - done.size();
-        std::string line = "cells " + std::to_string(cached + done.size()) + "/" + std::to_string(plan.cells.size()) +
-                           " done";
-        if (!running.empty()) {
-          line += ", running:";
-          for (const auto& name : running) {
-            line += " " + name;
-            const auto job = std::find_if(cells.begin(), cells.end(), [&](const host::Job& j) { return j.name == name; });
-            const std::string progress = job == cells.end() ? "" : host::progress_of(job->log);
-            if (!progress.empty()) line += " (" + progress + ")";
-          }
-        }
-        if (!done.empty() && remaining > 0) {
-          line += ", eta " + minutes(busy / done.size() * remaining / std::max(options.jobs, 1));
-        }
-        std::cerr << (tty ? "\r" : "") << line << (tty ? "\033[K" : "\n") << std::flush;
-      });
-  if (tty) std::cerr << "\n";
-  int failed = 0;
-  for (const auto& r : results) {
-    if (r.ok()) continue;
-    ++failed;
-    for (const auto& job : cells) {
-      if (job.name != r.name) continue;
-      std::cerr << "cell " << r.name << " failed: " << host::describe_failure(r, job) << ", log " << job.log.string()
-                << ":\n"
-                << host::tail_of(job.log, 8);
-    }
-  }
-
-  // 3. Results: the experiment's description, its finished cells, and the tables.
-  fs::create_directories(plan.results / "cells");
-  std::set<fs::path> planned;
-  for (const auto& cell : plan.cells) {
-    planned.insert(cell.result.filename());
-    if (fs::exists(cell.result)) {
-      // Through a temporary: another run writing the same tables may be reading it.
-      const fs::path target = plan.results / "cells" / cell.result.filename();
-      const fs::path temporary = target.string() + ".tmp." + std::to_string(::getpid());
-      fs::copy_file(cell.result, temporary, fs::copy_options::overwrite_existing);
-      host::rename_into_place(temporary, target);
-    }
-  }
-  // Cells of an earlier plan (another scale or config) do not belong with these tables;
-  // the cache still holds them.
-  for (const auto& entry : fs::directory_iterator(plan.results / "cells")) {
-    if (entry.path().extension() == ".json" && !planned.contains(entry.path().filename())) fs::remove(entry.path());
-  }
-  nlohmann::json description = host::experiment_description(plan);
-  description["run_wall_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  description["jobs"] = options.jobs;
-  host::write_file_atomically(plan.results / "experiment.json", description.dump(2) + "\n");
-  const host::ReportSummary report = host::write_report(plan.results, command_line(options, "run"));
-  std::cout << report.markdown << "\nwrote " << (plan.results / "table.md").string() << ", table.csv, episodes.jsonl, "
-            << "report.json (" << report.cells_found << "/" << report.cells_expected << " cells, "
+  const host::RunOutcome outcome =
+      host::run_experiment(plan, *chosen, {command_line(options, "run"), options.from_cache, options.jobs});
+  if (outcome.detached) return kExitOk;
+  std::cout << outcome.report.markdown << "\nwrote " << (plan.results / "table.md").string()
+            << ", table.csv, episodes.jsonl, report.json (" << outcome.report.cells_found << "/"
+            << outcome.report.cells_expected << " cells, "
             << minutes(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()) << ")\n";
-  if (failed > 0) {
-    std::cerr << failed << " cell(s) failed; the table lists them as missing. A second run retries only them.\n";
+  if (outcome.failures > 0) {
+    std::cerr << outcome.failures
+              << " piece(s) of work failed; the table lists missing cells. A second run retries only them.\n";
     return kExitRunFailure;
   }
   return kExitOk;
 }
 
+int list_cells(const GlobalOptions& global, const PipelineOptions& options) {
+  host::PluginRegistry registry;
+  const host::PipelinePlan plan = plan_of(global, options, registry);
+  for (const auto& cell : plan.cells) {
+    std::cout << cell.variant << " " << cell.training_seed << " " << (fs::exists(cell.result) ? "finished" : "missing")
+              << "\n";
+  }
+  return kExitOk;
+}
+
 int run_single_cell(const GlobalOptions& global, const PipelineOptions& options) {
+  if (options.list) return list_cells(global, options);
+  if (options.variant.empty() || !options.training_seed_given) {
+    throw host::ConfigErrors({host::ConfigDiagnostic{"gambench cell", "give --variant ID and --training-seed S (or --list)"}});
+  }
   host::PluginRegistry registry;
   const host::PipelinePlan plan = plan_of(global, options, registry);
   const host::CellPlan* cell = nullptr;
@@ -259,22 +174,14 @@ int run_single_cell(const GlobalOptions& global, const PipelineOptions& options)
   } catch (const std::invalid_argument& e) {
     throw host::ConfigErrors({host::ConfigDiagnostic{"--variant " + options.variant, e.what()}});
   }
-  if (fs::exists(cell->result)) {
-    std::cout << "cell " << cell->name() << " already finished: " << cell->result.string() << "\n";
-    return kExitOk;
-  }
-  // One process computes a cell; another run of the same experiment waits, then finds it.
-  const host::FileLock lock(cell->result, [&](long holder) {
-    std::cerr << "cell " << cell->name() << " is being computed by process " << holder << "; waiting for it\n";
-  });
-  if (fs::exists(cell->result)) {
-    std::cout << "cell " << cell->name() << " finished by another process: " << cell->result.string() << "\n";
-    return kExitOk;
-  }
-  host::run_cell(plan, *cell, registry,
-                 command_line(options, "cell") + " --variant " + options.variant + " --training-seed " +
-                     std::to_string(options.training_seed));
-  std::cout << "wrote " << cell->result.string() << "\n";
+  const host::CellRunOutcome outcome =
+      host::run_cell(plan, *cell, registry,
+                     command_line(options, "cell") + " --variant " + options.variant + " --training-seed " +
+                         std::to_string(options.training_seed));
+  std::cout << (outcome == host::CellRunOutcome::computed            ? "wrote "
+                : outcome == host::CellRunOutcome::finished_before  ? "already finished: "
+                                                                    : "finished by another process: ")
+            << cell->result.string() << "\n";
   return kExitOk;
 }
 
@@ -319,6 +226,22 @@ void add_pipeline_commands(CLI::App& app, const GlobalOptions& options, Runner& 
                           "seconds one cell may take before it is killed (default: [limits] cell_seconds, else "
                           "43200)")
       ->check(CLI::PositiveNumber);
+  run_command->add_option("--executor", run_options->executor,
+                          "where cells run: local (child processes, --jobs at a time) or slurm (one sbatch --array; "
+                          "cache and results on a filesystem every node sees)")
+      ->check(CLI::IsMember({"local", "slurm"}));
+  run_command->add_flag("--detach", run_options->detach,
+                        "with --executor slurm: submit the cells and return; --from-cache writes the tables later");
+  run_command->add_flag("--demos-locally", run_options->demos_locally,
+                        "with --executor slurm: collect the demo sets here instead of as a Slurm job");
+  run_command->add_option("--slurm-partition", run_options->slurm_partition, "sbatch --partition ([slurm] partition)");
+  run_command->add_option("--slurm-time", run_options->slurm_time, "sbatch --time of each cell ([slurm] time)");
+  run_command->add_option("--slurm-cpus", run_options->slurm_cpus, "sbatch --cpus-per-task ([slurm] cpus)")
+      ->check(CLI::Range(1, 1024));
+  run_command->add_option("--slurm-mem", run_options->slurm_mem, "sbatch --mem ([slurm] mem)");
+  run_command->add_option("--sbatch-arg", run_options->sbatch_args,
+                          "a further sbatch argument, e.g. --sbatch-arg=--account=lab (repeatable; after [slurm] "
+                          "sbatch_args)");
   run_command->add_flag("--from-cache", run_options->from_cache,
                         "write the tables from the cells already finished; run nothing (unfinished cells show as missing)");
   run_command->callback([&options, &run, run_options] {
@@ -328,8 +251,12 @@ void add_pipeline_commands(CLI::App& app, const GlobalOptions& options, Runner& 
   auto cell_options = std::make_shared<PipelineOptions>();
   auto* cell_command = app.add_subcommand("cell", "run one cell of an experiment (what 'run' starts per cell)");
   add_pipeline_options(cell_command, *cell_options);
-  cell_command->add_option("--variant", cell_options->variant, "variant id")->required();
-  cell_command->add_option("--training-seed", cell_options->training_seed, "training seed of the cell")->required();
+  cell_command->add_option("--variant", cell_options->variant, "variant id");
+  cell_command->add_option("--training-seed", cell_options->training_seed, "training seed of the cell")
+      ->each([cell_options](const std::string&) { cell_options->training_seed_given = true; });
+  cell_command->add_flag("--list", cell_options->list,
+                         "print the experiment's cells, one per line: variant, training seed, finished or missing "
+                         "(the unit any scheduler can run)");
   cell_command->callback([&options, &run, cell_options] {
     run = [&options, cell_options] { return run_single_cell(options, *cell_options); };
   });

@@ -62,7 +62,18 @@ ConfigSchema limits_schema() {
   return schema;
 }
 
-const std::vector<std::string> kTopLevelKeys = {"experiment", "data", "smoke", "limits", "variant"};
+ConfigSchema slurm_schema() {
+  ConfigSchema schema;
+  schema.string("partition", "", "sbatch --partition (empty: the cluster's default)");
+  schema.string("time", "", "sbatch --time of each cell, e.g. \"02:00:00\" (empty: the partition's default)");
+  schema.integer("cpus", 0, 0.0, 1024.0, "sbatch --cpus-per-task (0: the cluster's default)");
+  schema.string("mem", "", "sbatch --mem, e.g. \"8G\" (empty: the cluster's default)");
+  schema.add({"sbatch_args", ValueKind::string_list, ConfigValue{std::vector<std::string>{}}, {}, {}, {},
+              "further sbatch arguments, e.g. [\"--account=lab\"]"});
+  return schema;
+}
+
+const std::vector<std::string> kTopLevelKeys = {"experiment", "data", "smoke", "limits", "slurm", "variant"};
 
 std::vector<std::string> names_of(const PluginRegistry& plugins, PluginKind kind) {
   std::vector<std::string> names;
@@ -134,6 +145,13 @@ Experiment load_experiment(const std::filesystem::path& path, const PluginRegist
   if (limits.contains("call_seconds")) experiment.limits.call_seconds = limits.real("call_seconds");
   if (limits.contains("episode_seconds")) experiment.limits.episode_seconds = limits.real("episode_seconds");
   if (limits.contains("cell_seconds")) experiment.limits.cell_seconds = limits.real("cell_seconds");
+  const Config slurm = validate_table(section(root, "slurm", diagnostics), slurm_schema(), file_location, "[slurm]",
+                                      diagnostics);
+  if (slurm.contains("partition")) experiment.slurm.partition = slurm.string("partition");
+  if (slurm.contains("time")) experiment.slurm.time = slurm.string("time");
+  if (slurm.contains("cpus")) experiment.slurm.cpus = slurm.integer("cpus");
+  if (slurm.contains("mem")) experiment.slurm.mem = slurm.string("mem");
+  if (slurm.contains("sbatch_args")) experiment.slurm.sbatch_args = slurm.string_list("sbatch_args");
   // A key that failed validation is reported and absent; the rest is still checked.
   if (!meta.contains("name") || !meta.contains("tasks") || !meta.contains("reference")) {
     throw_if_any(std::move(diagnostics));

@@ -21,6 +21,16 @@ struct ExperimentVariant {
   Config config;       // validated against the plugin's schema, overrides applied
 };
 
+// How cells are submitted to Slurm ([slurm]; the --slurm-* options win). Empty or 0:
+// the cluster's defaults.
+struct SlurmSettings {
+  std::string partition;
+  std::string time;  // sbatch --time, e.g. "02:00:00"
+  std::int64_t cpus = 0;  // --cpus-per-task
+  std::string mem;   // --mem, e.g. "8G"
+  std::vector<std::string> sbatch_args;  // passed to sbatch as they are
+};
+
 struct Experiment {
   std::filesystem::path source;
   bool smoke = false;
@@ -37,6 +47,7 @@ struct Experiment {
   std::int64_t image_size = 0;  // frames recorded in the demos (rgb experiments)
   std::vector<ExperimentVariant> variants;
   TimeLimits limits;  // [limits]: per plugin call, episode and cell
+  SlurmSettings slurm;  // [slurm]
 };
 
 // Parses and checks an experiment file against the loaded plugins. `overrides` are

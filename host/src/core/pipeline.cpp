@@ -95,8 +95,13 @@ const CellPlan& find_cell(const PipelinePlan& plan, const std::string& variant, 
                               std::to_string(training_seed) + " (cells: " + known + ")");
 }
 
-void run_cell(const PipelinePlan& plan, const CellPlan& cell, const PluginRegistry& plugins,
-              const std::string& command) {
+CellRunOutcome run_cell(const PipelinePlan& plan, const CellPlan& cell, const PluginRegistry& plugins,
+                        const std::string& command) {
+  if (std::filesystem::exists(cell.result)) return CellRunOutcome::finished_before;
+  const FileLock lock(cell.result, [&](long holder) {
+    std::cerr << "cell " << cell.name() << " is being computed by process " << holder << "; waiting for it\n";
+  });
+  if (std::filesystem::exists(cell.result)) return CellRunOutcome::finished_by_another_process;
   RunContext context;
   context.command = command;
   context.config = to_json(cell.config);
@@ -181,6 +186,7 @@ void run_cell(const PipelinePlan& plan, const CellPlan& cell, const PluginRegist
                      {"evaluation_seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()},
                      {"episodes", episodes}});
   journal.remove();
+  return CellRunOutcome::computed;
 }
 
 nlohmann::json experiment_description(const PipelinePlan& plan) {

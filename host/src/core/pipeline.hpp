@@ -52,11 +52,14 @@ PipelinePlan plan_pipeline(const Experiment& experiment, const PluginRegistry& p
 // Throws std::invalid_argument naming the known cells when none matches.
 const CellPlan& find_cell(const PipelinePlan& plan, const std::string& variant, std::int64_t training_seed);
 
+enum class CellRunOutcome { computed, finished_before, finished_by_another_process };
+
 // One cell in this process: trains (or reuses) the checkpoint, evaluates it on every
-// task x shift x noise seed, and writes the cell result JSON atomically. Every demo
-// set must exist. Throws with the failing step named.
-void run_cell(const PipelinePlan& plan, const CellPlan& cell, const PluginRegistry& plugins,
-              const std::string& command);
+// task x shift x noise seed, and writes the cell result JSON atomically. The cell is
+// computed under its lock: a process that finds another computing it waits, then
+// uses its result. Every demo set must exist. Throws with the failing step named.
+CellRunOutcome run_cell(const PipelinePlan& plan, const CellPlan& cell, const PluginRegistry& plugins,
+                        const std::string& command);
 
 // The experiment's description written beside its tables: rows, columns, seeds,
 // data, and each cell's key and status; `report` needs nothing else.

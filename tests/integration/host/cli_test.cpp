@@ -78,6 +78,17 @@ TEST_F(CliCheck, ValidFileIsSummarised) {
   EXPECT_TRUE(contains(r.output, "horizon (")) << r.output;
 }
 
+TEST_F(CliCheck, CellListPrintsEveryCellOnALineAndACellNeedsItsVariant) {
+  const std::string file = write(kExperiment).string();
+  const std::string cache = (test_temp_path("gambench_cli_cells") / "cache").string();
+  const CommandRun listed = run("cell " + file + " --list --cache " + cache + fixture_dir());
+  EXPECT_EQ(listed.exit_code, 0) << listed.output;
+  EXPECT_EQ(listed.output, "a 0 missing\na 1 missing\na 2 missing\n");
+  const CommandRun bare = run("cell " + file + " --cache " + cache + fixture_dir());
+  EXPECT_EQ(bare.exit_code, 2) << bare.output;
+  EXPECT_TRUE(contains(bare.output, "give --variant ID and --training-seed S (or --list)")) << bare.output;
+}
+
 TEST_F(CliCheck, MisspelledKeyExitsTwoWithLocationAndSuggestion) {
   std::string text = kExperiment;
   text.replace(text.find("reference"), 9, "refrence");

@@ -5,6 +5,9 @@
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include "core/pipeline_executor.hpp"
 
 namespace gambench::host {
 namespace {
@@ -87,6 +90,38 @@ TEST_F(PipelinePlanning, UnknownCellIsNamedWithTheKnownOnes) {
     EXPECT_EQ(std::string(e.what()),
               "experiment 'plan_fixture' has no cell c/seed0 (cells: a/seed0, a/seed1, b/seed0, b/seed1)");
   }
+}
+
+// What is missing is read from the cache alone, and each child's command line repeats
+// what it needs to plan the same experiment.
+TEST_F(PipelinePlanning, MissingWorkComesFromTheCacheAndChildrenRepeatTheScale) {
+  const fs::path cache = fs::temp_directory_path() / ("gambench_missing_work_" + std::to_string(::getpid()));
+  fs::remove_all(cache);
+  const fs::path file = fs::temp_directory_path() / "gambench_pipeline_missing.toml";
+  std::ofstream(file) << experiment_text("", "[0]");
+  const PipelinePlan p = plan_pipeline(load_experiment(file, registry_, false, {}), registry_, cache, "/results");
+  MissingWork missing = missing_work(p);
+  EXPECT_EQ(missing.demos.size(), 1u);
+  EXPECT_EQ(missing.cells.size(), 4u);
+  fs::create_directories(p.demos[0].path.parent_path());
+  std::ofstream(p.demos[0].path) << "x";
+  fs::create_directories(p.cells[1].result.parent_path());
+  std::ofstream(p.cells[1].result) << "{}";
+  missing = missing_work(p);
+  EXPECT_TRUE(missing.demos.empty());
+  ASSERT_EQ(missing.cells.size(), 3u);
+  EXPECT_EQ(missing.cells[0]->name(), "a/seed0");
+  EXPECT_EQ(missing.cells[1]->name(), "b/seed0");
+
+  const ChildInvocation invocation{"/bin/gambench", {"/plugins"}, file, {"--smoke", "--noise-seeds", "0"}};
+  EXPECT_EQ(invocation.cell_argv(p, p.cells[3]),
+            (std::vector<std::string>{"/bin/gambench", "--plugin-dir", "/plugins", "cell", file.string(), "--variant",
+                                      "b", "--training-seed", "1", "--cache", cache.string(), "--smoke",
+                                      "--noise-seeds", "0"}));
+  const auto collect = invocation.collect_argv(p, p.demos[0]);
+  EXPECT_EQ(collect.at(3), "collect");
+  EXPECT_EQ(collect.back(), p.demos[0].path.string());
+  fs::remove_all(cache);
 }
 
 }  // namespace

@@ -1,0 +1,94 @@
+#include "core/experiment_run.hpp"
+
+#include <chrono>
+#include <iostream>
+#include <set>
+#include <unistd.h>
+
+#include "core/atomic_file.hpp"
+#include "core/job_pool.hpp"
+#include "core/output_paths.hpp"
+#include "core/run_metadata.hpp"
+
+namespace gambench::host {
+namespace {
+
+namespace fs = std::filesystem;
+
+void report_failures(const std::vector<FailedWork>& failed, const std::string& what) {
+  for (const auto& f : failed) {
+    std::cerr << what << f.name << " failed: " << f.how << ", log " << f.log.string() << ":\n" << tail_of(f.log, 8);
+  }
+}
+
+}  // namespace
+
+RunOutcome run_experiment(const PipelinePlan& plan, PipelineExecutor& executor, const RunRequest& request) {
+  const auto start = std::chrono::steady_clock::now();
+  const Experiment& e = plan.experiment;
+  std::cerr << "experiment '" << e.name << "'" << (e.smoke ? " (smoke)" : "") << ": " << plan.cells.size()
+            << " cells, " << e.tasks.size() << " tasks, cache " << plan.cache.string() << ", executor "
+            << executor.name() << "\n";
+  // The commit is stamped at build time: results from a dirty build cannot be traced
+  // to code. Said before hours of work, not only in the tables' footer.
+  if (git_dirty()) {
+    std::cerr << "warning: this gambench was built from commit " << git_commit()
+              << " with uncommitted changes; the tables will say '(dirty)'. Commit, rebuild and rerun for "
+                 "results that name their code.\n";
+  }
+  RunOutcome outcome;
+  if (!request.from_cache) {
+    const MissingWork missing = missing_work(plan);
+    if (!missing.demos.empty()) {
+      const ExecutionResult collected = executor.collect_demos(plan, missing.demos);
+      if (!collected.failed.empty()) {
+        report_failures(collected.failed, "");
+        std::cerr << "no cell can run without its demonstrations\n";
+        outcome.failures = collected.failed.size();
+        return outcome;
+      }
+    }
+    std::cerr << plan.cells.size() - missing.cells.size() << "/" << plan.cells.size()
+              << " cells already finished (cache)\n";
+    if (!missing.cells.empty()) {
+      const ExecutionResult ran = executor.run_cells(plan, missing.cells);
+      if (ran.detached) {
+        outcome.detached = true;
+        return outcome;
+      }
+      report_failures(ran.failed, "cell ");
+      outcome.failures = ran.failed.size();
+    }
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  outcome.report = collect_results(plan, seconds, request.jobs, request.command_line);
+  outcome.complete = outcome.report.cells_found == outcome.report.cells_expected;
+  return outcome;
+}
+
+ReportSummary collect_results(const PipelinePlan& plan, double run_seconds, int jobs, const std::string& command) {
+  fs::create_directories(plan.results / "cells");
+  std::set<fs::path> planned;
+  for (const auto& cell : plan.cells) {
+    planned.insert(cell.result.filename());
+    if (fs::exists(cell.result)) {
+      // Through a temporary: another run writing the same tables may be reading it.
+      const fs::path target = plan.results / "cells" / cell.result.filename();
+      const fs::path temporary = target.string() + ".tmp." + std::to_string(::getpid());
+      fs::copy_file(cell.result, temporary, fs::copy_options::overwrite_existing);
+      rename_into_place(temporary, target);
+    }
+  }
+  // Cells of an earlier plan (another scale or config) do not belong with these tables;
+  // the cache still holds them.
+  for (const auto& entry : fs::directory_iterator(plan.results / "cells")) {
+    if (entry.path().extension() == ".json" && !planned.contains(entry.path().filename())) fs::remove(entry.path());
+  }
+  nlohmann::json description = experiment_description(plan);
+  description["run_wall_seconds"] = run_seconds;
+  description["jobs"] = jobs;
+  write_file_atomically(plan.results / "experiment.json", description.dump(2) + "\n");
+  return write_report(plan.results, command);
+}
+
+}  // namespace gambench::host

@@ -1,0 +1,131 @@
+#include "core/pipeline_executor.hpp"
+
+#include <algorithm>
+#include <iostream>
+#include <unistd.h>
+
+#include "core/file_lock.hpp"
+#include "core/job_pool.hpp"
+
+namespace gambench::host {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> prefix(const ChildInvocation& invocation) {
+  std::vector<std::string> argv{invocation.executable.string()};
+  for (const auto& dir : invocation.plugin_dirs) {
+    argv.push_back("--plugin-dir");
+    argv.push_back(dir.string());
+  }
+  return argv;
+}
+
+std::string minutes(double seconds) {
+  const int s = static_cast<int>(seconds);
+  return std::to_string(s / 60) + "m" + (s % 60 < 10 ? "0" : "") + std::to_string(s % 60) + "s";
+}
+
+}  // namespace
+
+MissingWork missing_work(const PipelinePlan& plan) {
+  MissingWork work;
+  for (const auto& demos : plan.demos) {
+    if (!fs::exists(demos.path)) work.demos.push_back(&demos);
+  }
+  for (const auto& cell : plan.cells) {
+    if (!fs::exists(cell.result)) work.cells.push_back(&cell);
+  }
+  return work;
+}
+
+std::vector<std::string> ChildInvocation::collect_argv(const PipelinePlan& plan, const DemoSet& demos) const {
+  const Experiment& e = plan.experiment;
+  auto argv = prefix(*this);
+  for (const std::string& a :
+       {std::string("collect"), std::string("--task"), demos.task, std::string("--episodes"),
+        std::to_string(e.demos_per_task), std::string("--seed"), std::to_string(e.data_seed),
+        std::string("--image-size"), std::to_string(e.image_size), std::string("--out"), demos.path.string()}) {
+    argv.push_back(a);
+  }
+  return argv;
+}
+
+std::vector<std::string> ChildInvocation::cell_argv(const PipelinePlan& plan, const CellPlan& cell) const {
+  auto argv = prefix(*this);
+  for (const std::string& a : {std::string("cell"), experiment_file.string(), std::string("--variant"), cell.variant,
+                               std::string("--training-seed"), std::to_string(cell.training_seed),
+                               std::string("--cache"), plan.cache.string()}) {
+    argv.push_back(a);
+  }
+  argv.insert(argv.end(), scale_arguments.begin(), scale_arguments.end());
+  return argv;
+}
+
+ExecutionResult LocalExecutor::collect_demos(const PipelinePlan& plan, const std::vector<const DemoSet*>& demos) {
+  // This process holds each set's lock while its child collects, so a second run
+  // waits instead of collecting it again.
+  std::vector<Job> jobs;
+  std::vector<FileLock> locks;
+  for (const DemoSet* set : demos) {
+    locks.emplace_back(set->path, [&](long holder) {
+      std::cerr << "demo set " << set->path.string() << " is being collected by process " << holder << "; waiting\n";
+    });
+    if (fs::exists(set->path)) continue;
+    jobs.push_back({"collect " + set->task, invocation_.collect_argv(plan, *set),
+                    plan.cache / "logs" / (set->task + "-" + set->key + ".log")});
+  }
+  ExecutionResult result;
+  if (jobs.empty()) return result;
+  fs::create_directories(plan.cache / "demos");
+  std::cerr << "collecting " << jobs.size() << " demo set(s) of " << plan.experiment.demos_per_task << " demos\n";
+  for (const auto& done : run_jobs(jobs, jobs_, {})) {
+    if (done.ok()) continue;
+    for (const auto& job : jobs) {
+      if (job.name == done.name) result.failed.push_back({done.name, describe_failure(done, job), job.log});
+    }
+  }
+  return result;
+}
+
+ExecutionResult LocalExecutor::run_cells(const PipelinePlan& plan, const std::vector<const CellPlan*>& cells) {
+  std::vector<Job> jobs;
+  for (const CellPlan* cell : cells) {
+    jobs.push_back({cell->name(), invocation_.cell_argv(plan, *cell), cell->log, plan.experiment.limits.cell_seconds});
+  }
+  const std::size_t finished_before = plan.cells.size() - cells.size();
+  const bool tty = isatty(STDERR_FILENO);
+  const std::vector<JobResult> results =
+      run_jobs(jobs, jobs_, [&](const std::vector<JobResult>& done, const std::vector<std::string>& running) {
+        double busy = 0;
+        for (const auto& r : done) busy += r.seconds;
+        const std::size_t remaining = jobs.size() - done.size();
+        std::string line = "cells " + std::to_string(finished_before + done.size()) + "/" +
+                           std::to_string(plan.cells.size()) + " done";
+        if (!running.empty()) {
+          line += ", running:";
+          for (const auto& name : running) {
+            line += " " + name;
+            const auto job = std::find_if(jobs.begin(), jobs.end(), [&](const Job& j) { return j.name == name; });
+            const std::string progress = job == jobs.end() ? "" : progress_of(job->log);
+            if (!progress.empty()) line += " (" + progress + ")";
+          }
+        }
+        if (!done.empty() && remaining > 0) {
+          line += ", eta " + minutes(busy / static_cast<double>(done.size()) * static_cast<double>(remaining) /
+                                     std::max(jobs_, 1));
+        }
+        std::cerr << (tty ? "\r" : "") << line << (tty ? "\033[K" : "\n") << std::flush;
+      });
+  if (tty) std::cerr << "\n";
+  ExecutionResult result;
+  for (const auto& done : results) {
+    if (done.ok()) continue;
+    for (const auto& job : jobs) {
+      if (job.name == done.name) result.failed.push_back({done.name, describe_failure(done, job), job.log});
+    }
+  }
+  return result;
+}
+
+}  // namespace gambench::host

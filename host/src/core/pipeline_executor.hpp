@@ -1,0 +1,86 @@
+// How `gambench run` gets its missing artefacts computed: the work a plan still
+// needs, the command line each piece of it runs as (`gambench collect`, `gambench
+// cell`), and the executors that run those commands: a local process pool, or a
+// cluster scheduler. Every piece writes into the content-keyed cache, so an executor
+// only has to run commands; which cells are finished is read back from the cache.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/pipeline.hpp"
+
+namespace gambench::host {
+
+// What a plan still needs: demo sets and cells not in the cache yet.
+struct MissingWork {
+  std::vector<const DemoSet*> demos;
+  std::vector<const CellPlan*> cells;
+};
+MissingWork missing_work(const PipelinePlan& plan);
+
+// The command lines of a run's children: the same executable, plugin folders,
+// experiment file and scale options, so every child plans the same experiment.
+struct ChildInvocation {
+  std::filesystem::path executable;
+  std::vector<std::filesystem::path> plugin_dirs;   // absolute
+  std::filesystem::path experiment_file;            // absolute
+  std::vector<std::string> scale_arguments;         // --smoke, --set, seeds, time limits
+
+  std::vector<std::string> collect_argv(const PipelinePlan& plan, const DemoSet& demos) const;
+  std::vector<std::string> cell_argv(const PipelinePlan& plan, const CellPlan& cell) const;
+};
+
+// One piece of work that did not produce its artefact, and how that is known.
+struct FailedWork {
+  std::string name;        // "collect put_spoon", "gam/seed0"
+  std::string how;         // "died of SIGSEGV (Segmentation fault)", "Slurm job 12_3 FAILED (exit 1:0)"
+  std::filesystem::path log;
+};
+
+struct ExecutionResult {
+  std::vector<FailedWork> failed;
+  bool detached = false;  // submitted to a scheduler and not waited for
+};
+
+class PipelineExecutor {
+ public:
+  virtual ~PipelineExecutor() = default;
+  virtual std::string name() const = 0;
+  virtual ExecutionResult collect_demos(const PipelinePlan& plan, const std::vector<const DemoSet*>& demos) = 0;
+  virtual ExecutionResult run_cells(const PipelinePlan& plan, const std::vector<const CellPlan*>& cells) = 0;
+};
+
+// Child processes on this machine, `jobs` at a time (the job pool). Demo sets are
+// collected under their locks, which this process holds while its children run.
+class LocalExecutor final : public PipelineExecutor {
+ public:
+  LocalExecutor(ChildInvocation invocation, int jobs) : invocation_(std::move(invocation)), jobs_(jobs) {}
+  std::string name() const override { return "local"; }
+  ExecutionResult collect_demos(const PipelinePlan& plan, const std::vector<const DemoSet*>& demos) override;
+  ExecutionResult run_cells(const PipelinePlan& plan, const std::vector<const CellPlan*>& cells) override;
+
+ private:
+  ChildInvocation invocation_;
+  int jobs_;
+};
+
+// Demo sets by one executor, cells by another (e.g. demos here, cells on a cluster).
+class CombinedExecutor final : public PipelineExecutor {
+ public:
+  CombinedExecutor(PipelineExecutor& demos, PipelineExecutor& cells) : demos_(demos), cells_(cells) {}
+  std::string name() const override { return cells_.name() + " (demo sets: " + demos_.name() + ")"; }
+  ExecutionResult collect_demos(const PipelinePlan& plan, const std::vector<const DemoSet*>& demos) override {
+    return demos_.collect_demos(plan, demos);
+  }
+  ExecutionResult run_cells(const PipelinePlan& plan, const std::vector<const CellPlan*>& cells) override {
+    return cells_.run_cells(plan, cells);
+  }
+
+ private:
+  PipelineExecutor& demos_;
+  PipelineExecutor& cells_;
+};
+
+}  // namespace gambench::host
