@@ -1,7 +1,11 @@
 // Training throughput (samples/s) and inference latency per chunk (batch 1) of the
 // `gam` and `regression` plugins, state and rgb observations, on 3 real stack_block
-// demos with 96x96 frames. Run: bench_policy --benchmark_counters_tabular=true
+// demos with 96x96 frames; closed-loop evaluation episodes per second and where an
+// episode's time goes. Run: bench_policy --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <string_view>
 
 #include "core/config_loader.hpp"
 #include "core/rollout.hpp"
@@ -72,6 +76,50 @@ void BM_ActLatency(benchmark::State& state, const std::string& policy, const std
   state.counters["chunks_per_s"] = benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate);
 }
 
+// Times the plugin calls of an episode by who makes them: the policy (reset, act) or
+// the task (reset, step: IK, physics, contacts, rendering).
+class CallTimes final : public host::PluginCallMonitor {
+ public:
+  void enter(const char* call) override {
+    policy_call_ = std::string_view(call).rfind("policy.", 0) == 0;
+    since_ = std::chrono::steady_clock::now();
+  }
+  void leave() override {
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - since_).count();
+    (policy_call_ ? policy : task) += seconds;
+  }
+  double policy = 0, task = 0;
+
+ private:
+  bool policy_call_ = false;
+  std::chrono::steady_clock::time_point since_;
+};
+
+// Closed-loop episodes of stack_block's grid on one thread: episodes/s, and the share
+// of an episode spent in the policy, in the task (physics and control) and in the host.
+void BM_EvaluationEpisodes(benchmark::State& state, const std::string& policy) {
+  auto p = trained(policy, "state", nullptr);
+  auto task = host::make_task(fixture().registry, "stack_block", {});
+  const auto specs = host::evaluation_episodes(*task, {0});
+  CallTimes times;
+  double total = 0;
+  std::int64_t episodes = 0;
+  for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
+    const auto outcome = host::run_policy_episode(*task, *p, specs[static_cast<std::size_t>(episodes) % specs.size()],
+                                                  {}, &times);
+    total += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    benchmark::DoNotOptimize(outcome.steps);
+    ++episodes;
+  }
+  state.counters["episodes_per_s"] = static_cast<double>(episodes) / total;
+  state.counters["policy_share"] = times.policy / total;
+  state.counters["task_share"] = times.task / total;
+  state.counters["host_share"] = 1.0 - (times.policy + times.task) / total;
+}
+
+BENCHMARK_CAPTURE(BM_EvaluationEpisodes, gam_state, "gam")->Iterations(24)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_EvaluationEpisodes, regression_state, "regression")->Iterations(24)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_TrainSamplesPerSecond, gam_state, "gam", "state")->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_TrainSamplesPerSecond, gam_rgb, "gam", "rgb")->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_TrainSamplesPerSecond, regression_state, "regression", "state")->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);

@@ -168,6 +168,8 @@ TrainSummary GamPolicy::train(const Dataset& data, const Config& config, Progres
   const auto z_time_all = model->z_time.apply(arc);
 
   // Stage 1: the tokenizer, whose codes label every sample.
+  StageClock clock;
+  clock.start("tokenizer");
   const TokenizerMetrics tokens = train_tokenizer(model->tokenizer, x1_all, seed, progress);
   const auto codes_all = model->tokenizer->codes(x1_all);
   const int64_t shape_rows = model->chunk_length();
@@ -195,6 +197,7 @@ TrainSummary GamPolicy::train(const Dataset& data, const Config& config, Progres
   model->planner->train();
   model->executor->train();
   for (int64_t step = 1; step <= steps && !progress.stop_requested(); ++step) {
+    clock.start("batch");
     set_learning_rates(optimizer, peaks,
                        learning_rate_factor(step, steps, config.integer("train.warmup"), config.real("train.cosine_floor")));
     const auto index = torch::randint(samples.observations.size(), {batch}, generator, torch::kLong);
@@ -208,6 +211,7 @@ TrainSummary GamPolicy::train(const Dataset& data, const Config& config, Progres
       // batch statistics, no dropout), so the no-grad pass runs on those alone.
       const auto rows = torch::rand({batch}, generator, torch::kFloat32).lt(planned_code_rate).nonzero().squeeze(1);
       if (rows.numel() > 0) {
+        clock.start("planner_no_grad");
         torch::NoGradGuard no_grad;
         const auto planned = model->planner->forward(observations.rows(rows), codes.index_select(0, rows)).logits.argmax(2);
         given_codes = codes.index_copy(0, rows, planned);
@@ -215,6 +219,7 @@ TrainSummary GamPolicy::train(const Dataset& data, const Config& config, Progres
     }
     // The cross-entropy always targets the tokenizer's codes; the prefix it is
     // conditioned on, and h_intent, come from the mixed codes.
+    clock.start("planner");
     const PlannerOutput plan = model->planner->forward(observations, given_codes);
     auto loss = torch::zeros({});
     if (plan_loss) {
@@ -226,12 +231,14 @@ TrainSummary GamPolicy::train(const Dataset& data, const Config& config, Progres
     if (variant_.saf) reg = reg + torch::mse_loss(plan.z_pose, z_pose_all.index_select(0, index));
     loss = loss + lambda_reg * reg;
 
+    clock.start("executor");
     const auto t = torch::rand({batch}, generator, torch::kFloat32);
     const auto x0 = torch::randn(x1.sizes(), generator, torch::kFloat32);
     const auto tt = t.view({batch, 1, 1});
     const auto x_t = (1 - tt) * x0 + tt * x1;
     const auto velocity = model->executor->forward(x_t, t, plan.h_intent);
     const auto estimate = x_t + (1 - tt) * velocity;  // the executor's current x1
+    clock.start("alp_and_losses");
     // ALP and L_vel concern the waypoints only, not a z_pose row.
     const auto shape_x1 = x1.narrow(1, 0, shape_rows), shape_estimate = estimate.narrow(1, 0, shape_rows);
     auto target = variant_.alp ? alp_target(shape_x1, shape_estimate) : shape_x1;
@@ -243,10 +250,14 @@ TrainSummary GamPolicy::train(const Dataset& data, const Config& config, Progres
       loss = loss + lambda_vel * vel;
       vel_value = vel.item<double>();
     }
+    clock.start("backward");
     optimizer.zero_grad();
     loss.backward();
+    clock.start("optimizer");
     optimizer.step();
+    clock.start("average");
     average.update(step);
+    clock.stop();
     reg_value = reg.item<double>();
     flow_value = flow.item<double>();
     meter.step(step, {{"cls", cls_value}, {"reg", reg_value}, {"flow", flow_value}, {"vel", vel_value}});
@@ -277,6 +288,7 @@ TrainSummary GamPolicy::train(const Dataset& data, const Config& config, Progres
   for (std::size_t level = 0; level < tokens.perplexity.size(); ++level) {
     model->metrics.push_back({"perplexity_level" + std::to_string(level + 1), tokens.perplexity[level]});
   }
+  for (auto& stage : clock.seconds_by_stage()) model->metrics.push_back(std::move(stage));
   model_ = std::move(model);
   return {model_->metrics};
 }

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
 
 namespace gambench::policy_core {
 
@@ -232,6 +233,27 @@ void TrainingMeter::step(int64_t step, std::vector<NamedValue> metrics) {
 
 double TrainingMeter::seconds() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+}
+
+void StageClock::start(const char* stage) {
+  stop();
+  std::size_t index = 0;
+  while (index < totals_.size() && std::string_view(totals_[index].first) != stage) ++index;
+  if (index == totals_.size()) totals_.emplace_back(stage, 0.0);
+  running_ = index + 1;
+  since_ = std::chrono::steady_clock::now();
+}
+
+void StageClock::stop() {
+  if (running_ == 0) return;
+  totals_[running_ - 1].second += std::chrono::duration<double>(std::chrono::steady_clock::now() - since_).count();
+  running_ = 0;
+}
+
+std::vector<NamedValue> StageClock::seconds_by_stage() const {
+  std::vector<NamedValue> out;
+  for (const auto& [stage, seconds] : totals_) out.push_back({std::string("seconds_") + stage, seconds});
+  return out;
 }
 
 }  // namespace gambench::policy_core

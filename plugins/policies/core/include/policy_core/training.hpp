@@ -89,4 +89,20 @@ class TrainingMeter {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
+// Wall time per named stage of a training loop, reported with the metrics so that every
+// checkpoint says where its training time went. CPU tensor ops are synchronous, so a
+// stage's time is its ops' time.
+class StageClock {
+ public:
+  void start(const char* stage);  // ends the running stage first
+  void stop();
+  // "seconds_<stage>" for every stage, in the order first started.
+  std::vector<NamedValue> seconds_by_stage() const;
+
+ private:
+  std::vector<std::pair<const char*, double>> totals_;
+  std::size_t running_ = 0;  // index + 1 into totals_; 0 when none runs
+  std::chrono::steady_clock::time_point since_;
+};
+
 }  // namespace gambench::policy_core
