@@ -1,15 +1,12 @@
-// gambench run / cell / report: the experiment pipeline. `run` collects
-// the missing demo sets and runs the missing cells as child processes of
-// `gambench cell`, then writes the tables; `report` rebuilds them from a results
-// directory alone.
+// gambench run / cell / report: the experiment pipeline's options. `run` hands the
+// plan to an executor (child processes here, or a Slurm array) and writes the tables;
+// `cell` computes one cell; `report` rebuilds the tables from a results directory.
 #include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <optional>
-#include <set>
 #include <sstream>
 #include <thread>
-#include <unistd.h>
 
 #include "cli/command.hpp"
 #include "core/config_loader.hpp"
