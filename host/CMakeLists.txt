@@ -46,6 +46,7 @@ add_library(gambench_host STATIC
   src/core/report.cpp
   src/core/result_tables.cpp
   src/core/rollout.cpp
+  src/core/row_differences.cpp
   src/core/run_metadata.cpp
   src/core/slurm_executor.cpp
   src/core/statistics.cpp

@@ -5,6 +5,7 @@
 #include "cli/command.hpp"
 #include "cli/text_columns.hpp"
 #include "core/experiment.hpp"
+#include "core/row_differences.hpp"
 
 namespace gambench::cli {
 namespace {
@@ -37,6 +38,32 @@ int check_experiment(const GlobalOptions& options, const CheckOptions& check) {
                changed.empty() ? "-" : changed});
   }
   std::cout << table.render() << "* reference row\n";
+  // What each row tests: its every difference from the reference row.
+  std::cout << "\nEach row against the reference '" << experiment.reference << "':\n";
+  for (const auto& row : host::differences_from_reference(experiment)) {
+    std::cout << "  " << row.variant << ":";
+    if (row.differences.empty()) {
+      std::cout << " no difference (note: this row repeats the reference)\n";
+      continue;
+    }
+    std::string only_reference, only_row;
+    for (const auto& d : row.differences) {
+      if (!d.row) {
+        only_reference += (only_reference.empty() ? "" : ", ") + d.key;
+      } else if (!d.reference) {
+        only_row += (only_row.empty() ? "" : ", ") + d.key;
+      }
+    }
+    std::cout << (row.differences.size() == 1 ? " one factor" : " " + std::to_string(row.differences.size()) +
+                                                                    " factors")
+              << (only_reference.empty() && only_row.empty() ? "" : " (note: keys only one of the two policies has)")
+              << "\n";
+    for (const auto& d : row.differences) {
+      if (d.reference && d.row) std::cout << "    " << d.key << ": " << *d.reference << " -> " << *d.row << "\n";
+    }
+    if (!only_reference.empty()) std::cout << "    only the reference has: " << only_reference << "\n";
+    if (!only_row.empty()) std::cout << "    only this row has: " << only_row << "\n";
+  }
   return kExitOk;
 }
 

@@ -78,6 +78,25 @@ TEST_F(CliCheck, ValidFileIsSummarised) {
   EXPECT_TRUE(contains(r.output, "horizon (")) << r.output;
 }
 
+TEST_F(CliCheck, EachRowsDifferenceFromTheReferenceIsShown) {
+  const std::string text = std::string(kExperiment) + R"(
+[[variant]]
+id = "wide"
+policy = "fixture_policy"
+config = { horizon = 4, model.width = 32 }
+
+[[variant]]
+id = "same"
+policy = "fixture_policy"
+config = { horizon = 4 }
+)";
+  const CommandRun r = run("check " + write(text).string() + fixture_dir());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "Each row against the reference 'a':\n  wide: one factor\n    model.width: 64 -> 32\n"
+                                 "  same: no difference (note: this row repeats the reference)\n"))
+      << r.output;
+}
+
 TEST_F(CliCheck, CellListPrintsEveryCellOnALineAndACellNeedsItsVariant) {
   const std::string file = write(kExperiment).string();
   const std::string cache = (test_temp_path("gambench_cli_cells") / "cache").string();
