@@ -13,6 +13,7 @@
 #include "core/experiment_run.hpp"
 #include "core/pipeline.hpp"
 #include "core/report.hpp"
+#include "core/result_tables.hpp"
 #include "core/run_metadata.hpp"
 #include "core/slurm_executor.hpp"
 
@@ -65,11 +66,6 @@ host::PipelinePlan plan_of(const GlobalOptions& global, const PipelineOptions& o
   experiment.slurm.sbatch_args.insert(experiment.slurm.sbatch_args.end(), options.sbatch_args.begin(),
                                       options.sbatch_args.end());
   return host::plan_pipeline(experiment, registry, fs::absolute(options.cache), options.results);
-}
-
-std::string minutes(double seconds) {
-  const int s = static_cast<int>(seconds);
-  return std::to_string(s / 60) + "m" + (s % 60 < 10 ? "0" : "") + std::to_string(s % 60) + "s";
 }
 
 // The options a child `gambench cell` needs to plan the same experiment.
@@ -139,7 +135,7 @@ int run_pipeline(const GlobalOptions& global, const PipelineOptions& options) {
   std::cout << outcome.report.markdown << "\nwrote " << (plan.results / "table.md").string()
             << ", table.csv, episodes.jsonl, report.json (" << outcome.report.cells_found << "/"
             << outcome.report.cells_expected << " cells, "
-            << minutes(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()) << ")\n";
+            << host::format_minutes(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()) << ")\n";
   if (outcome.failures > 0) {
     std::cerr << outcome.failures
               << " piece(s) of work failed; the table lists missing cells. A second run retries only them.\n";

@@ -1,5 +1,6 @@
 #include "core/episode_watch.hpp"
 
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -12,6 +13,9 @@ namespace gambench::host {
 namespace {
 
 constexpr std::array<int, 5> kFatalSignals = {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT};
+
+// How often the watchdog looks at a running episode: the precision of its limits.
+constexpr std::chrono::milliseconds kPollInterval{200};
 
 std::atomic<const EpisodeWatch*> g_active_watch{nullptr};
 std::array<struct sigaction, kFatalSignals.size()> g_previous_actions{};
@@ -107,13 +111,12 @@ void EpisodeWatch::end() {
 }
 
 void EpisodeWatch::enter(const char* call) {
-  {
-    const std::lock_guard lock(mutex_);
-    call_deadline_ = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                                            std::chrono::duration<double>(limits_.call_seconds));
-    call_.store(call);
-  }
-  changed_.notify_all();
+  // No wake-up: the watchdog looks again within kPollInterval, and a call is made
+  // every action, so waking it each time would cost a context switch per step.
+  const std::lock_guard lock(mutex_);
+  call_deadline_ = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                          std::chrono::duration<double>(limits_.call_seconds));
+  call_.store(call);
 }
 
 void EpisodeWatch::leave() {
@@ -133,8 +136,9 @@ void EpisodeWatch::watch() {
     const char* call = call_.load();
     auto deadline = episode_deadline_;
     if (call != nullptr && call_deadline_ < deadline) deadline = call_deadline_;
-    if (std::chrono::steady_clock::now() < deadline) {
-      changed_.wait_until(lock, deadline);
+    const auto now = std::chrono::steady_clock::now();
+    if (now < deadline) {
+      changed_.wait_until(lock, std::min(deadline, now + kPollInterval));
       continue;
     }
     const bool call_expired = call != nullptr && std::chrono::steady_clock::now() >= call_deadline_;

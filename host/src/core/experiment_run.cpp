@@ -1,13 +1,13 @@
 #include "core/experiment_run.hpp"
 
 #include <chrono>
+#include <fstream>
+#include <iterator>
 #include <iostream>
 #include <set>
-#include <unistd.h>
 
 #include "core/atomic_file.hpp"
 #include "core/job_pool.hpp"
-#include "core/output_paths.hpp"
 #include "core/run_metadata.hpp"
 
 namespace gambench::host {
@@ -72,11 +72,10 @@ ReportSummary collect_results(const PipelinePlan& plan, double run_seconds, int 
   for (const auto& cell : plan.cells) {
     planned.insert(cell.result.filename());
     if (fs::exists(cell.result)) {
-      // Through a temporary: another run writing the same tables may be reading it.
-      const fs::path target = plan.results / "cells" / cell.result.filename();
-      const fs::path temporary = target.string() + ".tmp." + std::to_string(::getpid());
-      fs::copy_file(cell.result, temporary, fs::copy_options::overwrite_existing);
-      rename_into_place(temporary, target);
+      // Atomically: another run writing the same tables may be reading it.
+      std::ifstream in(cell.result, std::ios::binary);
+      const std::string contents((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      write_file_atomically(plan.results / "cells" / cell.result.filename(), contents);
     }
   }
   // Cells of an earlier plan (another scale or config) do not belong with these tables;

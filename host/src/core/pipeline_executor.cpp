@@ -6,6 +6,7 @@
 
 #include "core/file_lock.hpp"
 #include "core/job_pool.hpp"
+#include "core/result_tables.hpp"
 
 namespace gambench::host {
 namespace {
@@ -19,11 +20,6 @@ std::vector<std::string> prefix(const ChildInvocation& invocation) {
     argv.push_back(dir.string());
   }
   return argv;
-}
-
-std::string minutes(double seconds) {
-  const int s = static_cast<int>(seconds);
-  return std::to_string(s / 60) + "m" + (s % 60 < 10 ? "0" : "") + std::to_string(s % 60) + "s";
 }
 
 }  // namespace
@@ -112,7 +108,7 @@ ExecutionResult LocalExecutor::run_cells(const PipelinePlan& plan, const std::ve
           }
         }
         if (!done.empty() && remaining > 0) {
-          line += ", eta " + minutes(busy / static_cast<double>(done.size()) * static_cast<double>(remaining) /
+          line += ", eta " + format_minutes(busy / static_cast<double>(done.size()) * static_cast<double>(remaining) /
                                      std::max(jobs_, 1));
         }
         std::cerr << (tty ? "\r" : "") << line << (tty ? "\033[K" : "\n") << std::flush;

@@ -17,6 +17,11 @@ std::string format_rate_cell(std::int64_t successes, std::int64_t trials) {
   return buffer;
 }
 
+std::string format_minutes(double seconds) {
+  const int s = static_cast<int>(seconds);
+  return std::to_string(s / 60) + "m" + (s % 60 < 10 ? "0" : "") + std::to_string(s % 60) + "s";
+}
+
 std::string format_fixed(double value, int digits) {
   char text[32];
   std::snprintf(text, sizeof(text), "%.*f", digits, value);

@@ -16,6 +16,8 @@ namespace gambench::host {
 std::string format_rate_cell(std::int64_t successes, std::int64_t trials);
 // value with exactly `digits` decimals ("%.*f").
 std::string format_fixed(double value, int digits);
+// "12m05s": a duration for progress lines and footers.
+std::string format_minutes(double seconds);
 
 struct TextTable {
   std::vector<std::string> header;
