@@ -56,7 +56,7 @@ struct Observation {
 struct Action {
   Vec3 position{0.0, 0.0, 0.0};
   Vec3 rotation{0.0, 0.0, 0.0};  // rotation vector
-  double gripper = 1.0;          // 1 open, -1 closed
+  double gripper = 1.0;          // executed as open if >= 0, closed if < 0
 };
 
 using ActionChunk = std::vector<Action>;

@@ -1,5 +1,6 @@
 #include "core/report.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -89,6 +90,69 @@ TextTable rate_table(const std::vector<Row>& rows, const std::vector<Column>& co
       const Counts& k = cells[r][c];
       const std::string text = k.n > 0 ? format_rate_cell(k.*measure, k.n) : "missing";
       line.push_back(bold[r][c] ? "**" + text + "**" : text);
+    }
+    table.rows.push_back(line);
+  }
+  return table;
+}
+
+// The outcomes of `row` in `columns` (every column when empty), for the bootstrap.
+std::vector<GroupedOutcome> grouped_outcomes(const Row& row, const std::vector<std::size_t>& columns) {
+  std::vector<GroupedOutcome> out;
+  for (const auto& [key, solved] : row.success) {
+    const auto [seed, column, noise_seed, index] = key;
+    if (!columns.empty() && std::find(columns.begin(), columns.end(), column) == columns.end()) continue;
+    out.push_back({static_cast<std::int64_t>(column), seed, static_cast<std::int64_t>(index), solved});
+  }
+  return out;
+}
+
+// Success per training seed (seed -> successes, episodes) of `row` in `columns`.
+std::map<std::int64_t, std::pair<std::int64_t, std::int64_t>> seed_rates(const Row& row,
+                                                                          const std::vector<std::size_t>& columns) {
+  std::map<std::int64_t, std::pair<std::int64_t, std::int64_t>> out;
+  for (const auto& o : grouped_outcomes(row, columns)) {
+    out[o.training_seed].first += o.success;
+    ++out[o.training_seed].second;
+  }
+  return out;
+}
+
+struct SeedSpread {
+  std::string per_seed;  // "41.7 / 35.4 / 50.0", in training-seed order
+  Interval bootstrap;
+  json record;
+};
+
+SeedSpread seed_spread(const Row& row, const std::vector<std::size_t>& columns) {
+  SeedSpread spread;
+  const auto outcomes = grouped_outcomes(row, columns);
+  if (outcomes.empty()) return spread;
+  spread.record = {{"by_training_seed", json::array()}};
+  for (const auto& [seed, counts] : seed_rates(row, columns)) {
+    spread.per_seed += (spread.per_seed.empty() ? "" : " / ") +
+                       format_fixed(100.0 * static_cast<double>(counts.first) / static_cast<double>(counts.second), 1);
+    spread.record["by_training_seed"].push_back({{"training_seed", seed}, {"success", counts.first}, {"n", counts.second}});
+  }
+  spread.bootstrap = grouped_bootstrap_interval(outcomes);
+  spread.record["bootstrap"] = {{"low", spread.bootstrap.low}, {"high", spread.bootstrap.high}};
+  return spread;
+}
+
+// Each row's success per training seed and the bootstrap interval over seeds and
+// configurations, per column and averaged over columns.
+TextTable seed_table(const std::vector<Row>& rows, const std::vector<Column>& columns) {
+  TextTable table;
+  table.header.push_back("Variant");
+  for (const auto& c : columns) table.header.push_back(c.header);
+  table.header.push_back("Average");
+  for (const auto& row : rows) {
+    std::vector<std::string> line{row.label};
+    for (std::size_t c = 0; c <= columns.size(); ++c) {
+      const SeedSpread spread = seed_spread(row, c < columns.size() ? std::vector<std::size_t>{c} : std::vector<std::size_t>{});
+      line.push_back(spread.per_seed.empty() ? "missing"
+                                             : spread.per_seed + " [" + format_fixed(100.0 * spread.bootstrap.low, 1) +
+                                                   ", " + format_fixed(100.0 * spread.bootstrap.high, 1) + "]");
     }
     table.rows.push_back(line);
   }
@@ -222,6 +286,13 @@ ReportSummary write_report(const fs::path& results_dir, const std::string& comma
      << "`; trained on " << experiment.at("demos_per_task") << " expert demonstrations per task. "
      << "Bold: best in its column, where its interval does not overlap the runner-up's.\n\n";
   md << render_markdown(rate_table(rows, columns, &Counts::success)) << "\n";
+  md << "## Success by training seed\n\n"
+     << "Success in % of each training seed, in seed order, and in brackets a 95% bootstrap interval that resamples "
+        "training seeds and grid configurations (each with replacement, within each task; the Average weighs tasks "
+        "equally). The Wilson intervals above treat every episode as independent, but the episodes of one "
+        "configuration under different noise seeds are correlated and training seeds differ, so those intervals "
+        "are too narrow; this one accounts for both. With one training seed it resamples configurations only.\n\n"
+     << render_markdown(seed_table(rows, columns)) << "\n";
   md << "## Grasp rate\n\n" << render_markdown(rate_table(rows, columns, &Counts::grasp)) << "\n";
   md << "## Strict success (released and resting on the target)\n\n"
      << render_markdown(rate_table(rows, columns, &Counts::strict)) << "\n";
@@ -244,17 +315,21 @@ ReportSummary write_report(const fs::path& results_dir, const std::string& comma
 
   TextTable csv;
   csv.header = {"variant", "label",   "task",        "shift",       "n",      "success", "success_rate",
-                "success_low", "success_high", "grasp", "grasp_rate", "strict", "mcnemar_p"};
+                "success_low", "success_high", "grasp", "grasp_rate", "strict", "mcnemar_p",
+                "success_by_training_seed", "bootstrap_low", "bootstrap_high"};
   for (std::size_t r = 0; r < rows.size(); ++r) {
     for (std::size_t c = 0; c < columns.size(); ++c) {
       const Counts& k = rows[r].counts[c];
       const Interval w = wilson_interval(k.success, k.n);
+      const SeedSpread spread = seed_spread(rows[r], {c});
       csv.rows.push_back({rows[r].id, rows[r].label, columns[c].task, columns[c].shift, std::to_string(k.n),
                           std::to_string(k.success), k.n ? format_fixed(100.0 * k.success / k.n, 2) : "",
                           k.n ? format_fixed(100.0 * w.low, 2) : "", k.n ? format_fixed(100.0 * w.high, 2) : "",
                           std::to_string(k.grasp), k.n ? format_fixed(100.0 * k.grasp / k.n, 2) : "",
                           std::to_string(k.strict),
-                          p_values[r][c].is_null() ? "" : format_fixed(p_values[r][c]["p"].get<double>(), 6)});
+                          p_values[r][c].is_null() ? "" : format_fixed(p_values[r][c]["p"].get<double>(), 6),
+                          spread.per_seed, k.n ? format_fixed(100.0 * spread.bootstrap.low, 2) : "",
+                          k.n ? format_fixed(100.0 * spread.bootstrap.high, 2) : ""});
     }
   }
   write_file_atomically(results_dir / "table.md", summary.markdown);
@@ -266,7 +341,7 @@ ReportSummary write_report(const fs::path& results_dir, const std::string& comma
       const Counts& k = rows[r].counts[c];
       counts.push_back({{"variant", rows[r].id}, {"task", columns[c].task}, {"shift", columns[c].shift}, {"n", k.n},
                         {"success", k.success}, {"grasp", k.grasp}, {"strict", k.strict},
-                        {"mcnemar", p_values[r][c]}});
+                        {"mcnemar", p_values[r][c]}, {"seeds", seed_spread(rows[r], {c}).record}});
     }
   }
   write_file_atomically(results_dir / "report.json",

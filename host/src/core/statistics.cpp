@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <random>
 #include <stdexcept>
 
 namespace gambench::host {
@@ -34,6 +36,77 @@ double mcnemar_exact_p(std::int64_t only_first, std::int64_t only_second) {
     tail += std::exp(log_term);
   }
   return std::min(1.0, 2.0 * tail);
+}
+
+Interval grouped_bootstrap_interval(const std::vector<GroupedOutcome>& outcomes, int replicates,
+                                    std::uint64_t rng_seed) {
+  if (outcomes.empty()) throw std::invalid_argument("grouped_bootstrap_interval: no outcomes");
+  if (replicates < 1) throw std::invalid_argument("grouped_bootstrap_interval: replicates must be at least 1");
+  // Per stratum: successes and episodes of every (seed, configuration) pair, in a grid
+  // indexed by the stratum's own seed and configuration positions.
+  struct Stratum {
+    std::vector<std::int64_t> seeds, configurations;
+    std::vector<std::vector<std::pair<std::int64_t, std::int64_t>>> cells;  // [seed][configuration]
+  };
+  std::map<std::int64_t, std::map<std::int64_t, std::map<std::int64_t, std::pair<std::int64_t, std::int64_t>>>> grouped;
+  for (const auto& o : outcomes) {
+    auto& cell = grouped[o.stratum][o.training_seed][o.configuration];
+    cell.first += o.success;
+    ++cell.second;
+  }
+  std::vector<Stratum> strata;
+  for (const auto& [id, by_seed] : grouped) {
+    Stratum stratum;
+    std::map<std::int64_t, std::size_t> position;
+    for (const auto& [seed, by_configuration] : by_seed) {
+      stratum.seeds.push_back(seed);
+      for (const auto& entry : by_configuration) position.emplace(entry.first, 0);
+    }
+    for (auto& [configuration, index] : position) {
+      index = stratum.configurations.size();
+      stratum.configurations.push_back(configuration);
+    }
+    stratum.cells.assign(stratum.seeds.size(), std::vector<std::pair<std::int64_t, std::int64_t>>(position.size()));
+    std::size_t s = 0;
+    for (const auto& [seed, by_configuration] : by_seed) {
+      for (const auto& [configuration, cell] : by_configuration) stratum.cells[s][position[configuration]] = cell;
+      ++s;
+    }
+    strata.push_back(std::move(stratum));
+  }
+  std::mt19937_64 rng(rng_seed);
+  std::vector<double> means;
+  means.reserve(static_cast<std::size_t>(replicates));
+  std::vector<std::size_t> drawn_seeds, drawn_configurations;
+  for (int r = 0; r < replicates; ++r) {
+    double sum = 0;
+    for (const auto& stratum : strata) {
+      std::uniform_int_distribution<std::size_t> seed_of(0, stratum.seeds.size() - 1);
+      std::uniform_int_distribution<std::size_t> configuration_of(0, stratum.configurations.size() - 1);
+      drawn_seeds.resize(stratum.seeds.size());
+      drawn_configurations.resize(stratum.configurations.size());
+      for (auto& d : drawn_seeds) d = seed_of(rng);
+      for (auto& d : drawn_configurations) d = configuration_of(rng);
+      std::int64_t successes = 0, episodes = 0;
+      for (const std::size_t s : drawn_seeds) {
+        for (const std::size_t c : drawn_configurations) {
+          successes += stratum.cells[s][c].first;
+          episodes += stratum.cells[s][c].second;
+        }
+      }
+      // A drawn pair that never ran (a missing cell) adds nothing; all-missing counts 0.
+      sum += episodes > 0 ? static_cast<double>(successes) / static_cast<double>(episodes) : 0.0;
+    }
+    means.push_back(sum / static_cast<double>(strata.size()));
+  }
+  std::sort(means.begin(), means.end());
+  auto quantile = [&](double q) {
+    const double at = q * static_cast<double>(means.size() - 1);
+    const auto below = static_cast<std::size_t>(std::floor(at));
+    const std::size_t above = std::min(below + 1, means.size() - 1);
+    return means[below] + (at - static_cast<double>(below)) * (means[above] - means[below]);
+  };
+  return {quantile(0.025), quantile(0.975)};
 }
 
 }  // namespace gambench::host

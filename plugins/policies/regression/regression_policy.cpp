@@ -1,11 +1,14 @@
 // regression: the raw baseline of the paper's ablation. GAM's observation encoder and
 // trunk, with one query token whose hidden state a linear head maps to the absolute,
-// time-indexed chunk of the next `horizon` waypoints; trained with MSE. It executes
-// the first `execute_steps` of each chunk.
+// time-indexed chunk of the next `horizon` waypoints; trained with MSE. Rotations are
+// regressed in the continuous 6-D form the GAM variants use: rotation vectors jump at
+// angle pi, where the experts' top-down grasps sit, and a mean across the jump is a
+// tilted pose. It executes the first `execute_steps` of each chunk.
 #include <filesystem>
 #include <gambench/plugin.hpp>
 
 #include "policy_core/observation_encoder.hpp"
+#include "policy_core/saf.hpp"
 #include "policy_core/samples.hpp"
 #include "policy_core/training.hpp"
 
@@ -20,9 +23,9 @@ struct ChunkRegressorImpl : torch::nn::Module {
     encoder = register_module("encoder", ObservationEncoder(width, rgb));
     trunk = register_module("trunk", Trunk(width, c.integer("model.heads"), c.integer("model.trunk_layers")));
     query = register_parameter("query", 0.02 * torch::randn({1, 1, width}));
-    head = register_module("head", torch::nn::Linear(width, c.integer("horizon") * 7));
+    head = register_module("head", torch::nn::Linear(width, c.integer("horizon") * kContinuousWaypointDims));
   }
-  // Normalised chunks (B, T*7); the query's hidden state is kept as the embedding.
+  // Normalised continuous chunks (B, T*10); the query's hidden state is kept as the embedding.
   torch::Tensor forward(const ObservationTensors& observations) {
     const auto context = encoder->forward(observations);
     const auto sequence = torch::cat({context, query.expand({context.size(0), 1, query.size(2)})}, 1);
@@ -55,8 +58,9 @@ class RegressionPolicy final : public Policy {
     image_size_ = rgb ? static_cast<int>(samples.observations.images.size(1)) : 0;
     model_ = ChunkRegressor(config, rgb);
     model_->encoder->fit_normalization(samples.observations);
-    chunks_ = Normalizer::fit(samples.chunks, 2, kOutputStdFloor);
-    const auto y = chunks_.apply(samples.chunks).flatten(1);
+    const auto continuous = to_continuous_waypoints(samples.chunks.to(torch::kFloat64)).to(torch::kFloat32);
+    chunks_ = Normalizer::fit(continuous, 2, kOutputStdFloor);
+    const auto y = chunks_.apply(continuous).flatten(1);
 
     const double peak = config.real("train.learning_rate");
     torch::optim::AdamW optimizer(model_->parameters(), torch::optim::AdamWOptions(peak).betas({0.9, 0.95}).weight_decay(
@@ -87,7 +91,8 @@ class RegressionPolicy final : public Policy {
                 {"samples", static_cast<double>(y.size(0))},
                 {"train_seconds", meter.seconds()},
                 {"image_size", static_cast<double>(image_size_)},
-                {"control_hz", control_hz_}};
+                {"control_hz", control_hz_},
+                {"waypoint_dims", static_cast<double>(kContinuousWaypointDims)}};
     return {metrics_};
   }
 
@@ -108,9 +113,16 @@ class RegressionPolicy final : public Policy {
     config_ = manifest_config(config_schema(), manifest, directory);
     data_key_ = manifest.data_key;
     metrics_.clear();
+    bool continuous = false;
     for (const auto& [name, value] : manifest.metrics) {
       metrics_.push_back({name, value});
       if (name == "image_size") image_size_ = static_cast<int>(value);
+      if (name == "waypoint_dims") continuous = value == static_cast<double>(kContinuousWaypointDims);
+    }
+    if (!continuous) {
+      throw std::runtime_error("regression: checkpoint " + directory +
+                               " regresses rotation vectors (no waypoint_dims metric of 10); this build regresses the "
+                               "6-D rotation form: retrain it");
     }
     control_hz_ = checkpoint_rate(metrics_, directory);
     model_ = ChunkRegressor(config_, config_.string("observation") == "rgb");
@@ -134,7 +146,8 @@ class RegressionPolicy final : public Policy {
     torch::NoGradGuard no_grad;
     const bool rgb = image_size_ > 0;
     const auto normalised = model_->forward(observation_tensors({&observation}, rgb));
-    const auto chunk = chunks_.invert(normalised.view({config_.integer("horizon"), 7}));
+    const auto continuous = chunks_.invert(normalised.view({config_.integer("horizon"), kContinuousWaypointDims}));
+    const auto chunk = from_continuous_waypoints(continuous.to(torch::kFloat64)).to(torch::kFloat32);
     const auto hidden = model_->hidden.contiguous();
     embedding_.assign(hidden.data_ptr<float>(), hidden.data_ptr<float>() + hidden.numel());
     return to_actions(chunk, config_.integer("execute_steps"));
@@ -157,4 +170,4 @@ class RegressionPolicy final : public Policy {
 }  // namespace
 
 GAMBENCH_REGISTER_POLICY(RegressionPolicy, "regression",
-                         "baseline: GAM's encoder and trunk, MSE regression of the absolute time-indexed chunk")
+                         "baseline: GAM's encoder and trunk, MSE regression of the absolute time-indexed chunk (6-D rotations)")

@@ -1,4 +1,5 @@
 // The regression policy plugin as the host drives it: training, checkpoints, determinism.
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
@@ -41,6 +42,32 @@ class RegressionPolicy : public ::testing::Test {
     const TrainSummary summary = policy->train(data_, config(overrides), progress);
     if (mse != nullptr) *mse = summary.metrics.at(0).value;
     return policy;
+  }
+  // What load() says of a trained checkpoint once `from` in its manifest reads `to`;
+  // `dir` is where the checkpoint was.
+  std::string load_error_after_editing_manifest(const std::string& name, const std::string& from,
+                                                const std::string& to, std::string& dir) {
+    const fs::path path = fs::temp_directory_path() / name;
+    dir = path.string();
+    fs::remove_all(path);
+    fs::create_directories(path);
+    trained({"train.steps=5"})->save(dir);
+    std::string text;
+    {
+      std::ifstream in(path / "manifest.json");
+      text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
+    text.replace(text.find(from), from.size(), to);
+    std::ofstream(path / "manifest.json") << text;
+    auto policy = std::move(registry_.create_policy("regression")).value();
+    std::string error = "no error";
+    try {
+      policy->load(dir);
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+    fs::remove_all(path);
+    return error;
   }
   static void expect_same(const ActionChunk& a, const ActionChunk& b) {
     ASSERT_EQ(a.size(), b.size());
@@ -100,24 +127,42 @@ TEST_F(RegressionPolicy, LoadedCheckpointRefusesAnotherControlRate) {
   }
 }
 
-TEST_F(RegressionPolicy, CheckpointOfAnotherVariantIsRefusedNamingBoth) {
-  const fs::path dir = fs::temp_directory_path() / "gambench_regression_foreign";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  trained({"train.steps=5"})->save(dir.string());
-  std::ifstream in(dir / "manifest.json");
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  text.replace(text.find("\"regression\""), 12, "\"gam_no_saf\"");
-  std::ofstream(dir / "manifest.json") << text;
-  auto policy = std::move(registry_.create_policy("regression")).value();
-  try {
-    policy->load(dir.string());
-    FAIL() << "expected a refusal";
-  } catch (const std::exception& e) {
-    EXPECT_EQ(std::string(e.what()),
-              dir.string() + ": checkpoint of policy 'gam_no_saf', cannot be loaded by 'regression'");
+// A top-down grasp at yaw near pi has two rotation vectors, about (0, +pi, 0) and
+// (0, -pi, 0); their mean points the gripper up. The demos here alternate between
+// them step by step, so a policy that averaged rotation vectors would tilt by ~180
+// degrees, while the 6-D form sees one rotation.
+TEST_F(RegressionPolicy, TopDownYawNearPiIsNotAveragedIntoATilt) {
+  Dataset flipping = data_;
+  for (auto& demo : flipping.demos) {
+    for (std::size_t i = 0; i < demo.actions.size(); ++i) {
+      const double yaw = i % 2 == 0 ? M_PI - 0.05 : -M_PI + 0.05;
+      demo.actions[i].rotation = {M_PI * std::cos(yaw / 2), M_PI * std::sin(yaw / 2), 0.0};
+    }
   }
-  fs::remove_all(dir);
+  auto policy = std::move(registry_.create_policy("regression")).value();
+  Silent progress;
+  policy->train(flipping, config({"train.steps=150", "train.warmup=10"}), progress);
+  for (const Action& action : policy->act(flipping.demos[0].observations[5])) {
+    const double angle = std::hypot(action.rotation[0], action.rotation[1], action.rotation[2]);
+    ASSERT_GT(angle, 1e-6);
+    const double kz = action.rotation[2] / angle, c = std::cos(angle);
+    const double z = c + kz * kz * (1 - c);  // R(2, 2): the tool z axis' world z
+    EXPECT_LT(std::acos(std::clamp(-z, -1.0, 1.0)) * 180 / M_PI, 15.0) << "tool axis tilted from straight down";
+  }
+}
+
+TEST_F(RegressionPolicy, CheckpointOfOlderRotationVectorFormIsRefused) {
+  std::string dir;
+  const std::string error = load_error_after_editing_manifest("gambench_regression_rotvec", "\"waypoint_dims\"",
+                                                               "\"waypoint_dimz\"", dir);
+  EXPECT_NE(error.find(dir + " regresses rotation vectors"), std::string::npos) << error;
+}
+
+TEST_F(RegressionPolicy, CheckpointOfAnotherVariantIsRefusedNamingBoth) {
+  std::string dir;
+  const std::string error =
+      load_error_after_editing_manifest("gambench_regression_foreign", "\"regression\"", "\"gam_no_saf\"", dir);
+  EXPECT_EQ(error, dir + ": checkpoint of policy 'gam_no_saf', cannot be loaded by 'regression'");
 }
 
 TEST_F(RegressionPolicy, RgbModeWithoutFramesInTheDemosIsAConfigError) {

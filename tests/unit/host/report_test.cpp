@@ -71,7 +71,8 @@ TEST_F(Report, BoldsOnlyASeparatedBestAndPairsEpisodesForMcNemar) {
   std::ifstream csv(dir_ / "table.csv");
   std::string header;
   std::getline(csv, header);
-  EXPECT_EQ(header, "variant,label,task,shift,n,success,success_rate,success_low,success_high,grasp,grasp_rate,strict,mcnemar_p");
+  EXPECT_EQ(header, "variant,label,task,shift,n,success,success_rate,success_low,success_high,grasp,grasp_rate,strict,mcnemar_p,"
+            "success_by_training_seed,bootstrap_low,bootstrap_high");
 }
 
 TEST_F(Report, OverlappingIntervalsAreNotBoldAndMissingCellsAreListed) {
@@ -84,6 +85,31 @@ TEST_F(Report, OverlappingIntervalsAreNotBoldAndMissingCellsAreListed) {
   EXPECT_EQ(summary.markdown.find("**50.0"), std::string::npos) << summary.markdown;
   EXPECT_NE(summary.markdown.find("**Missing cells**"), std::string::npos);
   EXPECT_NE(summary.markdown.find("weak/seed1"), std::string::npos);
+}
+
+// Seed 0 solves every episode and seed 1 none: the pooled Wilson interval is narrow
+// around 50%, the seed bootstrap spans everything from 0 to 100.
+TEST_F(Report, SeedTableGivesEachTrainingSeedAndABootstrapOverSeeds) {
+  json e = experiment(false);
+  e["training_seeds"] = {0, 1};
+  e["cells"] = json::array({{{"variant", "ref"}, {"training_seed", 0}, {"cell_key", "k1"}, {"file", "cells/ref0.json"}},
+                            {{"variant", "ref"}, {"training_seed", 1}, {"cell_key", "k2"}, {"file", "cells/ref1.json"}},
+                            {{"variant", "weak"}, {"training_seed", 0}, {"cell_key", "k3"}, {"file", "cells/weak.json"}}});
+  write("experiment.json", e);
+  write("cells/ref0.json", cell("ref", 24, 24));
+  write("cells/ref1.json", cell("ref", 0, 24));
+  write("cells/weak.json", cell("weak", 6, 24));
+  const ReportSummary summary = write_report(dir_, "test");
+  EXPECT_NE(summary.markdown.find("| Reference | 50.0 [36.4, 63.6] (48) |"), std::string::npos) << summary.markdown;
+  EXPECT_NE(summary.markdown.find("| Reference | 100.0 / 0.0 [0.0, 100.0] | 100.0 / 0.0 [0.0, 100.0] |"),
+            std::string::npos) << summary.markdown;
+  EXPECT_NE(summary.markdown.find("| Weak | 25.0 ["), std::string::npos) << summary.markdown;
+  std::ifstream in(dir_ / "report.json");
+  const json report = json::parse(in);
+  const json& seeds = report.at("data").at("counts").at(0).at("seeds");
+  EXPECT_EQ(seeds.at("by_training_seed").size(), 2u);
+  EXPECT_EQ(seeds.at("by_training_seed").at(1).at("success"), 0);
+  EXPECT_DOUBLE_EQ(seeds.at("bootstrap").at("high").get<double>(), 1.0);
 }
 
 TEST_F(Report, MissingExperimentFileIsNamed) {

@@ -82,5 +82,70 @@ TEST(McNemarExact, StaysFiniteForLargeCounts) {
   EXPECT_LT(p, 1e-8);
 }
 
+
+
+// Every training seed x configuration x noise seed of one stratum, solved as `solved` says.
+template <typename Solved>
+std::vector<GroupedOutcome> grid(std::int64_t stratum, int seeds, int configurations, int noise_seeds, Solved solved) {
+  std::vector<GroupedOutcome> out;
+  for (int s = 0; s < seeds; ++s) {
+    for (int c = 0; c < configurations; ++c) {
+      for (int n = 0; n < noise_seeds; ++n) out.push_back({stratum, s, c, static_cast<bool>(solved(s, c, n))});
+    }
+  }
+  return out;
+}
+
+TEST(GroupedBootstrap, AllSolvedAndNoneSolvedGiveDegenerateIntervals) {
+  const Interval all = grouped_bootstrap_interval(grid(0, 3, 24, 3, [](int, int, int) { return true; }));
+  EXPECT_DOUBLE_EQ(all.low, 1.0);
+  EXPECT_DOUBLE_EQ(all.high, 1.0);
+  const Interval none = grouped_bootstrap_interval(grid(0, 3, 24, 3, [](int, int, int) { return false; }));
+  EXPECT_DOUBLE_EQ(none.low, 0.0);
+  EXPECT_DOUBLE_EQ(none.high, 0.0);
+}
+
+// Half the episodes solved either way; only where the variation sits differs.
+TEST(GroupedBootstrap, DisagreeingTrainingSeedsWidenTheIntervalFarBeyondWilson) {
+  const auto outcomes = grid(0, 2, 24, 3, [](int s, int, int) { return s == 0; });
+  const Interval seeds = grouped_bootstrap_interval(outcomes);
+  const Interval wilson = wilson_interval(72, 144);
+  EXPECT_LT(seeds.low, 0.05);
+  EXPECT_GT(seeds.high, 0.95);
+  EXPECT_GT(wilson.low, 0.4);
+}
+
+TEST(GroupedBootstrap, ConfigurationsSolvedAllOrNothingAreWiderThanMixedOnes) {
+  const Interval clustered = grouped_bootstrap_interval(grid(0, 1, 24, 4, [](int, int c, int) { return c % 2 == 0; }));
+  const Interval mixed = grouped_bootstrap_interval(grid(0, 1, 24, 4, [](int, int, int n) { return n % 2 == 0; }));
+  EXPECT_GT(clustered.high - clustered.low, 0.25);
+  EXPECT_LE(clustered.low, 0.5);
+  EXPECT_GE(clustered.high, 0.5);
+  EXPECT_DOUBLE_EQ(mixed.low, 0.5);  // every configuration is half solved: nothing to resample
+  EXPECT_DOUBLE_EQ(mixed.high, 0.5);
+}
+
+TEST(GroupedBootstrap, StrataWeighEquallyWhateverTheirSize) {
+  auto outcomes = grid(0, 1, 4, 1, [](int, int, int) { return true; });
+  const auto other = grid(1, 1, 40, 3, [](int, int, int) { return false; });
+  outcomes.insert(outcomes.end(), other.begin(), other.end());
+  const Interval i = grouped_bootstrap_interval(outcomes);
+  EXPECT_DOUBLE_EQ(i.low, 0.5);
+  EXPECT_DOUBLE_EQ(i.high, 0.5);
+}
+
+TEST(GroupedBootstrap, IsDeterministicInItsSeed) {
+  const auto outcomes = grid(0, 3, 24, 3, [](int s, int c, int n) { return (s + c * 7 + n) % 3 == 0; });
+  const Interval a = grouped_bootstrap_interval(outcomes, 500, 11);
+  const Interval b = grouped_bootstrap_interval(outcomes, 500, 11);
+  EXPECT_EQ(a.low, b.low);
+  EXPECT_EQ(a.high, b.high);
+}
+
+TEST(GroupedBootstrap, RefusesNoOutcomesAndNoReplicates) {
+  EXPECT_THROW(grouped_bootstrap_interval({}), std::invalid_argument);
+  EXPECT_THROW(grouped_bootstrap_interval({{0, 0, 0, true}}, 0), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace gambench::host

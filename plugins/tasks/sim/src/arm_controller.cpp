@@ -24,8 +24,7 @@ ArmController::ArmController(World& world, ArticulatedBody& arm, ArmSpec spec)
 }
 
 double ArmController::finger_target(double gripper) const {
-  const double open = std::clamp(0.5 * (gripper + 1.0), 0.0, 1.0);
-  return spec_.finger_closed + open * (spec_.finger_open - spec_.finger_closed);
+  return gripper >= 0.0 ? spec_.finger_open : spec_.finger_closed;
 }
 
 ControlReport ArmController::apply(const Vec3d& position, const Vec3d& rotation, double gripper, int physics_steps) {

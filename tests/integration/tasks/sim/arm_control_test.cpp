@@ -58,6 +58,19 @@ TEST(ArmControl, NonFiniteTargetIsRefused) {
   }
 }
 
+// SimplerEnv's convention: the command's sign decides, so a small command still opens
+// or closes the fingers all the way.
+TEST(ArmControl, GripperCommandSignDecidesFullyOpenOrClosed) {
+  ArmScene scene(false);
+  const Vec3d above(0.3, 0.0, 0.15);
+  scene.move(above, ArmScene::top_down(0), -0.1, 4);
+  EXPECT_LT(scene.controller->gripper_state(), -0.95);
+  scene.move(above, ArmScene::top_down(0), 0.1, 4);
+  EXPECT_GT(scene.controller->gripper_state(), 0.95);
+  scene.move(above, ArmScene::top_down(0), 0.0, 4);
+  EXPECT_GT(scene.controller->gripper_state(), 0.95) << "a command of exactly 0 opens";
+}
+
 // Down over the block, close, lift: the block must come up with the gripper.
 struct PickOutcome {
   GraspState grasp;

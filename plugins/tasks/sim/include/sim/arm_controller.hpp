@@ -48,7 +48,9 @@ class ArmController final {
   const KinematicChain& chain() const { return chain_; }
 
   // One control period: solve IK for the target (position and rotation vector in the
-  // robot base frame; gripper 1 open, -1 closed), then run physics_steps physics steps.
+  // robot base frame), then run physics_steps physics steps. The gripper command's sign
+  // decides, as in SimplerEnv: >= 0 opens fully, < 0 closes; every policy is executed
+  // the same way, and none is judged on a half-closed average of the two.
   // Non-finite targets throw std::invalid_argument; unreachable targets are clamped
   // to the nearest pose IK finds, and the report says by how much.
   ControlReport apply(const Vec3d& position, const Vec3d& rotation, double gripper, int physics_steps);
