@@ -44,6 +44,7 @@ add_library(gambench_host STATIC
   src/core/plugin_registry.cpp
   src/core/png_file.cpp
   src/core/report.cpp
+  src/core/results_summary.cpp
   src/core/result_tables.cpp
   src/core/rollout.cpp
   src/core/row_differences.cpp

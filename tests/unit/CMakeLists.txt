@@ -8,6 +8,7 @@ add_executable(host_unit_tests
   host/demo_file_test.cpp
   host/speed_jitter_test.cpp
   host/report_test.cpp
+  host/results_summary_test.cpp
   host/training_progress_test.cpp
   host/job_progress_test.cpp
   host/slurm_executor_test.cpp)

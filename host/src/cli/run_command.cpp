@@ -13,6 +13,7 @@
 #include "core/experiment_run.hpp"
 #include "core/pipeline.hpp"
 #include "core/report.hpp"
+#include "core/results_summary.hpp"
 #include "core/result_tables.hpp"
 #include "core/run_metadata.hpp"
 #include "core/slurm_executor.hpp"
@@ -189,6 +190,14 @@ int run_report(const fs::path& results_dir) {
   return kExitOk;
 }
 
+int run_summary(const fs::path& results_root) {
+  const host::ResultsSummary summary =
+      host::write_results_summary(results_root, "gambench report --summary " + results_root.string());
+  std::cout << summary.markdown << "\nwrote " << (results_root / "README.md").string() << " from "
+            << summary.experiments << " experiment(s)\n";
+  return kExitOk;
+}
+
 void add_pipeline_options(CLI::App* command, PipelineOptions& o) {
   command->add_option("file", o.file, "experiment TOML file")->required()->check(CLI::ExistingFile);
   command->add_flag("--smoke", o.smoke, "the file's [smoke] scale: minutes, not hours");
@@ -254,10 +263,24 @@ void add_pipeline_commands(CLI::App& app, const GlobalOptions& options, Runner& 
     run = [&options, cell_options] { return run_single_cell(options, *cell_options); };
   });
 
-  auto report_dir = std::make_shared<fs::path>();
-  auto* report_command = app.add_subcommand("report", "rebuild an experiment's tables from its results directory");
-  report_command->add_option("results_dir", *report_dir, "e.g. results/ablation")->required();
-  report_command->callback([&run, report_dir] { run = [report_dir] { return run_report(*report_dir); }; });
+  struct ReportOptions {
+    fs::path dir;
+    bool summary = false;
+  };
+  auto report_options = std::make_shared<ReportOptions>();
+  auto* report_command = app.add_subcommand(
+      "report", "rebuild an experiment's tables from its results directory, or with --summary write the summary of "
+                "every experiment under a results folder");
+  report_command->add_option("results_dir", report_options->dir, "e.g. results/ablation (with --summary: results)")
+      ->required();
+  report_command->add_flag("--summary", report_options->summary,
+                           "write RESULTS_DIR/README.md: each experiment's question, size, rows and the paper's claims "
+                           "it tests, with p-values and verdicts");
+  report_command->callback([&run, report_options] {
+    run = [report_options] {
+      return report_options->summary ? run_summary(report_options->dir) : run_report(report_options->dir);
+    };
+  });
 }
 
 }  // namespace gambench::cli

@@ -13,6 +13,7 @@ ConfigSchema experiment_schema() {
   ConfigSchema schema;
   schema.add({"name", ValueKind::string, std::nullopt, {}, {}, {}, "experiment name, used for results/<name>/"});
   schema.string("title", "", "table caption");
+  schema.string("question", "", "what the table asks, in one sentence (for the results summary)");
   schema.add({"tasks", ValueKind::string_list, std::nullopt, {}, {}, {}, "task plugins, the table's columns"});
   schema.add({"reference", ValueKind::string, std::nullopt, {}, {}, {}, "variant id the other rows are tested against"});
   schema.choice("observation", "state", {"rgb", "state"}, "what policies observe");
@@ -53,6 +54,14 @@ ConfigSchema variant_schema() {
   return schema;
 }
 
+ConfigSchema claim_schema() {
+  ConfigSchema schema;
+  schema.add({"text", ValueKind::string, std::nullopt, {}, {}, {}, "the paper's claim, in words"});
+  schema.add({"better", ValueKind::string, std::nullopt, {}, {}, {}, "variant id the claim says solves more episodes"});
+  schema.add({"worse", ValueKind::string, std::nullopt, {}, {}, {}, "variant id it is compared with"});
+  return schema;
+}
+
 ConfigSchema limits_schema() {
   const TimeLimits defaults;
   ConfigSchema schema;
@@ -73,7 +82,7 @@ ConfigSchema slurm_schema() {
   return schema;
 }
 
-const std::vector<std::string> kTopLevelKeys = {"experiment", "data", "smoke", "limits", "slurm", "variant"};
+const std::vector<std::string> kTopLevelKeys = {"experiment", "data", "smoke", "limits", "slurm", "variant", "claim"};
 
 std::vector<std::string> names_of(const PluginRegistry& plugins, PluginKind kind) {
   std::vector<std::string> names;
@@ -158,6 +167,7 @@ Experiment load_experiment(const std::filesystem::path& path, const PluginRegist
   }
   experiment.name = meta.string("name");
   experiment.title = meta.string("title");
+  experiment.question = meta.string("question");
   experiment.tasks = meta.string_list("tasks");
   experiment.reference = meta.string("reference");
   if (meta.contains("observation")) experiment.observation = meta.string("observation");
@@ -266,6 +276,32 @@ Experiment load_experiment(const std::filesystem::path& path, const PluginRegist
       if (!smoke_keys_used.contains(key)) {
         diagnostics.push_back({location_of(*root.at_path("smoke.set").node()),
                                "[smoke] set '" + assignment + "': no variant's policy has the key '" + key + "'"});
+      }
+    }
+  }
+  auto check_variant_id = [&](const std::string& id, const toml::node& where, const std::string& what) {
+    if (ids.empty() || ids.contains(id)) return;
+    std::vector<std::string> known(ids.begin(), ids.end());
+    std::string message = what + " '" + id + "' is not a variant id";
+    if (auto guess = nearest(id, known)) message += " (did you mean '" + *guess + "'?)";
+    diagnostics.push_back({location_of(where), message});
+  };
+  if (const toml::node* claims_node = root.get("claim")) {
+    const toml::array* claims = claims_node->as_array();
+    if (claims == nullptr || !claims->is_array_of_tables()) {
+      diagnostics.push_back({location_of(*claims_node), "expected [[claim]] tables"});
+    } else {
+      for (const toml::node& element : *claims) {
+        const toml::table& table = *element.as_table();
+        const Config fields = validate_table(table, claim_schema(), location_of(table), "[[claim]]", diagnostics);
+        if (!fields.contains("text") || !fields.contains("better") || !fields.contains("worse")) continue;
+        ExperimentClaim claim{fields.string("text"), fields.string("better"), fields.string("worse")};
+        check_variant_id(claim.better, *table.get("better"), "[[claim]] better");
+        check_variant_id(claim.worse, *table.get("worse"), "[[claim]] worse");
+        if (claim.better == claim.worse) {
+          diagnostics.push_back({location_of(table), "[[claim]] compares '" + claim.better + "' with itself"});
+        }
+        experiment.claims.push_back(std::move(claim));
       }
     }
   }

@@ -31,11 +31,20 @@ struct SlurmSettings {
   std::vector<std::string> sbatch_args;  // passed to sbatch as they are
 };
 
+// A claim of the paper's that the table tests: the variant `better` solves more
+// episodes than `worse` (paired over the same episodes, all columns pooled).
+struct ExperimentClaim {
+  std::string text;  // as the paper states it, e.g. "SAF and ALP together beat neither"
+  std::string better, worse;  // variant ids
+};
+
 struct Experiment {
   std::filesystem::path source;
   bool smoke = false;
   std::string name;
   std::string title;
+  std::string question;  // what the table asks, for the results summary
+  std::vector<ExperimentClaim> claims;  // [[claim]]
   std::vector<std::string> tasks;
   std::string reference;    // variant id every other row is compared with
   std::string observation;  // "rgb" or "state"

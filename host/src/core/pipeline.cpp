@@ -205,8 +205,12 @@ nlohmann::json experiment_description(const PipelinePlan& plan) {
   }
   nlohmann::json demos = nlohmann::json::array();
   for (const auto& d : plan.demos) demos.push_back({{"key", d.key}, {"description", d.description}});
+  nlohmann::json claims = nlohmann::json::array();
+  for (const auto& c : e.claims) claims.push_back({{"text", c.text}, {"better", c.better}, {"worse", c.worse}});
   return {{"name", e.name},
           {"title", e.title},
+          {"question", e.question},
+          {"claims", claims},
           {"source", e.source.string()},
           {"smoke", e.smoke},
           {"tasks", e.tasks},

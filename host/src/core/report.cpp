@@ -19,14 +19,6 @@ namespace {
 using nlohmann::json;
 namespace fs = std::filesystem;
 
-json read_json(const fs::path& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path.string() + ": cannot be read");
-  json j = json::parse(in, nullptr, false);
-  if (j.is_discarded()) throw std::runtime_error(path.string() + ": not valid JSON");
-  return j;
-}
-
 struct Column {
   std::string task, shift, header;
 };
@@ -45,12 +37,6 @@ struct Row {
   double train_seconds = 0, eval_seconds = 0;
   int cells = 0;
 };
-
-std::string p_value(double p) {
-  char text[32];
-  std::snprintf(text, sizeof(text), p < 0.001 ? "%.1e" : "%.3f", p);
-  return text;
-}
 
 // Success (or grasp) table: the best row of a column is bold only where its Wilson
 // interval lies wholly above the runner-up's.
@@ -164,7 +150,7 @@ TextTable seed_table(const std::vector<Row>& rows, const std::vector<Column>& co
 ReportSummary write_report(const fs::path& results_dir, const std::string& command) {
   RunContext context;
   context.command = command;
-  const json experiment = read_json(results_dir / "experiment.json");
+  const json experiment = read_json_file(results_dir / "experiment.json");
   const std::vector<std::string> tasks = experiment.at("tasks");
   const std::vector<std::string> shifts = experiment.at("shifts");
   const bool nominal_only = shifts.size() == 1 && shifts[0] == "none";
@@ -201,7 +187,7 @@ ReportSummary write_report(const fs::path& results_dir, const std::string& comma
       continue;
     }
     ++summary.cells_found;
-    const json result = read_json(file);
+    const json result = read_json_file(file);
     const json& data = result.at("data");
     Row& row = rows.at(row_index.at(cell.at("variant")));
     const std::int64_t seed = cell.at("training_seed");
@@ -254,7 +240,7 @@ ReportSummary write_report(const fs::path& results_dir, const std::string& comma
       }
       const double p = mcnemar_exact_p(only_row, only_ref);
       p_values[r][c] = {{"p", p}, {"only_row", only_row}, {"only_reference", only_ref}, {"pairs", pairs}};
-      line.push_back(p_value(p) + " (" + std::to_string(only_row) + "/" + std::to_string(only_ref) + ")");
+      line.push_back(format_p_value(p) + " (" + std::to_string(only_row) + "/" + std::to_string(only_ref) + ")");
     }
     mcnemar.rows.push_back(line);
   }

@@ -1,6 +1,7 @@
 #include "core/result_tables.hpp"
 
 #include <cstdio>
+#include <fstream>
 #include <stdexcept>
 
 #include "core/atomic_file.hpp"
@@ -15,6 +16,20 @@ std::string format_rate_cell(std::int64_t successes, std::int64_t trials) {
   std::snprintf(buffer, sizeof(buffer), "%.1f [%.1f, %.1f] (%lld)", rate, 100.0 * interval.low,
                 100.0 * interval.high, static_cast<long long>(trials));
   return buffer;
+}
+
+std::string format_p_value(double p) {
+  char text[32];
+  std::snprintf(text, sizeof(text), p < 0.001 ? "%.1e" : "%.3f", p);
+  return text;
+}
+
+nlohmann::json read_json_file(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path.string() + ": cannot be read");
+  nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  if (j.is_discarded()) throw std::runtime_error(path.string() + ": not valid JSON");
+  return j;
 }
 
 std::string format_minutes(double seconds) {

@@ -16,6 +16,8 @@ namespace gambench::host {
 std::string format_rate_cell(std::int64_t successes, std::int64_t trials);
 // value with exactly `digits` decimals ("%.*f").
 std::string format_fixed(double value, int digits);
+// "0.012", or "1.9e-06" below 0.001: a p-value as the tables print it.
+std::string format_p_value(double p);
 // "12m05s": a duration for progress lines and footers.
 std::string format_minutes(double seconds);
 
@@ -28,6 +30,10 @@ struct TextTable {
 std::string render_markdown(const TextTable& table);
 // RFC 4180 CSV: fields with commas, quotes or newlines are quoted.
 std::string render_csv(const TextTable& table);
+
+// The JSON document in `path`; std::runtime_error naming the file if it cannot be read
+// or is not JSON.
+nlohmann::json read_json_file(const std::filesystem::path& path);
 
 // Writes {"context": ..., "data": ...} atomically.
 void write_json_result(const std::filesystem::path& path, const RunContext& context, const nlohmann::json& data);

@@ -123,6 +123,20 @@ TEST_F(ExperimentFile, ReferenceMustBeAVariant) {
             "F:4:13: reference 'fulll' is not a variant id (did you mean 'full'?)");
 }
 
+TEST_F(ExperimentFile, ClaimsAreReadAndTheirVariantsChecked) {
+  const std::string claim = "\n[[claim]]\ntext = \"the full objective helps\"\nbetter = \"full\"\nworse = \"no_vel\"\n";
+  const fs::path path = write(std::string(kValid) + claim);
+  const Experiment e = load_experiment(path, registry_, false, {});
+  ASSERT_EQ(e.claims.size(), 1u);
+  EXPECT_EQ(e.claims[0].text, "the full objective helps");
+  EXPECT_EQ(e.claims[0].better, "full");
+  EXPECT_EQ(e.claims[0].worse, "no_vel");
+  EXPECT_EQ(errors_of(std::string(kValid) + replace(claim, "worse = \"no_vel\"", "worse = \"no_vell\"")),
+            "F:30:9: [[claim]] worse 'no_vell' is not a variant id (did you mean 'no_vel'?)");
+  EXPECT_EQ(errors_of(std::string(kValid) + replace(claim, "worse = \"no_vel\"", "worse = \"full\"")),
+            "F:27:1: [[claim]] compares 'full' with itself");
+}
+
 TEST_F(ExperimentFile, DuplicateVariantIdIsRefused) {
   EXPECT_EQ(errors_of(replace(kValid, "id = \"no_vel\"", "id = \"full\"")), "F:23:6: duplicate variant id 'full'");
 }

@@ -1,0 +1,117 @@
+// The results summary: claims judged from fabricated experiments with known outcomes.
+#include "core/results_summary.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace gambench::host {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+class ResultsSummaryTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = fs::temp_directory_path() /
+            ("gambench_summary_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(root_);
+    fs::create_directories(root_);
+  }
+  void TearDown() override { fs::remove_all(root_); }
+
+  // An experiment with rows "strong" (solves the first `strong` of 24 configurations
+  // at every seed) and "weak" (the first `weak`), 2 training seeds x 2 noise seeds.
+  void write_experiment(const std::string& name, int strong, int weak, bool dirty) {
+    const fs::path dir = root_ / name;
+    fs::create_directories(dir);
+    json claims = json::array({{{"text", "strong beats weak"}, {"better", "strong"}, {"worse", "weak"}}});
+    json description = {{"name", name},
+                         {"title", "Table " + name},
+                         {"question", "Does strong beat weak?"},
+                         {"claims", claims},
+                         {"smoke", false},
+                         {"training_seeds", {0, 1}},
+                         {"noise_seeds", {0, 1}},
+                         {"demos_per_task", 50},
+                         {"rows", {{{"id", "strong"}, {"label", "Strong"}}, {{"id", "weak"}, {"label", "Weak"}}}},
+                         {"cells", json::array({1, 2, 3, 4})}};
+    std::ofstream(dir / "experiment.json") << description.dump();
+    std::ofstream episodes(dir / "episodes.jsonl");
+    for (const auto& [variant, solved] : {std::pair<std::string, int>{"strong", strong}, {"weak", weak}}) {
+      for (int seed = 0; seed < 2; ++seed) {
+        for (int noise = 0; noise < 2; ++noise) {
+          for (int index = 0; index < 24; ++index) {
+            episodes << json{{"variant", variant}, {"training_seed", seed}, {"task", "a"}, {"shift", "none"},
+                             {"seed", noise}, {"index", index}, {"success", index < solved}}.dump()
+                     << "\n";
+          }
+        }
+      }
+    }
+    json cells = json::array();
+    for (int i = 0; i < 4; ++i) cells.push_back({{"context", {{"git_commit", "abcdef0123"}, {"git_dirty", dirty}}}});
+    std::ofstream(dir / "report.json") << json{{"data", {{"cells", cells}}}}.dump();
+  }
+  fs::path root_;
+};
+
+TEST_F(ResultsSummaryTest, VerdictNeedsSignificanceAndADirection) {
+  EXPECT_EQ(claim_verdict(0.6, 0.4, 0.01), ClaimVerdict::agrees);
+  EXPECT_EQ(claim_verdict(0.4, 0.6, 0.01), ClaimVerdict::contradicts);
+  EXPECT_EQ(claim_verdict(0.6, 0.4, 0.2), ClaimVerdict::unresolved);
+  EXPECT_EQ(claim_verdict(0.5, 0.5, 0.0), ClaimVerdict::unresolved);
+}
+
+TEST_F(ResultsSummaryTest, EachExperimentsClaimIsJudgedFromItsEpisodes) {
+  write_experiment("agreeing", 20, 4, false);      // 16 configurations x 4 episodes for strong only
+  write_experiment("contradicting", 4, 20, true);  // the other way round
+  write_experiment("tied", 12, 12, false);
+  fs::create_directories(root_ / "not_an_experiment");
+  const ResultsSummary summary = write_results_summary(root_, "gambench report --summary R");
+  EXPECT_EQ(summary.experiments, 3);
+  const std::string& md = summary.markdown;
+  EXPECT_TRUE(fs::exists(root_ / "README.md"));
+  EXPECT_NE(md.find("## agreeing: Table agreeing"), std::string::npos) << md;
+  EXPECT_NE(md.find("**Question.** Does strong beat weak?"), std::string::npos) << md;
+  EXPECT_NE(md.find("| strong beats weak | Strong: 83.3 ["), std::string::npos) << md;
+  EXPECT_NE(md.find("(64/0) | agrees |"), std::string::npos) << md;
+  EXPECT_NE(md.find("(0/64) | contradicts |"), std::string::npos) << md;
+  EXPECT_NE(md.find("(0/0) | not resolved (p >= 0.05) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("from commit abcdef0 (dirty: not a publishable result)"), std::string::npos) << md;
+  EXPECT_NE(md.find("| [agreeing](agreeing/table.md) | Does strong beat weak? | 2 training seeds x 2 noise seeds, "
+                    "up to 96 episodes per row | 1 agree, 0 contradict, 0 not resolved |"),
+            std::string::npos)
+      << md;
+  EXPECT_EQ(md.find("not_an_experiment"), std::string::npos);
+  // Sorted by folder name.
+  EXPECT_LT(md.find("## agreeing"), md.find("## contradicting"));
+  EXPECT_LT(md.find("## contradicting"), md.find("## tied"));
+}
+
+TEST_F(ResultsSummaryTest, AFolderWithoutExperimentsIsAnErrorNamingIt) {
+  try {
+    write_results_summary(root_, "x");
+    FAIL() << "expected an error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(root_.string() + ": no experiment results in it"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_FALSE(fs::exists(root_ / "README.md"));
+}
+
+TEST_F(ResultsSummaryTest, AMalformedEpisodeLineIsNamedWithItsLine) {
+  write_experiment("broken", 10, 5, false);
+  std::ofstream(root_ / "broken" / "episodes.jsonl", std::ios::app) << "{not json\n";
+  try {
+    write_results_summary(root_, "x");
+    FAIL() << "expected an error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("episodes.jsonl:193: not an episode record"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace gambench::host
