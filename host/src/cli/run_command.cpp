@@ -104,11 +104,12 @@ std::string command_line(const PipelineOptions& o, const char* verb) {
   return text;
 }
 
-host::ChildInvocation invocation_of(const GlobalOptions& global, const PipelineOptions& options) {
+host::ChildInvocation invocation_of(const GlobalOptions& global, const PipelineOptions& options,
+                                   const host::PipelinePlan& plan) {
   host::ChildInvocation invocation;
   invocation.executable = self_executable();
   for (const auto& dir : global.plugin_dirs) invocation.plugin_dirs.push_back(fs::absolute(dir));
-  invocation.experiment_file = fs::absolute(options.file);
+  invocation.experiment_file = host::snapshot_experiment_file(options.file, plan.cache);
   invocation.scale_arguments = scale_arguments(options);
   return invocation;
 }
@@ -118,9 +119,9 @@ int run_pipeline(const GlobalOptions& global, const PipelineOptions& options) {
   host::PluginRegistry registry;
   const host::PipelinePlan plan = plan_of(global, options, registry);
   std::unique_ptr<host::PipelineExecutor> executor;
-  host::LocalExecutor local(invocation_of(global, options), options.jobs);
+  host::LocalExecutor local(invocation_of(global, options, plan), options.jobs);
   if (options.executor == "slurm") {
-    executor = std::make_unique<host::SlurmExecutor>(invocation_of(global, options), plan.experiment.slurm,
+    executor = std::make_unique<host::SlurmExecutor>(invocation_of(global, options, plan), plan.experiment.slurm,
                                                      options.detach);
   }
   // Demo sets can be collected here while the cells go to the cluster.

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <map>
 
+#include "core/atomic_file.hpp"
 #include "core/episode_journal.hpp"
 #include "core/episode_watch.hpp"
 #include "core/evaluation.hpp"
@@ -22,6 +23,16 @@ std::string content_key(const nlohmann::json& description) {
   char text[17];
   std::snprintf(text, sizeof(text), "%016llx", static_cast<unsigned long long>(hash));
   return text;
+}
+
+std::filesystem::path snapshot_experiment_file(const std::filesystem::path& file, const std::filesystem::path& cache) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw std::runtime_error(file.string() + ": cannot be read");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::filesystem::path copy = std::filesystem::absolute(cache / "experiments" /
+                                                               (file.stem().string() + "-" + content_key(text) + ".toml"));
+  if (!std::filesystem::exists(copy)) write_file_atomically(copy, text);
+  return copy;
 }
 
 PipelinePlan plan_pipeline(const Experiment& experiment, const PluginRegistry& plugins,

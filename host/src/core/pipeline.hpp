@@ -18,6 +18,12 @@ namespace gambench::host {
 // 16 hex digits of FNV-1a over the JSON's canonical text (keys sorted).
 std::string content_key(const nlohmann::json& description);
 
+// A copy of the experiment file in cache/experiments/, named by its content, for the
+// cells a run starts: a cell reads the file again, and a file edited while the run is
+// going (a new row, another seed) must not change the cells already planned, or make
+// them fail with keys an older binary cannot read. Returns the copy's absolute path.
+std::filesystem::path snapshot_experiment_file(const std::filesystem::path& file, const std::filesystem::path& cache);
+
 struct DemoSet {
   std::string task;
   std::string key;

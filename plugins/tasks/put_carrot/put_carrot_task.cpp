@@ -21,8 +21,8 @@ gambench::sim::PickPlaceDefinition put_carrot() {
   d.grid = gambench::sim::corner_pair_grid(d.name, {0.30, 0.0, 0.0}, 0.075, {M_PI, -M_PI / 2});
   d.source_yaws = {M_PI, -M_PI / 2};
   d.min_separation = 0.15;
-  d.strategies = {{"thick_end_left_low", 0.0, 0.07}, {"thick_end_right_low", M_PI, 0.07},
-                  {"thick_end_left_high", 0.0, 0.11}, {"thick_end_right_high", M_PI, 0.11}};
+  d.strategies = {{"approach_left_low", 1, 0.07}, {"approach_right_low", -1, 0.07},
+                  {"approach_left_high", 1, 0.11}, {"approach_right_high", -1, 0.11}};
   d.grasp_along = -0.015;
   d.grasp_height = 0.0;
   d.release_clearance = 0.004;  // set it down rather than drop it: it rolls

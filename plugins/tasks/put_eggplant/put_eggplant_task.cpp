@@ -43,8 +43,8 @@ gambench::sim::PickPlaceDefinition put_eggplant() {
   d.target_box = {kBasketX, kBasketY, kBasketX, kBasketY};
   d.min_separation = 0.0;
   d.source_yaws = {0.0, M_PI / 4, -M_PI / 4};
-  d.strategies = {{"middle_left_low", 0.0, 0.10}, {"middle_right_low", M_PI, 0.10},
-                  {"middle_left_high", 0.0, 0.14}, {"middle_right_high", M_PI, 0.14}};
+  d.strategies = {{"approach_left_low", 1, 0.10}, {"approach_right_low", -1, 0.10},
+                  {"approach_left_high", 1, 0.14}, {"approach_right_high", -1, 0.14}};
   d.grasp_height = 0.002;
   d.speed_min = 0.7;
   d.speed_max = 1.2;

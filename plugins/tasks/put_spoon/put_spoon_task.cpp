@@ -18,9 +18,9 @@ gambench::sim::PickPlaceDefinition put_spoon() {
   d.gap_limit = 0.02;
   d.grid = gambench::sim::corner_pair_grid(d.name, {0.30, 0.0, 0.0}, 0.075, {0.0, M_PI / 2});
   d.source_yaws = {0.0, M_PI / 2};
-  // Across the handle from either side, lifting low or high.
-  d.strategies = {{"handle_left_low", 0.0, 0.06}, {"handle_right_low", M_PI, 0.06},
-                  {"handle_left_high", 0.0, 0.10}, {"handle_right_high", M_PI, 0.10}};
+  // Across the handle, swinging out to the left or the right, lifting low or high.
+  d.strategies = {{"approach_left_low", 1, 0.06}, {"approach_right_low", -1, 0.06},
+                  {"approach_left_high", 1, 0.10}, {"approach_right_high", -1, 0.10}};
   d.grasp_along = -0.015;
   d.grasp_height = 0.008;
   return d;

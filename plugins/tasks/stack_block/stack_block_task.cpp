@@ -26,9 +26,11 @@ gambench::sim::PickPlaceDefinition stack_block() {
   d.grid.insert(d.grid.end(), wide.begin(), wide.end());
   d.min_separation = 0.08;
   d.source_yaws = {0.0};
-  // A cube can be taken across either pair of faces.
-  d.strategies = {{"faces_x_low", 0.0, 0.06}, {"faces_y_low", M_PI / 2, 0.06},
-                  {"faces_x_high", 0.0, 0.10}, {"faces_y_high", M_PI / 2, 0.10}};
+  // A cube is the same grasp across either pair of faces: the expert takes the pair
+  // nearest the gripper's heading.
+  d.grasp_symmetry = M_PI / 2;
+  d.strategies = {{"approach_left_low", 1, 0.06}, {"approach_right_low", -1, 0.06},
+                  {"approach_left_high", 1, 0.10}, {"approach_right_high", -1, 0.10}};
   d.grasp_height = 0.003;
   d.release_clearance = 0.0;  // the block sits ~2.5 mm above the grasp point: a short, gentle drop
   return d;

@@ -124,5 +124,28 @@ TEST_F(PipelinePlanning, MissingWorkComesFromTheCacheAndChildrenRepeatTheScale) 
   fs::remove_all(cache);
 }
 
+// A run's cells read the copy, so editing the file mid-run changes nothing planned.
+TEST(ExperimentSnapshot, CopyIsKeyedByContentAndOutlivesEditsOfTheOriginal) {
+  const fs::path dir = fs::temp_directory_path() / ("gambench_snapshot_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path file = dir / "table.toml";
+  std::ofstream(file) << experiment_text("", "[0]");
+  const fs::path first = snapshot_experiment_file(file, dir / "cache");
+  EXPECT_TRUE(first.is_absolute());
+  EXPECT_EQ(first.parent_path(), fs::absolute(dir / "cache" / "experiments"));
+  EXPECT_EQ(first.filename().string().rfind("table-", 0), 0u) << first;
+  EXPECT_EQ(snapshot_experiment_file(file, dir / "cache"), first);  // same content, same copy
+
+  std::ofstream(file) << experiment_text("", "[0, 1]");
+  const fs::path second = snapshot_experiment_file(file, dir / "cache");
+  EXPECT_NE(second, first);
+  std::ifstream in(first);
+  const std::string kept((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(kept, experiment_text("", "[0]"));
+  EXPECT_THROW(snapshot_experiment_file(dir / "missing.toml", dir / "cache"), std::runtime_error);
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace gambench::host

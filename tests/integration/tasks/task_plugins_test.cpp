@@ -1,6 +1,7 @@
 // The four task plugins as the host loads them: their grids, their experts.
 #include <gtest/gtest.h>
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -72,6 +73,65 @@ TEST_P(TaskPlugins, ExpertVariesStrategyAndSpeedWithItsSeed) {
   }
   EXPECT_GE(strategies.size(), 2u);
   EXPECT_GE(speeds.size(), 10u);
+}
+
+// What tells one expert strategy from another, read off its actions: the grasp's wrist
+// rotation, the farthest the approach swings sideways of the straight line from the
+// start to the grasp (signed, + left), and the carrying height after the close.
+struct StrategyTrace {
+  Vec3 grasp_rotation{};
+  double approach_swing = 0, carry_height = 0;
+};
+
+StrategyTrace trace_of(const Demo& demo) {
+  StrategyTrace trace;
+  const auto& start = demo.observations.at(0).proprio.end_effector.position;
+  std::size_t close = 0;
+  while (close < demo.actions.size() && demo.actions[close].gripper > 0) ++close;
+  if (close == demo.actions.size()) throw std::runtime_error("the expert never closed the gripper");
+  trace.grasp_rotation = demo.actions[close].rotation;
+  const auto& grasp = demo.actions[close].position;
+  const double dx = grasp[0] - start[0], dy = grasp[1] - start[1], length = std::hypot(dx, dy);
+  for (std::size_t i = 0; i < close; ++i) {
+    const double side = (-(demo.actions[i].position[0] - start[0]) * dy + (demo.actions[i].position[1] - start[1]) * dx) / length;
+    if (std::abs(side) > std::abs(trace.approach_swing)) trace.approach_swing = side;
+  }
+  for (std::size_t i = close; i < demo.actions.size(); ++i) {
+    trace.carry_height = std::max(trace.carry_height, demo.actions[i].position[2]);
+  }
+  return trace;
+}
+
+// A parallel-jaw gripper turned by pi (a cube's faces turned by pi/2) is the same
+// grasp: strategies must differ in the path, and all grasp at one wrist rotation.
+TEST_P(TaskPlugins, StrategiesDifferInPathNotInASymmetricWristTurn) {
+  auto task = make_task(registry_, GetParam(), {});
+  for (std::size_t episode : {std::size_t{0}, std::size_t{13}}) {
+    const EpisodeSpec spec = task->episodes()[episode];
+    std::map<std::string, StrategyTrace> traces;
+    for (std::uint64_t seed = 0; seed < 40 && traces.size() < 4; ++seed) {
+      Demo demo;
+      run_expert_episode(*task, spec, seed, &demo);
+      traces.emplace(demo.strategy, trace_of(demo));
+    }
+    ASSERT_GE(traces.size(), 2u) << GetParam();
+    const StrategyTrace& first = traces.begin()->second;
+    for (const auto& [name, trace] : traces) {
+      for (std::size_t k = 0; k < 3; ++k) {
+        EXPECT_NEAR(trace.grasp_rotation[k], first.grasp_rotation[k], 1e-6)
+            << GetParam() << " episode " << episode << ": " << name << " grasps at another wrist rotation";
+      }
+      for (const auto& [other_name, other] : traces) {
+        if (other_name <= name) continue;
+        const bool other_side = std::abs(trace.approach_swing - other.approach_swing) > 0.04;
+        const bool other_height = std::abs(trace.carry_height - other.carry_height) > 0.03;
+        EXPECT_TRUE(other_side || other_height)
+            << GetParam() << " episode " << episode << ": " << name << " and " << other_name
+            << " take the same path (swing " << trace.approach_swing << " and " << other.approach_swing
+            << " m, carry height " << trace.carry_height << " and " << other.carry_height << " m)";
+      }
+    }
+  }
 }
 
 // Demonstrations are drawn by random_episode(); a grid position on the edge of (or

@@ -37,6 +37,13 @@ double yaw_of(const Pose& pose) {
   return std::atan2(r(1, 0), r(0, 0));
 }
 
+// The yaw of top_down(yaw) nearest a gripper pose: from its y axis (the fingers'
+// closing direction), which stays horizontal when the tool's x axis points down.
+double gripper_yaw(const Pose& pose) {
+  const Mat3d r = from_pose(pose).linear();
+  return std::atan2(-r(0, 1), r(1, 1));
+}
+
 struct Aabb {
   Vec3d min, max;
 };
@@ -113,13 +120,22 @@ class PickPlaceExpert final : public Expert {
     const double place_z = task_.target_support_height() + d.source_rest_z + d.grasp_height + d.release_clearance;
     const Vec3d grasp_offset = source_frame.linear() * Vec3d(d.grasp_along, 0, 0);
     const Vec3d place(target.position[0] + grasp_offset.x(), target.position[1] + grasp_offset.y(), place_z);
-    const double yaw = wrap_angle(source_yaw + strategy_.grasp_yaw_offset);
+    const double start_yaw = gripper_yaw(observation.proprio.end_effector);
+    const double yaw = nearest_equivalent_yaw(source_yaw + d.grasp_yaw_offset, d.grasp_symmetry, start_yaw);
     const double lift = strategy_.lift_height;
     const Vec3d start(observation.proprio.end_effector.position[0], observation.proprio.end_effector.position[1],
                       observation.proprio.end_effector.position[2]);
-    const double start_yaw = yaw_of(observation.proprio.end_effector);
+    // The via-point: halfway to the point above the grasp, moved sideways.
+    const Vec3d above_grasp = grasp + Vec3d(0, 0, lift);
+    Vec3d along = above_grasp - start;
+    along.z() = 0;
+    const Vec3d left = along.norm() > 1e-6 ? Vec3d(-along.y(), along.x(), 0).normalized() : Vec3d(0, 1, 0);
+    Vec3d via = 0.5 * (start + above_grasp) + strategy_.approach_side * d.approach_offset * left;
+    via.z() = above_grasp.z();
+    const double via_yaw = start_yaw + 0.5 * wrap_angle(yaw - start_yaw);
     plan_ = {{start, start_yaw, 1, 0},
-             {grasp + Vec3d(0, 0, lift), yaw, 1, 1.6},
+             {via, via_yaw, 1, 0.8},
+             {above_grasp, yaw, 1, 0.8},
              {grasp, yaw, 1, 1.0},
              {grasp, yaw, -1, 0.6},
              {grasp + Vec3d(0, 0, lift), yaw, -1, 0.8},
@@ -160,6 +176,13 @@ class PickPlaceExpert final : public Expert {
 };
 
 }  // namespace
+
+double nearest_equivalent_yaw(double yaw, double period, double reference) {
+  if (!(period > 0)) throw std::invalid_argument("nearest_equivalent_yaw: the period must be positive");
+  const double turns = std::round(wrap_angle(reference - yaw) / period);
+  return wrap_angle(yaw + turns * period);
+}
+
 
 double parameter(const EpisodeSpec& spec, const std::string& name) {
   for (const auto& p : spec.parameters) {

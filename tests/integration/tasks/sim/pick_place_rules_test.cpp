@@ -20,7 +20,7 @@ PickPlaceDefinition blocks() {
   d.exclusive_contact = true;
   d.grid = corner_pair_grid(d.name, {0.30, 0.0, 0.0}, 0.05, {0.0});
   d.source_yaws = {0.0};
-  d.strategies = {{"faces_x", 0.0, 0.08}};
+  d.strategies = {{"straight", 0, 0.08}};
   d.grasp_height = 0.003;
   d.release_clearance = 0.0;
   return d;

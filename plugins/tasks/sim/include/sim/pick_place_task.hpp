@@ -4,6 +4,7 @@
 // plugin supplies only a PickPlaceDefinition.
 #pragma once
 
+#include <cmath>
 #include <gambench/task.hpp>
 #include <memory>
 #include <optional>
@@ -16,13 +17,19 @@
 
 namespace gambench::sim {
 
+// What an operator would recognise as a different way of doing the task: the side the
+// arm swings out to on its way to the grasp, and how high it carries the object. The
+// wrist yaw is not a strategy: every strategy grasps at the same yaw, the one of the
+// equivalent grasps nearest the gripper's heading (see nearest_equivalent_yaw).
 struct ExpertStrategy {
   std::string name;
-  // Gripper yaw relative to the source's yaw. The fingers close along the tool's y
-  // axis, which at offset 0 (or pi) is across the source's x axis (its length).
-  double grasp_yaw_offset = 0;
-  double lift_height = 0.08;    // metres above grasp and place heights while moving
+  int approach_side = 0;      // +1: via a point to the left of the straight approach, -1 right, 0 straight
+  double lift_height = 0.08;  // metres above grasp and place heights while moving
 };
+
+// Of the yaws `yaw + k * period`, the one nearest `reference`, in (-pi, pi]. A
+// parallel-jaw gripper grasps the same way turned by pi, a cube also turned by pi/2.
+double nearest_equivalent_yaw(double yaw, double period, double reference);
 
 struct PickPlaceDefinition {
   std::string name, instruction;
@@ -43,6 +50,12 @@ struct PickPlaceDefinition {
   double min_separation = 0.12;
   std::vector<double> source_yaws;  // random episodes pick one, plus jitter
   std::vector<ExpertStrategy> strategies;
+  // Gripper yaw at the grasp relative to the source's yaw, up to grasp_symmetry. The
+  // fingers close along the tool's y axis, which at offset 0 is across the source's x
+  // axis (its length).
+  double grasp_yaw_offset = 0;
+  double grasp_symmetry = M_PI;  // yaw turns after which the grasp is the same grasp
+  double approach_offset = 0.06;  // metres from the straight approach to the via-point
   double grasp_height = 0.0;  // tool centre above the source frame at the grasp
   double grasp_along = 0.0;   // grasp point along the source's x axis
   double release_clearance = 0.012;  // source bottom above its support when released
