@@ -28,7 +28,6 @@ add_custom_target(gambench_git_info
 # The host core: everything but main(), linked by the executable and the tests.
 # Never links Bullet or libtorch.
 add_library(gambench_host STATIC
-  src/core/atomic_file.cpp
   src/core/config_loader.cpp
   src/core/demo_file.cpp
   src/core/episode_journal.cpp
@@ -43,6 +42,7 @@ add_library(gambench_host STATIC
   src/core/pipeline_executor.cpp
   src/core/plugin_registry.cpp
   src/core/png_file.cpp
+  src/core/open_loop.cpp
   src/core/report.cpp
   src/core/results_summary.cpp
   src/core/result_tables.cpp

@@ -32,17 +32,20 @@ for f in table.csv episodes.jsonl report.json experiment.json; do
 done
 grep -q "SMOKE RUN" "$table" || { echo "table does not say it is a smoke run"; exit 1; }
 
-# Structure: header with the four tasks and Average, five rows, every cell with n > 0.
+# Structure: header with the four tasks and Average, one row per variant of the file,
+# each labelled as the file labels it, every cell with n > 0.
+variants="$(grep -c '^\[\[variant\]\]' "$experiment")"
 header="$(grep -m1 '^| Variant |' "$table")"
 [ "$header" = "| Variant | put_spoon | put_carrot | stack_block | put_eggplant | Average |" ] ||
   { echo "unexpected header: $header"; exit 1; }
 rows="$(awk '/^\| Variant \|/{n++} n==1 && /^\| /' "$table" | grep -v -e '^| Variant' -e '^| ---')"
-[ "$(echo "$rows" | wc -l)" = 5 ] || { echo "expected 5 rows:"; echo "$rows"; exit 1; }
-for label in "GAM (SAF + ALP)" "w/o SAF" "w/o ALP" "w/o SAF, w/o ALP" "Raw regression"; do
+[ "$(echo "$rows" | wc -l)" = "$variants" ] || { echo "expected $variants rows:"; echo "$rows"; exit 1; }
+while IFS= read -r label; do
   echo "$rows" | grep -qF "| $label |" || { echo "row $label missing"; exit 1; }
-done
+done < <(sed -n 's/^label = "\(.*\)"$/\1/p' "$experiment")
 if echo "$rows" | grep -qE '\((0)\)|missing'; then echo "a cell has n = 0:"; echo "$rows"; exit 1; fi
-[ "$(echo "$rows" | grep -oE '\([0-9]+\)' | wc -l)" = 25 ] || { echo "expected 25 cells with a trial count"; exit 1; }
+[ "$(echo "$rows" | grep -oE '\([0-9]+\)' | wc -l)" = "$((variants * 5))" ] ||
+  { echo "expected $((variants * 5)) cells with a trial count"; exit 1; }
 grep -q "Paired exact McNemar" "$table" || { echo "no McNemar table"; exit 1; }
 
 # Second call: every cell comes from the cache, nothing is trained or collected; a
@@ -50,11 +53,11 @@ grep -q "Paired exact McNemar" "$table" || { echo "no McNemar table"; exit 1; }
 echo '{}' > "$work/results/ablation-smoke/cells/gam-s9-0000000000000000.json"
 "$gambench" run "$experiment" --smoke --jobs 2 --cache "$work/cache" --results "$work/results" \
   > "$work/second.out" 2> "$work/second.err"
-grep -q "5/5 cells already finished (cache)" "$work/second.err" || { cat "$work/second.err"; exit 1; }
+grep -q "$variants/$variants cells already finished (cache)" "$work/second.err" || { cat "$work/second.err"; exit 1; }
 if grep -q "collecting" "$work/second.err"; then echo "second run collected demos again"; exit 1; fi
 cmp <(sed '/^Commit/d' "$table") <(sed '/^Commit/d' "$work/results/ablation-smoke/table.md")
 [ ! -e "$work/results/ablation-smoke/cells/gam-s9-0000000000000000.json" ] || { echo "a stale cell stayed"; exit 1; }
-[ "$(ls "$work/results/ablation-smoke/cells" | wc -l)" = 5 ] || { echo "expected the 5 planned cells"; exit 1; }
+[ "$(ls "$work/results/ablation-smoke/cells" | wc -l)" = "$variants" ] || { echo "expected the $variants planned cells"; exit 1; }
 
 # report rebuilds the same table from the results directory alone.
 cp "$table" "$work/table.before"

@@ -6,9 +6,9 @@ add_executable(host_unit_tests
   host/fingerprint_test.cpp
   host/png_file_test.cpp
   host/demo_file_test.cpp
-  host/speed_jitter_test.cpp
   host/report_test.cpp
   host/results_summary_test.cpp
+  host/open_loop_test.cpp
   host/training_progress_test.cpp
   host/job_progress_test.cpp
   host/slurm_executor_test.cpp)
@@ -18,6 +18,7 @@ gtest_discover_tests(host_unit_tests PROPERTIES LABELS unit)
 
 add_executable(policy_core_unit_tests
   policies/core/rotation_test.cpp
+  policies/core/speed_jitter_test.cpp
   policies/core/saf_test.cpp
   policies/core/alp_test.cpp
   policies/core/anchor_test.cpp

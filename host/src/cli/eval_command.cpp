@@ -14,6 +14,9 @@
 #include "core/episode_journal.hpp"
 #include "core/episode_watch.hpp"
 #include "core/evaluation.hpp"
+#include "core/open_loop.hpp"
+#include <gambench/atomic_write.hpp>
+
 #include "core/output_paths.hpp"
 #include "core/result_tables.hpp"
 #include "core/training_run.hpp"
@@ -82,7 +85,7 @@ class TraceWriter final {
   void finish() {
     stream_.close();
     if (!stream_) throw std::runtime_error("--trace: writing " + partial_.string() + " failed");
-    host::rename_into_place(partial_, path_);
+    rename_into_place(partial_, path_);
   }
 
  private:
@@ -90,88 +93,35 @@ class TraceWriter final {
   std::ofstream stream_;
 };
 
-// Rotation angle between two rotation vectors, in degrees.
-double angle_between(const Vec3& a, const Vec3& b) {
-  auto matrix = [](const Vec3& r) {
-    const double angle = std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
-    std::array<double, 9> m{1, 0, 0, 0, 1, 0, 0, 0, 1};
-    if (angle < 1e-12) return m;
-    const double x = r[0] / angle, y = r[1] / angle, z = r[2] / angle, c = std::cos(angle), s = std::sin(angle),
-                 t = 1 - c;
-    return std::array<double, 9>{t * x * x + c,     t * x * y - s * z, t * x * z + s * y,
-                                 t * x * y + s * z, t * y * y + c,     t * y * z - s * x,
-                                 t * x * z - s * y, t * y * z + s * x, t * z * z + c};
-  };
-  const auto ma = matrix(a), mb = matrix(b);
-  double trace = 0;  // trace(A^T B)
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) trace += ma[3 * j + i] * mb[3 * j + i];
-  }
-  return std::acos(std::clamp((trace - 1) / 2, -1.0, 1.0)) * 180.0 / M_PI;
+// The mean errors of a group of compared actions as a table row.
+std::vector<std::string> error_row(std::string label, const host::OpenLoopErrors& e) {
+  return {std::move(label), std::to_string(e.count), host::format_fixed(100.0 * e.mean_position(), 2),
+          host::format_fixed(e.mean_rotation(), 2), host::format_fixed(e.mean_gripper(), 2)};
 }
 
-// Open-loop errors of one group of executed actions.
-struct OpenLoopErrors {
-  double position = 0, rotation = 0, gripper = 0;
-  std::int64_t count = 0;
-
-  void add(const Action& predicted, const Action& demonstrated) {
-    position += std::sqrt(std::pow(predicted.position[0] - demonstrated.position[0], 2) +
-                          std::pow(predicted.position[1] - demonstrated.position[1], 2) +
-                          std::pow(predicted.position[2] - demonstrated.position[2], 2));
-    rotation += angle_between(predicted.rotation, demonstrated.rotation);
-    gripper += std::abs(predicted.gripper - demonstrated.gripper);
-    ++count;
-  }
-  std::vector<std::string> row(std::string label) const {
-    const auto mean = [&](double sum, double scale) { return host::format_fixed(scale * sum / static_cast<double>(count), 2); };
-    return {std::move(label), std::to_string(count), mean(position, 100.0), mean(rotation, 1.0), mean(gripper, 1.0)};
-  }
-};
-
-// Open loop on the demos: the policy acts on each demo's recorded observations every
-// execute-steps and its executed actions are compared with the demo's. The table splits
-// the errors by the step the chunk starts at, since the first chunks, taken from the
-// initial scene, decide where a closed-loop rollout goes.
 int offline(Policy& policy, const EvalOptions& eval) {
   const Dataset data = host::read_demo_file(eval.offline);
-  OpenLoopErrors all;
-  std::vector<OpenLoopErrors> by_start;  // indexed by replan number
   std::optional<TraceWriter> trace;
   if (!eval.trace.empty()) trace.emplace(eval.trace);
-  for (std::size_t d = 0; d < data.demos.size(); ++d) {
-    const auto& demo = data.demos[d];
-    policy.reset({demo.task, demo.instruction, demo.spec.seed, demo.control_hz, 0});
-    std::size_t replan = 0;
-    for (std::size_t t = 0; t < demo.observations.size();) {
-      const ActionChunk chunk = policy.act(demo.observations[t]);
-      if (chunk.empty()) throw std::runtime_error("policy '" + eval.policy + "' returned an empty chunk");
-      if (by_start.size() <= replan) by_start.resize(replan + 1);
-      for (std::size_t i = 0; i < chunk.size() && t + i < demo.actions.size(); ++i) {
-        all.add(chunk[i], demo.actions[t + i]);
-        by_start[replan].add(chunk[i], demo.actions[t + i]);
-        if (trace) {
-          const host::PolicyStep step{static_cast<int>(t + i), static_cast<int>(replan), i, &demo.observations[t],
-                                      &chunk[i]};
-          trace->write(d, demo.spec, step, &demo.actions[t + i]);
-        }
-      }
-      t += chunk.size();
-      ++replan;
-    }
+  host::OpenLoopObserver observer;
+  if (trace) {
+    observer = [&trace](std::size_t demo, const EpisodeSpec& spec, const host::PolicyStep& step,
+                        const Action& demonstrated) { trace->write(demo, spec, step, &demonstrated); };
   }
-  if (all.count == 0) throw std::runtime_error(eval.offline.string() + ": no demonstration steps");
+  const host::OpenLoopResult result = host::evaluate_open_loop(policy, eval.policy, data, observer);
+  if (result.all.count == 0) throw std::runtime_error(eval.offline.string() + ": no demonstration steps");
   if (trace) trace->finish();
+  const host::OpenLoopErrors& all = result.all;
   std::cout << "Policy '" << eval.policy << "' open loop on " << data.demos.size() << " demos of "
             << eval.offline.string() << " (" << all.count << " actions): mean position error "
-            << host::format_fixed(100.0 * all.position / static_cast<double>(all.count), 2) << " cm, rotation error "
-            << host::format_fixed(all.rotation / static_cast<double>(all.count), 2) << " deg, gripper error "
-            << host::format_fixed(all.gripper / static_cast<double>(all.count), 3) << "\n";
+            << host::format_fixed(100.0 * all.mean_position(), 2) << " cm, rotation error "
+            << host::format_fixed(all.mean_rotation(), 2) << " deg, gripper error "
+            << host::format_fixed(all.mean_gripper(), 3) << "\n";
   TextColumns table({"CHUNK", "ACTIONS", "POSITION cm", "ROTATION deg", "GRIPPER"});
-  for (std::size_t replan = 0; replan < by_start.size(); ++replan) {
-    if (by_start[replan].count > 0) table.add(by_start[replan].row(std::to_string(replan)));
+  for (std::size_t replan = 0; replan < result.by_start.size(); ++replan) {
+    if (result.by_start[replan].count > 0) table.add(error_row(std::to_string(replan), result.by_start[replan]));
   }
-  table.add(all.row("all"));
+  table.add(error_row("all", all));
   std::cout << table.render();
   return kExitOk;
 }

@@ -8,7 +8,7 @@
 #include <sstream>
 #include <unistd.h>
 
-#include "core/output_paths.hpp"
+#include <gambench/atomic_write.hpp>
 
 namespace gambench::host {
 namespace {
@@ -151,7 +151,7 @@ EpisodeSpec episode_spec_from_json(const std::string& text) {
 void write_demo_file(const std::filesystem::path& path, const DemoFileInfo& info, const Dataset& dataset) {
   H5::Exception::dontPrint();
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
-  const std::string temporary = path.string() + ".tmp." + std::to_string(::getpid());
+  const std::string temporary = temporary_path_for(path).string();
   try {
     H5::H5File file(temporary, H5F_ACC_TRUNC);
     H5::Group data = file.createGroup("/data");

@@ -6,7 +6,7 @@
 #include <iostream>
 #include <set>
 
-#include "core/atomic_file.hpp"
+#include <gambench/atomic_write.hpp>
 #include "core/job_pool.hpp"
 #include "core/run_metadata.hpp"
 

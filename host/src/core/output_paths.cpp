@@ -107,13 +107,4 @@ void check_output_path(const fs::path& out, OutputKind kind, const std::vector<f
   fs::remove(probe, ec);
 }
 
-void rename_into_place(const fs::path& from, const fs::path& to) {
-  std::error_code ec;
-  fs::rename(from, to, ec);
-  if (!ec) return;
-  std::error_code ignored;
-  fs::remove_all(from, ignored);
-  throw std::runtime_error("cannot move " + from.string() + " to " + to.string() + ": " + ec.message());
-}
-
 }  // namespace gambench::host

@@ -25,7 +25,4 @@ enum class OutputKind {
 void check_output_path(const std::filesystem::path& out, OutputKind kind,
                        const std::vector<std::filesystem::path>& inputs, bool force, const std::string& option);
 
-// Renames `from` to `to`; on failure removes `from` (a temporary) and throws naming both.
-void rename_into_place(const std::filesystem::path& from, const std::filesystem::path& to);
-
 }  // namespace gambench::host

@@ -6,7 +6,7 @@
 #include <iostream>
 #include <map>
 
-#include "core/atomic_file.hpp"
+#include <gambench/atomic_write.hpp>
 #include "core/episode_journal.hpp"
 #include "core/episode_watch.hpp"
 #include "core/evaluation.hpp"

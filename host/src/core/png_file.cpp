@@ -4,7 +4,7 @@
 #include <png.h>
 #include <stdexcept>
 
-#include "core/output_paths.hpp"
+#include <gambench/atomic_write.hpp>
 
 namespace gambench::host {
 
@@ -13,7 +13,7 @@ void write_png(const std::filesystem::path& file, const Image& image) {
       image.rgb.size() != static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 3) {
     throw std::invalid_argument("write_png: " + file.string() + ": image has no pixels or the wrong size");
   }
-  const std::string temporary = file.string() + ".tmp";
+  const std::string temporary = temporary_path_for(file).string();
   FILE* out = std::fopen(temporary.c_str(), "wb");
   if (out == nullptr) throw std::runtime_error("write_png: cannot write " + file.string());
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);

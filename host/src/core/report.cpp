@@ -8,7 +8,7 @@
 #include <sstream>
 #include <tuple>
 
-#include "core/atomic_file.hpp"
+#include <gambench/atomic_write.hpp>
 #include "core/result_tables.hpp"
 #include "core/run_metadata.hpp"
 #include "core/statistics.hpp"

@@ -4,7 +4,7 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "core/atomic_file.hpp"
+#include <gambench/atomic_write.hpp>
 #include "core/statistics.hpp"
 
 namespace gambench::host {

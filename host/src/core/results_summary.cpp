@@ -9,7 +9,7 @@
 #include <tuple>
 #include <vector>
 
-#include "core/atomic_file.hpp"
+#include <gambench/atomic_write.hpp>
 #include "core/result_tables.hpp"
 #include "core/statistics.hpp"
 

@@ -9,7 +9,7 @@
 #include <thread>
 #include <unistd.h>
 
-#include "core/atomic_file.hpp"
+#include <gambench/atomic_write.hpp>
 #include "core/file_lock.hpp"
 #include "core/run_metadata.hpp"
 #include "core/subprocess.hpp"

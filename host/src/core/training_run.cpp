@@ -6,7 +6,8 @@
 #include <iostream>
 #include <unistd.h>
 
-#include "core/atomic_file.hpp"
+#include <gambench/atomic_write.hpp>
+
 #include "core/config_loader.hpp"
 #include "core/demo_file.hpp"
 #include "core/output_paths.hpp"
@@ -91,7 +92,7 @@ TrainedCheckpoint train_checkpoint(const PluginRegistry& plugins, const std::str
   } catch (const std::exception& e) {
     throw std::runtime_error(subject + " train() failed: " + e.what());
   }
-  const std::filesystem::path temporary = out.string() + ".tmp" + std::to_string(::getpid());
+  const std::filesystem::path temporary = temporary_path_for(out);
   std::filesystem::remove_all(temporary);
   std::filesystem::create_directories(temporary);
   try {

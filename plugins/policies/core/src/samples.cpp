@@ -6,7 +6,7 @@
 #include <cmath>
 #include <deque>
 #include <cstring>
-#include <gambench/speed_jitter.hpp>
+#include "policy_core/speed_jitter.hpp"
 #include <stdexcept>
 
 #include "policy_core/rotation.hpp"

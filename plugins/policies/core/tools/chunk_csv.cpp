@@ -1,5 +1,7 @@
 #include "chunk_csv.hpp"
 
+#include <gambench/atomic_write.hpp>
+
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -114,19 +116,7 @@ void write_chunk_csv(const std::filesystem::path& path, const ChunkFile& file) {
     for (std::size_t i = 0; i < waypoint.size(); ++i) out << (i ? "," : "") << waypoint[i];
     out << "\n";
   }
-  const auto temporary = path.string() + ".tmp";
-  {
-    std::ofstream stream(temporary);
-    if (!stream) throw std::runtime_error(path.string() + ": cannot write");
-    stream << out.str();
-    if (!stream) throw std::runtime_error(path.string() + ": write failed");
-  }
-  std::error_code error;
-  std::filesystem::rename(temporary, path, error);
-  if (error) {
-    std::filesystem::remove(temporary);
-    throw std::runtime_error(path.string() + ": cannot move " + temporary + " into place: " + error.message());
-  }
+  write_file_atomically(path, out.str());
 }
 
 }  // namespace gambench::policy_core

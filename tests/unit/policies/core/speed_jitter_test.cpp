@@ -1,9 +1,9 @@
-#include <gambench/speed_jitter.hpp>
+#include "policy_core/speed_jitter.hpp"
 
 #include <cmath>
 #include <gtest/gtest.h>
 
-namespace gambench {
+namespace gambench::policy_core {
 namespace {
 
 // An L-shaped demonstration: 10 steps along x, then 10 along y, gripper closing midway.
@@ -64,4 +64,4 @@ TEST(SpeedJitter, FasterCoversMoreOfThePathAndHoldsTheLastAction) {
 }
 
 }  // namespace
-}  // namespace gambench
+}  // namespace gambench::policy_core

@@ -1,5 +1,5 @@
 // Speed jitter (paper RQ2): a demonstration replayed faster or slower along
-// the same path. Header-only so the host's tests and every policy plugin share it.
+// the same path, for the policies' training samples.
 #pragma once
 
 #include <algorithm>
@@ -7,9 +7,9 @@
 #include <cstddef>
 #include <vector>
 
-#include "gambench/types.hpp"
+#include <gambench/types.hpp>
 
-namespace gambench::inline GAMBENCH_ABI_NAMESPACE {
+namespace gambench::policy_core {
 
 // The action chunk of `horizon` waypoints starting at `start`, on the demonstration's
 // time axis stretched by alpha (alpha = e^beta, beta ~ U[-delta, delta]): waypoint k
@@ -38,4 +38,4 @@ inline ActionChunk resample_chunk(const std::vector<Action>& actions, std::size_
   return chunk;
 }
 
-}  // namespace gambench::inline GAMBENCH_ABI_NAMESPACE
+}  // namespace gambench::policy_core
