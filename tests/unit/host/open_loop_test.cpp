@@ -4,6 +4,8 @@
 #include <cmath>
 #include <gtest/gtest.h>
 
+#include "../../plugins/stateless_policy.hpp"
+
 namespace gambench::host {
 namespace {
 
@@ -19,13 +21,9 @@ TEST(RotationAngleBetween, IsTheGeodesicAngleWhicheverRotationVectorIsUsed) {
 }
 
 // Replays the demo shifted by `offset` metres in x, two actions per chunk.
-class ShiftedReplay final : public Policy {
+class ShiftedReplay final : public test::StatelessPolicy {
  public:
   ShiftedReplay(const Demo& demo, double offset) : demo_(demo), offset_(offset) {}
-  ConfigSchema config_schema() const override { return {}; }
-  TrainSummary train(const Dataset&, const Config&, Progress&) override { return {}; }
-  void save(const std::string&) const override {}
-  void load(const std::string&) override {}
   void reset(const EpisodeInfo&) override { step_ = 0; }
   ActionChunk act(const Observation&) override {
     ActionChunk chunk;
@@ -36,7 +34,6 @@ class ShiftedReplay final : public Policy {
     }
     return chunk;
   }
-  std::vector<float> embedding() const override { return {}; }
 
  private:
   const Demo& demo_;
@@ -80,15 +77,9 @@ TEST(OpenLoop, MeasuresAKnownOffsetPerChunkAndOverall) {
 }
 
 // Returns no actions at all.
-class Silent final : public Policy {
+class Silent final : public test::StatelessPolicy {
  public:
-  ConfigSchema config_schema() const override { return {}; }
-  TrainSummary train(const Dataset&, const Config&, Progress&) override { return {}; }
-  void save(const std::string&) const override {}
-  void load(const std::string&) override {}
-  void reset(const EpisodeInfo&) override {}
   ActionChunk act(const Observation&) override { return {}; }
-  std::vector<float> embedding() const override { return {}; }
 };
 
 TEST(OpenLoop, AnEmptyChunkIsAnErrorNamingThePolicy) {
