@@ -183,8 +183,11 @@ ResultsSummary write_results_summary(const fs::path& results_root, const std::st
     if (!d.value("question", "").empty()) sections << "**Question.** " << d.value("question", "") << "\n\n";
     std::size_t episodes = 0;
     for (const auto& [id, row] : e.rows) episodes = std::max(episodes, row.success.size());
-    const std::string size = std::to_string(d.at("training_seeds").size()) + " training seeds x " +
-                             std::to_string(d.at("noise_seeds").size()) + " noise seeds, up to " +
+    auto count_of = [](std::size_t n, const std::string& noun) {
+      return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+    };
+    const std::string size = count_of(d.at("training_seeds").size(), "training seed") + " x " +
+                             count_of(d.at("noise_seeds").size(), "noise seed") + ", up to " +
                              std::to_string(episodes) + " episodes per row";
     std::string commits;
     for (const auto& c : e.commits) commits += (commits.empty() ? "" : ", ") + c;
