@@ -93,17 +93,6 @@ std::vector<GroupedOutcome> grouped_outcomes(const Row& row, const std::vector<s
   return out;
 }
 
-// Success per training seed (seed -> successes, episodes) of `row` in `columns`.
-std::map<std::int64_t, std::pair<std::int64_t, std::int64_t>> seed_rates(const Row& row,
-                                                                          const std::vector<std::size_t>& columns) {
-  std::map<std::int64_t, std::pair<std::int64_t, std::int64_t>> out;
-  for (const auto& o : grouped_outcomes(row, columns)) {
-    out[o.training_seed].first += o.success;
-    ++out[o.training_seed].second;
-  }
-  return out;
-}
-
 struct SeedSpread {
   std::string per_seed;  // "41.7 / 35.4 / 50.0", in training-seed order
   Interval bootstrap;
@@ -114,8 +103,13 @@ SeedSpread seed_spread(const Row& row, const std::vector<std::size_t>& columns) 
   SeedSpread spread;
   const auto outcomes = grouped_outcomes(row, columns);
   if (outcomes.empty()) return spread;
+  std::map<std::int64_t, std::pair<std::int64_t, std::int64_t>> by_seed;  // successes, episodes
+  for (const auto& o : outcomes) {
+    by_seed[o.training_seed].first += o.success;
+    ++by_seed[o.training_seed].second;
+  }
   spread.record = {{"by_training_seed", json::array()}};
-  for (const auto& [seed, counts] : seed_rates(row, columns)) {
+  for (const auto& [seed, counts] : by_seed) {
     spread.per_seed += (spread.per_seed.empty() ? "" : " / ") +
                        format_fixed(100.0 * static_cast<double>(counts.first) / static_cast<double>(counts.second), 1);
     spread.record["by_training_seed"].push_back({{"training_seed", seed}, {"success", counts.first}, {"n", counts.second}});
@@ -125,17 +119,28 @@ SeedSpread seed_spread(const Row& row, const std::vector<std::size_t>& columns) 
   return spread;
 }
 
+// Every row's spread per column, then over all columns (the Average), computed once:
+// each is a 2,000-replicate bootstrap, and the Markdown, CSV and JSON all show them.
+std::vector<std::vector<SeedSpread>> seed_spreads(const std::vector<Row>& rows, std::size_t columns) {
+  std::vector<std::vector<SeedSpread>> out(rows.size());
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    for (std::size_t c = 0; c < columns; ++c) out[r].push_back(seed_spread(rows[r], {c}));
+    out[r].push_back(seed_spread(rows[r], {}));
+  }
+  return out;
+}
+
 // Each row's success per training seed and the bootstrap interval over seeds and
 // configurations, per column and averaged over columns.
-TextTable seed_table(const std::vector<Row>& rows, const std::vector<Column>& columns) {
+TextTable seed_table(const std::vector<Row>& rows, const std::vector<Column>& columns,
+                     const std::vector<std::vector<SeedSpread>>& spreads) {
   TextTable table;
   table.header.push_back("Variant");
   for (const auto& c : columns) table.header.push_back(c.header);
   table.header.push_back("Average");
-  for (const auto& row : rows) {
-    std::vector<std::string> line{row.label};
-    for (std::size_t c = 0; c <= columns.size(); ++c) {
-      const SeedSpread spread = seed_spread(row, c < columns.size() ? std::vector<std::size_t>{c} : std::vector<std::size_t>{});
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    std::vector<std::string> line{rows[r].label};
+    for (const SeedSpread& spread : spreads[r]) {
       line.push_back(spread.per_seed.empty() ? "missing"
                                              : spread.per_seed + " [" + format_fixed(100.0 * spread.bootstrap.low, 1) +
                                                    ", " + format_fixed(100.0 * spread.bootstrap.high, 1) + "]");
@@ -253,6 +258,8 @@ ReportSummary write_report(const fs::path& results_dir, const std::string& comma
                            row.cells ? format_fixed(row.eval_seconds / row.cells, 0) : "-"});
   }
 
+  const auto spreads = seed_spreads(rows, columns.size());
+
   std::ostringstream md;
   const bool smoke = experiment.at("smoke");
   md << "# " << (experiment.value("title", "").empty() ? experiment.at("name").get<std::string>() : experiment.value("title", ""))
@@ -278,7 +285,7 @@ ReportSummary write_report(const fs::path& results_dir, const std::string& comma
         "equally). The Wilson intervals above treat every episode as independent, but the episodes of one "
         "configuration under different noise seeds are correlated and training seeds differ, so those intervals "
         "are too narrow; this one accounts for both. With one training seed it resamples configurations only.\n\n"
-     << render_markdown(seed_table(rows, columns)) << "\n";
+     << render_markdown(seed_table(rows, columns, spreads)) << "\n";
   md << "## Grasp rate\n\n" << render_markdown(rate_table(rows, columns, &Counts::grasp)) << "\n";
   md << "## Strict success (released and resting on the target)\n\n"
      << render_markdown(rate_table(rows, columns, &Counts::strict)) << "\n";
@@ -307,7 +314,7 @@ ReportSummary write_report(const fs::path& results_dir, const std::string& comma
     for (std::size_t c = 0; c < columns.size(); ++c) {
       const Counts& k = rows[r].counts[c];
       const Interval w = wilson_interval(k.success, k.n);
-      const SeedSpread spread = seed_spread(rows[r], {c});
+      const SeedSpread& spread = spreads[r][c];
       csv.rows.push_back({rows[r].id, rows[r].label, columns[c].task, columns[c].shift, std::to_string(k.n),
                           std::to_string(k.success), k.n ? format_fixed(100.0 * k.success / k.n, 2) : "",
                           k.n ? format_fixed(100.0 * w.low, 2) : "", k.n ? format_fixed(100.0 * w.high, 2) : "",
@@ -327,7 +334,7 @@ ReportSummary write_report(const fs::path& results_dir, const std::string& comma
       const Counts& k = rows[r].counts[c];
       counts.push_back({{"variant", rows[r].id}, {"task", columns[c].task}, {"shift", columns[c].shift}, {"n", k.n},
                         {"success", k.success}, {"grasp", k.grasp}, {"strict", k.strict},
-                        {"mcnemar", p_values[r][c]}, {"seeds", seed_spread(rows[r], {c}).record}});
+                        {"mcnemar", p_values[r][c]}, {"seeds", spreads[r][c].record}});
     }
   }
   write_file_atomically(results_dir / "report.json",
