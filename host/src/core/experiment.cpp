@@ -305,12 +305,7 @@ Experiment load_experiment(const std::filesystem::path& path, const PluginRegist
       }
     }
   }
-  if (!ids.empty() && !ids.contains(experiment.reference)) {
-    std::vector<std::string> known(ids.begin(), ids.end());
-    std::string message = "reference '" + experiment.reference + "' is not a variant id";
-    if (auto guess = nearest(experiment.reference, known)) message += " (did you mean '" + *guess + "'?)";
-    diagnostics.push_back({location_of(*root.at_path("experiment.reference").node()), message});
-  }
+  check_variant_id(experiment.reference, *root.at_path("experiment.reference").node(), "reference");
   throw_if_any(std::move(diagnostics));
   return experiment;
 }
