@@ -10,6 +10,7 @@ add_library(gambench_policy_core STATIC
   src/alp.cpp
   src/anchor.cpp
   src/checkpoint.cpp
+  src/chunk_frame.cpp
   src/executor.cpp
   src/gam_policy.cpp
   src/observation_encoder.cpp

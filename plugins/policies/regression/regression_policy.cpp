@@ -3,10 +3,12 @@
 // time-indexed chunk of the next `horizon` waypoints; trained with MSE. Rotations are
 // regressed in the continuous 6-D form the GAM variants use: rotation vectors jump at
 // angle pi, where the experts' top-down grasps sit, and a mean across the jump is a
-// tilted pose. It executes the first `execute_steps` of each chunk.
+// tilted pose. Chunks are in the frame frame.anchor names (the observed pose's, by
+// default, as for the GAM variants). It executes the first `execute_steps` of each chunk.
 #include <filesystem>
 #include <gambench/plugin.hpp>
 
+#include "policy_core/chunk_frame.hpp"
 #include "policy_core/observation_encoder.hpp"
 #include "policy_core/saf.hpp"
 #include "policy_core/samples.hpp"
@@ -20,7 +22,7 @@ using namespace gambench::policy_core;
 struct ChunkRegressorImpl : torch::nn::Module {
   ChunkRegressorImpl(const Config& c, bool rgb) {
     const int64_t width = c.integer("model.width");
-    encoder = register_module("encoder", ObservationEncoder(width, rgb));
+    encoder = register_module("encoder", ObservationEncoder(width, rgb, frame_options(c).gripper_observations));
     trunk = register_module("trunk", Trunk(width, c.integer("model.heads"), c.integer("model.trunk_layers")));
     query = register_parameter("query", 0.02 * torch::randn({1, 1, width}));
     head = register_module("head", torch::nn::Linear(width, c.integer("horizon") * kContinuousWaypointDims));
@@ -44,6 +46,7 @@ class RegressionPolicy final : public Policy {
   ConfigSchema config_schema() const override {
     ConfigSchema schema;
     add_common_keys(schema, 20000, 64);
+    add_frame_keys(schema, /*saf=*/false);
     schema.real("train.learning_rate", 1e-3, 0.0, 1.0, "peak AdamW learning rate");
     return schema;
   }
@@ -51,7 +54,9 @@ class RegressionPolicy final : public Policy {
   TrainSummary train(const Dataset& data, const Config& config, Progress& progress) override {
     const std::uint64_t seed = begin_training(config);
     const bool rgb = config.string("observation") == "rgb";
-    const SampleSet samples = training_samples(data, config, false, seed);
+    const FrameOptions frame = frame_options(config);
+    SampleSet samples = training_samples(data, config, frame.anchored(), seed);
+    if (frame.anchored()) samples.chunks = chunks_relative_to_first_pose(samples.chunks);
     config_ = config;
     data_key_ = data.key;
     control_hz_ = demonstration_rate(data);
@@ -147,7 +152,9 @@ class RegressionPolicy final : public Policy {
     const bool rgb = image_size_ > 0;
     const auto normalised = model_->forward(observation_tensors({&observation}, rgb));
     const auto continuous = chunks_.invert(normalised.view({config_.integer("horizon"), kContinuousWaypointDims}));
-    const auto chunk = from_continuous_waypoints(continuous.to(torch::kFloat64)).to(torch::kFloat32);
+    auto chunk = from_continuous_waypoints(continuous.to(torch::kFloat64).unsqueeze(0));
+    if (frame_options(config_).anchored()) chunk = chunks_from_pose_frame(chunk, observed_pose(observation));
+    chunk = chunk[0].to(torch::kFloat32);
     const auto hidden = model_->hidden.contiguous();
     embedding_.assign(hidden.data_ptr<float>(), hidden.data_ptr<float>() + hidden.numel());
     return to_actions(chunk, config_.integer("execute_steps"));
@@ -170,4 +177,4 @@ class RegressionPolicy final : public Policy {
 }  // namespace
 
 GAMBENCH_REGISTER_POLICY(RegressionPolicy, "regression",
-                         "baseline: GAM's encoder and trunk, MSE regression of the absolute time-indexed chunk (6-D rotations)")
+                         "baseline: GAM's encoder and trunk, MSE regression of the time-indexed chunk (6-D rotations)")

@@ -21,6 +21,9 @@ const std::vector<std::string> kTiny = {"train.steps=8",          "train.warmup=
                                         "tokenizer.codebook_size=16", "tokenizer.latent_dim=16", "tokenizer.hidden=32",
                                         "model.width=32",         "train.batch_size=16",    "execute_steps=4"};
 
+const std::vector<std::string> kTinyRegression = {"train.steps=8", "train.warmup=2", "model.width=32",
+                                                  "train.batch_size=16", "execute_steps=4"};
+
 class GamPolicies : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -48,7 +51,8 @@ class GamPolicies : public ::testing::Test {
   static std::shared_ptr<Policy> trained(const std::string& policy, std::vector<std::string> extra = {},
                                          TrainSummary* summary = nullptr) {
     auto p = std::move(registry_.create_policy(policy)).value();
-    std::vector<std::string> overrides = kTiny;
+    // The regression baseline has no tokenizer keys.
+    std::vector<std::string> overrides = policy == "regression" ? kTinyRegression : kTiny;
     overrides.insert(overrides.end(), extra.begin(), extra.end());
     Silent progress;
     const TrainSummary s = p->train(data_, config(policy, overrides), progress);
@@ -107,12 +111,15 @@ TEST_F(GamPolicies, FiveVariantsLoadWithTheSameKeysAndOnlyGamVariantsHaveTokeniz
     ASSERT_NE(record, nullptr) << name;
     EXPECT_EQ(names_without_saf_keys(record->schema), names_without_saf_keys(gam)) << name;
     const bool saf = std::string(name) == "gam" || std::string(name) == "gam_no_alp";
-    EXPECT_EQ(record->schema.find("saf.anchor") != nullptr, saf) << name;
+    EXPECT_EQ(record->schema.find("saf.axes") != nullptr, saf) << name;
+    EXPECT_NE(record->schema.find("frame.anchor"), nullptr) << name;  // a factor every policy takes
   }
   const PluginRecord* regression = registry_.find(PluginKind::policy, "regression");
   ASSERT_NE(regression, nullptr);
   EXPECT_EQ(regression->schema.find("tokenizer.codebook_size"), nullptr);
   EXPECT_NE(regression->schema.find("model.trunk_layers"), nullptr);  // the shared trunk
+  EXPECT_NE(regression->schema.find("frame.observations"), nullptr);
+  EXPECT_EQ(regression->schema.find("frame.anchor")->choices, (std::vector<std::string>{"pose", "none"}));
 }
 
 TEST_F(GamPolicies, OnlyVariantsWithSafPredictZPose) {
@@ -130,16 +137,16 @@ TEST_F(GamPolicies, EverySafDecodingGivesFiniteChunksOfTheSameLength) {
   // not an action; decoded with the regressed frame, it has the horizon's.
   const ActionChunk reference = act(*trained("gam"), 3);
   for (const std::vector<std::string>& sets :
-       std::vector<std::vector<std::string>>{{"saf.anchor=none", "saf.observations=world"},
-                                             {"saf.anchor=position", "saf.observations=world"},
+       std::vector<std::vector<std::string>>{{"frame.anchor=none", "frame.observations=world"},
+                                             {"frame.anchor=position", "frame.observations=world"},
                                              {"saf.axes=motion"},
-                                             {"saf.axes=motion", "saf.anchor=position", "saf.observations=world"},
-                                             {"saf.zpose=flow", "saf.anchor=none", "saf.observations=world"},
+                                             {"saf.axes=motion", "frame.anchor=position", "frame.observations=world"},
+                                             {"saf.zpose=flow", "frame.anchor=none", "frame.observations=world"},
                                              {"saf.zpose=flow"},
                                              {"saf.axes=upright"},
-                                             {"saf.axes=upright", "saf.anchor=none", "saf.observations=world"},
+                                             {"saf.axes=upright", "frame.anchor=none", "frame.observations=world"},
                                              {"saf.axes=principal"},
-                                             {"saf.axes=principal", "saf.anchor=none", "saf.observations=world"}}) {
+                                             {"saf.axes=principal", "frame.anchor=none", "frame.observations=world"}}) {
     const ActionChunk chunk = act(*trained("gam", sets), 3);
     ASSERT_EQ(chunk.size(), reference.size()) << sets.back();
     for (const Action& action : chunk) {
@@ -161,7 +168,7 @@ TEST_F(GamPolicies, SameSeedsGiveIdenticalActionsAndSaveLoadKeepsThem) {
 
 TEST_F(GamPolicies, FlowDrawnZposeSurvivesSaveLoad) {
   // The executor has one row more (z_pose) and the loaded model must rebuild it so.
-  auto a = trained("gam", {"saf.zpose=flow", "saf.anchor=none", "saf.observations=world"});
+  auto a = trained("gam", {"saf.zpose=flow", "frame.anchor=none", "frame.observations=world"});
   const ActionChunk chunk = act(*a, 5);
   expect_same(chunk, act(*saved_and_loaded(*a, "gam", "gambench_gam_zflow_ckpt"), 5));
 }
@@ -256,52 +263,87 @@ TEST_F(GamPolicies, DemonstrationsAtDifferentControlRatesAreRefused) {
   }
 }
 
-// The largest change of any action position when the whole scene is shifted in the table
-// plane, once the shift itself is taken off.
-double largest_non_shift_change(Policy& policy, const Observation& observation, double dx, double dy, double rate) {
-  Observation shifted = observation;
-  shifted.proprio.end_effector.position[0] += dx;
-  shifted.proprio.end_effector.position[1] += dy;
-  for (auto& object : shifted.objects) {
-    object.pose.position[0] += dx;
-    object.pose.position[1] += dy;
+// A rotation vector turned by `yaw` about the vertical: Rz(yaw) R, through quaternions.
+Vec3 turned_rotation(const Vec3& rotvec, double yaw) {
+  const double angle = std::sqrt(rotvec[0] * rotvec[0] + rotvec[1] * rotvec[1] + rotvec[2] * rotvec[2]);
+  const double s = angle > 1e-12 ? std::sin(angle / 2) / angle : 0.5;
+  const double w = std::cos(angle / 2), x = s * rotvec[0], y = s * rotvec[1], z = s * rotvec[2];
+  const double cw = std::cos(yaw / 2), cz = std::sin(yaw / 2);  // (cw, 0, 0, cz) times (w, x, y, z)
+  double qw = cw * w - cz * z, qx = cw * x - cz * y, qy = cw * y + cz * x, qz = cw * z + cz * w;
+  if (qw < 0) qw = -qw, qx = -qx, qy = -qy, qz = -qz;
+  const double half = std::atan2(std::sqrt(qx * qx + qy * qy + qz * qz), qw);
+  const double norm = std::sqrt(qx * qx + qy * qy + qz * qz);
+  const double scale = norm > 1e-12 ? 2 * half / norm : 2.0;
+  return {scale * qx, scale * qy, scale * qz};
+}
+
+// The largest change of any action when the whole scene is turned by `yaw` about the
+// vertical through the end effector and then shifted by (dx, dy) in the table plane,
+// once that motion itself is taken off the first chunk's actions.
+double largest_change_beyond_the_scene_motion(Policy& policy, const Observation& observation, double dx, double dy,
+                                              double yaw, double rate) {
+  const Vec3 pivot = observation.proprio.end_effector.position;
+  const auto moved = [&](const Vec3& p) {
+    const double x = p[0] - pivot[0], y = p[1] - pivot[1];
+    return Vec3{pivot[0] + std::cos(yaw) * x - std::sin(yaw) * y + dx,
+                pivot[1] + std::sin(yaw) * x + std::cos(yaw) * y + dy, p[2]};
+  };
+  Observation turned = observation;
+  turned.proprio.end_effector.position = moved(pivot);
+  turned.proprio.end_effector.rotation = turned_rotation(observation.proprio.end_effector.rotation, yaw);
+  for (auto& object : turned.objects) {
+    object.pose.position = moved(object.pose.position);
+    object.pose.rotation = turned_rotation(object.pose.rotation, yaw);
   }
   policy.reset({"stack_block", "", 3, rate, 60});
   const ActionChunk before = policy.act(observation);
   policy.reset({"stack_block", "", 3, rate, 60});
-  const ActionChunk after = policy.act(shifted);
+  const ActionChunk after = policy.act(turned);
   double largest = 0;
   for (std::size_t i = 0; i < before.size(); ++i) {
-    largest = std::max({largest, std::abs(after[i].position[0] - before[i].position[0] - dx),
-                        std::abs(after[i].position[1] - before[i].position[1] - dy),
-                        std::abs(after[i].position[2] - before[i].position[2]),
-                        std::abs(after[i].gripper - before[i].gripper)});
+    const Vec3 expected = moved(before[i].position), rotation = turned_rotation(before[i].rotation, yaw);
+    for (int k = 0; k < 3; ++k) largest = std::max(largest, std::abs(after[i].position[k] - expected[k]));
+    // Rotation vectors of a top-down gripper sit near angle pi, where +v and -v are one
+    // rotation: compare the smaller of the two differences.
+    double same = 0, flipped = 0;
+    for (int k = 0; k < 3; ++k) {
+      same = std::max(same, std::abs(after[i].rotation[k] - rotation[k]));
+      flipped = std::max(flipped, std::abs(after[i].rotation[k] + rotation[k]));
+    }
+    largest = std::max({largest, std::min(same, flipped), std::abs(after[i].gripper - before[i].gripper)});
   }
   return largest;
 }
 
-TEST_F(GamPolicies, GripperFrameObservationsMakeActionsMoveWithTheScene) {
+TEST_F(GamPolicies, GripperFrameObservationsMakeEveryPolicyMoveAndTurnWithTheScene) {
   const Observation& observation = data_.demos[0].observations[2];
   const double rate = data_.demos[0].control_hz;
-  auto gripper = trained("gam", {"saf.observations=gripper"});
-  EXPECT_LT(largest_non_shift_change(*gripper, observation, 0.05, -0.03, rate), 1e-9);
-  // The world-frame policy sees the positions themselves, so its chunk changes shape.
-  auto world = trained("gam", {"saf.observations=world"});
-  EXPECT_GT(largest_non_shift_change(*world, observation, 0.05, -0.03, rate), 1e-6);
+  // Without SAF the pose anchor turns the chunk with the gripper's heading, so the same
+  // factor applies to every row of an ablation.
+  for (const char* name : {"gam", "gam_no_saf", "gam_no_alp", "gam_plain", "regression"}) {
+    auto policy = trained(name);
+    EXPECT_LT(largest_change_beyond_the_scene_motion(*policy, observation, 0.05, -0.03, 0.0, rate), 1e-5) << name;
+    EXPECT_LT(largest_change_beyond_the_scene_motion(*policy, observation, 0.05, -0.03, 0.7, rate), 1e-4) << name;
+  }
+  // The world-frame policies see the positions themselves, so their chunks change shape.
+  for (const char* name : {"gam", "gam_plain"}) {
+    auto world = trained(name, {"frame.observations=world", "frame.anchor=none"});
+    EXPECT_GT(largest_change_beyond_the_scene_motion(*world, observation, 0.05, -0.03, 0.0, rate), 1e-6) << name;
+  }
 }
 
 TEST_F(GamPolicies, GripperFrameObservationsNeedThePoseAnchor) {
   auto policy = std::move(registry_.create_policy("gam")).value();
   Silent progress;
   std::vector<std::string> overrides = kTiny;
-  overrides.insert(overrides.end(), {"saf.observations=gripper", "saf.anchor=position"});
+  overrides.insert(overrides.end(), {"frame.observations=gripper", "frame.anchor=position"});
   try {
     policy->train(data_, config("gam", overrides), progress);
     FAIL() << "expected a ConfigError";
   } catch (const ConfigError& e) {
-    EXPECT_EQ(e.key(), "saf.observations");
-    EXPECT_EQ(std::string(e.what()), "saf.observations=gripper needs saf.anchor=pose (it is 'position'); set "
-                                           "saf.observations=world to decode with another anchor");
+    EXPECT_EQ(e.key(), "frame.observations");
+    EXPECT_EQ(std::string(e.what()), "frame.observations=gripper needs frame.anchor=pose (it is 'position'); set "
+                                           "frame.observations=world to use another anchor");
   }
 }
 

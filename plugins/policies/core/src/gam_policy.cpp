@@ -4,6 +4,7 @@
 
 #include "policy_core/alp.hpp"
 #include "policy_core/anchor.hpp"
+#include "policy_core/chunk_frame.hpp"
 #include "policy_core/executor.hpp"
 #include "policy_core/planner.hpp"
 #include "policy_core/saf.hpp"
@@ -27,8 +28,11 @@ struct GamPolicy::Model {
   std::vector<float> h_intent;
 
   bool saf;
-  std::string anchor;  // "pose", "position" or "none"; "none" without SAF
-  bool anchored() const { return anchor != "none"; }  // chunks start with the observed pose
+  FrameOptions frame;
+  // SAF decodes its canonical waypoint 0 onto the observed pose, so anchored SAF chunks
+  // keep it; without SAF the pose anchor turns chunks into the pose's frame instead.
+  bool keeps_observed_pose() const { return saf && frame.anchored(); }
+  bool relative_to_pose() const { return !saf && frame.anchor == ChunkAnchor::pose; }
 
   SafOptions saf_options() const {
     SafOptions options;
@@ -36,8 +40,8 @@ struct GamPolicy::Model {
     return options;
   }
 
-  // Waypoints per chunk: the horizon, after the observed pose when anchored.
-  int64_t chunk_length() const { return config.integer("horizon") + (anchored() ? 1 : 0); }
+  // Waypoints per chunk: the horizon, after the observed pose where SAF keeps it.
+  int64_t chunk_length() const { return config.integer("horizon") + (keeps_observed_pose() ? 1 : 0); }
 
   // z_pose drawn by the executor's flow as one more row after the shape's waypoints
   // (z_pose and a continuous waypoint are both 10-D), jointly with the shape, instead
@@ -47,7 +51,7 @@ struct GamPolicy::Model {
   int64_t executor_rows() const { return chunk_length() + (zpose_in_flow() ? 1 : 0); }
 
   Model(const Config& c, bool rgb, bool use_saf)
-      : config(c), saf(use_saf), anchor(use_saf ? c.string("saf.anchor") : "none") {
+      : config(c), saf(use_saf), frame(frame_options(c)) {
     const int64_t width = c.integer("model.width");
     tokenizer = RvqVae(TokenizerOptions{.horizon = chunk_length(),
                                         .waypoint_dims = kContinuousWaypointDims,
@@ -61,7 +65,7 @@ struct GamPolicy::Model {
                                         .learning_rate = c.real("tokenizer.learning_rate")});
     planner = Planner(PlannerOptions{width, c.integer("model.heads"), c.integer("model.trunk_layers"),
                                      c.integer("tokenizer.levels"), c.integer("tokenizer.codebook_size"), rgb,
-                                     use_saf && c.string("saf.observations") == "gripper"});
+                                     frame.gripper_observations});
     executor = Executor(ExecutorOptions{executor_rows(), width, c.integer("model.heads"),
                                         c.integer("model.executor_blocks"), width});
   }
@@ -115,19 +119,11 @@ ConfigSchema GamPolicy::config_schema() const {
   schema.real("train.planned_code_rate", 0.5, 0.0, 1.0,
               "fraction of samples whose schema prefix is the planner's own greedy codes instead of the "
               "tokenizer's (scheduled sampling: at inference the executor is conditioned on planned codes)");
+  add_frame_keys(schema, variant_.saf);
   if (variant_.saf) {
-    schema.choice("saf.anchor", "pose", {"pose", "position", "none"},
-                  "chunks start with the observed end-effector pose, and decoding puts canonical waypoint 0 on it: "
-                  "pose takes U from that waypoint's orientation and sigma from the Modulation head; position takes "
-                  "U and sigma from the head and only mu from the pose; none decodes with the head's mu, U and sigma");
     schema.choice("saf.zpose", "head", {"head", "flow"},
                   "where decoding takes z_pose from: the Modulation head's regression (the paper's), or flow: the "
                   "executor draws it jointly with the shape, as one more row of its output (the head still trains)");
-    schema.choice("saf.observations", "gripper", {"gripper", "world"},
-                  "the observation features the model sees: gripper: only those unchanged when the scene moves or "
-                  "turns about the vertical (heights, the gripper's opening, each object's offset and yaw in the "
-                  "gripper's heading frame), so that with saf.anchor=pose the whole policy moves and turns with the "
-                  "scene; or world: all of them (needed by the other anchors)");
     schema.choice("saf.axes", "heading", {"principal", "motion", "upright", "heading"},
                   "SAF basis U: principal axes of the positions (the paper's); motion: u1 along the chunk's "
                   "displacement and u2 its first orientation's approach axis; upright: u3 the table normal and u1 "
@@ -138,18 +134,14 @@ ConfigSchema GamPolicy::config_schema() const {
 }
 
 TrainSummary GamPolicy::train(const Dataset& data, const Config& config, Progress& progress) {
-  if (variant_.saf && config.string("saf.observations") == "gripper" && config.string("saf.anchor") != "pose") {
-    // Only the observed pose can place a chunk: nothing the model sees says where the arm is.
-    throw ConfigError("saf.observations", "saf.observations=gripper needs saf.anchor=pose (it is '" +
-                                              config.string("saf.anchor") +
-                                              "'); set saf.observations=world to decode with another anchor");
-  }
+  frame_options(config);  // refuses a frame the observations cannot support, before any work
   const std::uint64_t seed = begin_training(config);
   const bool rgb = config.string("observation") == "rgb";
   const auto horizon = config.integer("horizon");
   // Building the model draws torch's randomness; the samples draw none of it.
   auto model = std::make_unique<Model>(config, rgb, variant_.saf);
-  const SampleSet samples = training_samples(data, config, model->anchored(), seed);
+  SampleSet samples = training_samples(data, config, model->frame.anchored(), seed);
+  if (model->relative_to_pose()) samples.chunks = chunks_relative_to_first_pose(samples.chunks);
   model->data_key = data.key;
   model->control_hz = demonstration_rate(data);
   if (rgb) model->image_size = samples.observations.images.size(1);
@@ -367,19 +359,18 @@ ActionChunk GamPolicy::act(const Observation& observation) {
     SafFrame predicted = zpose_to_frame(model_->z_pose.invert(z_pose).to(torch::kFloat64));
     const bool upright = keeps_upright(model_->saf_options().axes);
     if (upright) predicted.basis = nearest_upright_basis(predicted.basis);
-    if (model_->anchored()) {
-      const Pose& ee = observation.proprio.end_effector;
-      const auto pose = torch::tensor({ee.position[0], ee.position[1], ee.position[2], ee.rotation[0],
-                                       ee.rotation[1], ee.rotation[2]},
-                                      torch::kFloat64)
-                            .view({1, 6});
-      const SafFrame frame = model_->anchor == "pose" ? anchored_frame(chunk, predicted.sigma, pose, upright)
-                                                      : position_anchored_frame(chunk, predicted, pose);
+    if (model_->keeps_observed_pose()) {
+      const auto pose = observed_pose(observation);
+      const SafFrame frame = model_->frame.anchor == ChunkAnchor::pose
+                                 ? anchored_frame(chunk, predicted.sigma, pose, upright)
+                                 : position_anchored_frame(chunk, predicted, pose);
       // Waypoint 0 of an anchored chunk is where the arm already is: not an action.
       chunk = decanonicalize(chunk, frame).narrow(1, 1, chunk.size(1) - 1);
     } else {
       chunk = decanonicalize(chunk, predicted);
     }
+  } else if (model_->relative_to_pose()) {
+    chunk = chunks_from_pose_frame(chunk, observed_pose(observation));
   }
   const auto h = plan.h_intent.contiguous();
   model_->h_intent.assign(h.data_ptr<float>(), h.data_ptr<float>() + h.numel());
