@@ -38,12 +38,12 @@ int check_experiment(const GlobalOptions& options, const CheckOptions& check) {
                changed.empty() ? "-" : changed});
   }
   std::cout << table.render() << "* reference row\n";
-  // What each row tests: its every difference from the reference row.
-  std::cout << "\nEach row against the reference '" << experiment.reference << "':\n";
+  // What each row tests: its every difference from its reference row.
+  std::cout << "\nEach row against its reference (default '" << experiment.reference << "'):\n";
   for (const auto& row : host::differences_from_reference(experiment)) {
-    std::cout << "  " << row.variant << ":";
+    std::cout << "  " << row.variant << " against " << row.reference << ":";
     if (row.differences.empty()) {
-      std::cout << " no difference (note: this row repeats the reference)\n";
+      std::cout << " no difference (note: this row repeats its reference)\n";
       continue;
     }
     std::string only_reference, only_row;
@@ -54,15 +54,13 @@ int check_experiment(const GlobalOptions& options, const CheckOptions& check) {
         only_row += (only_row.empty() ? "" : ", ") + d.key;
       }
     }
-    std::cout << (row.differences.size() == 1 ? " one factor" : " " + std::to_string(row.differences.size()) +
-                                                                    " factors")
-              << (only_reference.empty() && only_row.empty() ? "" : " (note: keys only one of the two policies has)")
-              << "\n";
+    const std::size_t factors = row.factors();
+    std::cout << (factors == 1 ? " one factor" : " " + std::to_string(factors) + " factors") << "\n";
     for (const auto& d : row.differences) {
       if (d.reference && d.row) std::cout << "    " << d.key << ": " << *d.reference << " -> " << *d.row << "\n";
     }
-    if (!only_reference.empty()) std::cout << "    only the reference has: " << only_reference << "\n";
-    if (!only_row.empty()) std::cout << "    only this row has: " << only_row << "\n";
+    if (!only_reference.empty()) std::cout << "    keys only the reference's policy has: " << only_reference << "\n";
+    if (!only_row.empty()) std::cout << "    keys only this row's policy has: " << only_row << "\n";
   }
   return kExitOk;
 }

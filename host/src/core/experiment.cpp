@@ -51,6 +51,9 @@ ConfigSchema variant_schema() {
   schema.add({"id", ValueKind::string, std::nullopt, {}, {}, {}, "row key"});
   schema.string("label", "", "row label (default: the id)");
   schema.add({"policy", ValueKind::string, std::nullopt, {}, {}, {}, "policy plugin name"});
+  schema.string("reference", "",
+                "variant id this row is tested against, so that it differs in one factor (default: [experiment] "
+                "reference)");
   return schema;
 }
 
@@ -222,6 +225,11 @@ Experiment load_experiment(const std::filesystem::path& path, const PluginRegist
   }
 
   std::set<std::string> ids, smoke_keys_used;
+  struct RowReference {
+    std::string variant, reference;
+    const toml::node* node;
+  };
+  std::vector<RowReference> reference_nodes;
   for (const toml::node& element : *variants) {
     const toml::table& table = *element.as_table();
     const std::string where = location_of(table);
@@ -232,6 +240,8 @@ Experiment load_experiment(const std::filesystem::path& path, const PluginRegist
     variant.id = fields.string("id");
     variant.label = fields.string("label").empty() ? variant.id : fields.string("label");
     variant.policy = fields.string("policy");
+    variant.reference = fields.string("reference");
+    if (!variant.reference.empty()) reference_nodes.push_back({variant.id, variant.reference, table.get("reference")});
     if (!ids.insert(variant.id).second) {
       diagnostics.push_back({location_of(*table.get("id")), "duplicate variant id '" + variant.id + "'"});
     }
@@ -306,6 +316,15 @@ Experiment load_experiment(const std::filesystem::path& path, const PluginRegist
     }
   }
   check_variant_id(experiment.reference, *root.at_path("experiment.reference").node(), "reference");
+  for (const auto& [variant, reference, node] : reference_nodes) {
+    check_variant_id(reference, *node, "[[variant]] reference");
+    if (reference == variant) {
+      diagnostics.push_back({location_of(*node), "variant '" + variant + "' names itself as its reference"});
+    }
+  }
+  for (auto& variant : experiment.variants) {
+    if (variant.reference.empty() && variant.id != experiment.reference) variant.reference = experiment.reference;
+  }
   throw_if_any(std::move(diagnostics));
   return experiment;
 }

@@ -19,6 +19,9 @@ struct ExperimentVariant {
   std::string label;   // row label in tables, e.g. "w/o SAF"
   std::string policy;  // plugin name
   Config config;       // validated against the plugin's schema, overrides applied
+  // The row this one is tested against: its own `reference`, else the experiment's;
+  // empty for the experiment's reference row unless it names one.
+  std::string reference;
 };
 
 // How cells are submitted to Slurm ([slurm]; the --slurm-* options win). Empty or 0:
@@ -46,7 +49,7 @@ struct Experiment {
   std::string question;  // what the table asks, for the results summary
   std::vector<ExperimentClaim> claims;  // [[claim]]
   std::vector<std::string> tasks;
-  std::string reference;    // variant id every other row is compared with
+  std::string reference;    // variant id the rows are compared with unless they name their own
   std::string observation;  // "rgb" or "state"
   std::vector<std::int64_t> training_seeds;
   std::vector<std::int64_t> noise_seeds;

@@ -204,7 +204,11 @@ nlohmann::json experiment_description(const PipelinePlan& plan) {
   const Experiment& e = plan.experiment;
   nlohmann::json rows = nlohmann::json::array();
   for (const auto& v : e.variants) {
-    rows.push_back({{"id", v.id}, {"label", v.label}, {"policy", v.policy}, {"config", to_json(v.config)}});
+    rows.push_back({{"id", v.id},
+                    {"label", v.label},
+                    {"policy", v.policy},
+                    {"reference", v.reference},
+                    {"config", to_json(v.config)}});
   }
   nlohmann::json cells = nlohmann::json::array();
   for (const auto& c : plan.cells) {

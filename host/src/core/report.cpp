@@ -32,6 +32,7 @@ using EpisodeKey = std::tuple<std::int64_t, std::size_t, std::uint64_t, std::uin
 
 struct Row {
   std::string id, label;
+  std::string reference;  // the row it is tested against; empty for none
   std::vector<Counts> counts;  // per column
   std::map<EpisodeKey, bool> success;
   double train_seconds = 0, eval_seconds = 0;
@@ -175,9 +176,15 @@ ReportSummary write_report(const fs::path& results_dir, const std::string& comma
 
   std::vector<Row> rows;
   std::map<std::string, std::size_t> row_index;
+  // Results recorded before rows named their own reference compare with the experiment's.
+  const std::string default_reference = experiment.at("reference");
   for (const auto& r : experiment.at("rows")) {
     row_index[r.at("id")] = rows.size();
-    rows.push_back({r.at("id"), r.at("label"), std::vector<Counts>(columns.size()), {}, 0, 0, 0});
+    const std::string id = r.at("id");
+    const std::string reference = r.contains("reference") ? r.at("reference").get<std::string>()
+                                  : id == default_reference ? ""
+                                                            : default_reference;
+    rows.push_back({id, r.at("label"), reference, std::vector<Counts>(columns.size()), {}, 0, 0, 0});
   }
   std::string episodes_text;
   std::vector<std::string> missing;
@@ -219,16 +226,15 @@ ReportSummary write_report(const fs::path& results_dir, const std::string& comma
     }
   }
 
-  // Paired exact McNemar of each row against the reference, per column.
-  const std::string reference = experiment.at("reference");
-  const Row& ref = rows.at(row_index.at(reference));
+  // Paired exact McNemar of each row against its reference, per column.
   TextTable mcnemar;
-  mcnemar.header.push_back("Variant vs " + ref.label);
+  mcnemar.header = {"Variant", "against"};
   for (const auto& c : columns) mcnemar.header.push_back(c.header);
   std::vector<std::vector<json>> p_values(rows.size(), std::vector<json>(columns.size()));
   for (std::size_t r = 0; r < rows.size(); ++r) {
-    if (rows[r].id == reference) continue;
-    std::vector<std::string> line{rows[r].label};
+    if (rows[r].reference.empty()) continue;
+    const Row& ref = rows.at(row_index.at(rows[r].reference));
+    std::vector<std::string> line{rows[r].label, ref.label};
     for (std::size_t c = 0; c < columns.size(); ++c) {
       std::int64_t only_row = 0, only_ref = 0, pairs = 0;
       for (const auto& [key, solved] : rows[r].success) {
@@ -244,7 +250,11 @@ ReportSummary write_report(const fs::path& results_dir, const std::string& comma
         continue;
       }
       const double p = mcnemar_exact_p(only_row, only_ref);
-      p_values[r][c] = {{"p", p}, {"only_row", only_row}, {"only_reference", only_ref}, {"pairs", pairs}};
+      p_values[r][c] = {{"p", p},
+                        {"reference", ref.id},
+                        {"only_row", only_row},
+                        {"only_reference", only_ref},
+                        {"pairs", pairs}};
       line.push_back(format_p_value(p) + " (" + std::to_string(only_row) + "/" + std::to_string(only_ref) + ")");
     }
     mcnemar.rows.push_back(line);
@@ -289,9 +299,10 @@ ReportSummary write_report(const fs::path& results_dir, const std::string& comma
   md << "## Grasp rate\n\n" << render_markdown(rate_table(rows, columns, &Counts::grasp)) << "\n";
   md << "## Strict success (released and resting on the target)\n\n"
      << render_markdown(rate_table(rows, columns, &Counts::strict)) << "\n";
-  md << "## Paired exact McNemar p-value against " << ref.label << "\n\n"
-     << "Same episodes (training seed, grid index, noise seed) in both rows; in brackets the discordant pairs "
-        "(solved by this row only / by the reference only).\n\n"
+  md << "## Paired exact McNemar p-value against each row's reference\n\n"
+     << "Each row against the row it differs from in the factor its label names (`gambench check` lists the "
+        "keys). Same episodes (training seed, grid index, noise seed) in both rows; in brackets the discordant "
+        "pairs (solved by this row only / by the reference only).\n\n"
      << render_markdown(mcnemar) << "\n";
   md << "## Wall time\n\n" << render_markdown(timing) << "\n";
   if (!missing.empty()) {
@@ -308,7 +319,7 @@ ReportSummary write_report(const fs::path& results_dir, const std::string& comma
 
   TextTable csv;
   csv.header = {"variant", "label",   "task",        "shift",       "n",      "success", "success_rate",
-                "success_low", "success_high", "grasp", "grasp_rate", "strict", "mcnemar_p",
+                "success_low", "success_high", "grasp", "grasp_rate", "strict", "mcnemar_reference", "mcnemar_p",
                 "success_by_training_seed", "bootstrap_low", "bootstrap_high"};
   for (std::size_t r = 0; r < rows.size(); ++r) {
     for (std::size_t c = 0; c < columns.size(); ++c) {
@@ -319,7 +330,7 @@ ReportSummary write_report(const fs::path& results_dir, const std::string& comma
                           std::to_string(k.success), k.n ? format_fixed(100.0 * k.success / k.n, 2) : "",
                           k.n ? format_fixed(100.0 * w.low, 2) : "", k.n ? format_fixed(100.0 * w.high, 2) : "",
                           std::to_string(k.grasp), k.n ? format_fixed(100.0 * k.grasp / k.n, 2) : "",
-                          std::to_string(k.strict),
+                          std::to_string(k.strict), rows[r].reference,
                           p_values[r][c].is_null() ? "" : format_fixed(p_values[r][c]["p"].get<double>(), 6),
                           spread.per_seed, k.n ? format_fixed(100.0 * spread.bootstrap.low, 2) : "",
                           k.n ? format_fixed(100.0 * spread.bootstrap.high, 2) : ""});

@@ -14,16 +14,24 @@ std::optional<std::string> value_text(const Config& config, const std::string& k
 
 }  // namespace
 
+std::size_t RowDifferences::factors() const {
+  std::size_t count = 0;
+  for (const auto& d : differences) count += d.reference.has_value() && d.row.has_value();
+  return count;
+}
+
 std::vector<RowDifferences> differences_from_reference(const Experiment& experiment) {
-  const ExperimentVariant* reference = nullptr;
-  for (const auto& variant : experiment.variants) {
-    if (variant.id == experiment.reference) reference = &variant;
-  }
+  const auto find = [&](const std::string& id) -> const ExperimentVariant* {
+    for (const auto& variant : experiment.variants) {
+      if (variant.id == id) return &variant;
+    }
+    return nullptr;
+  };
   std::vector<RowDifferences> rows;
-  if (reference == nullptr) return rows;
   for (const auto& variant : experiment.variants) {
-    if (&variant == reference) continue;
-    RowDifferences row{variant.id, {}};
+    const ExperimentVariant* reference = find(variant.reference);
+    if (reference == nullptr) continue;
+    RowDifferences row{variant.id, reference->id, {}};
     if (variant.policy != reference->policy) {
       row.differences.push_back({"policy", "\"" + reference->policy + "\"", "\"" + variant.policy + "\""});
     }

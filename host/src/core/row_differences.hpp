@@ -1,5 +1,7 @@
 // What each row of an experiment changes against its reference row, key by key, so a
 // reader sees what a row tests: an ablation row should differ in exactly one factor.
+// A factor is the policy plugin or a key both rows' policies have; keys only one of
+// them has come with the policy and are listed, not counted.
 #pragma once
 
 #include <optional>
@@ -18,10 +20,12 @@ struct ConfigDifference {
 
 struct RowDifferences {
   std::string variant;
+  std::string reference;  // the row it is compared with
   std::vector<ConfigDifference> differences;  // the policy first, then in the row's schema order
+  std::size_t factors() const;
 };
 
-// One entry per row but the reference, in the file's order.
+// One entry per row that has a reference, in the file's order.
 std::vector<RowDifferences> differences_from_reference(const Experiment& experiment);
 
 }  // namespace gambench::host

@@ -92,8 +92,9 @@ config = { horizon = 4 }
 )";
   const CommandRun r = run("check " + write(text).string() + fixture_dir());
   EXPECT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_TRUE(contains(r.output, "Each row against the reference 'a':\n  wide: one factor\n    model.width: 64 -> 32\n"
-                                 "  same: no difference (note: this row repeats the reference)\n"))
+  EXPECT_TRUE(contains(r.output, "Each row against its reference (default 'a'):\n  wide against a: one factor\n"
+                                 "    model.width: 64 -> 32\n"
+                                 "  same against a: no difference (note: this row repeats its reference)\n"))
       << r.output;
 }
 

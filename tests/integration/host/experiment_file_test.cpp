@@ -123,6 +123,20 @@ TEST_F(ExperimentFile, ReferenceMustBeAVariant) {
             "F:4:13: reference 'fulll' is not a variant id (did you mean 'full'?)");
 }
 
+TEST_F(ExperimentFile, ARowMayNameItsOwnReferenceAndOtherwiseGetsTheExperiments) {
+  const std::string third = "\n[[variant]]\nid = \"both\"\npolicy = \"fixture_policy\"\nreference = \"no_vel\"\n"
+                            "config = { horizon = 30 }\n";
+  const Experiment e = load_experiment(write(std::string(kValid) + third), registry_, false, {});
+  ASSERT_EQ(e.variants.size(), 3u);
+  EXPECT_EQ(e.variants[0].reference, "");  // the experiment's reference row
+  EXPECT_EQ(e.variants[1].reference, "full");
+  EXPECT_EQ(e.variants[2].reference, "no_vel");
+  EXPECT_EQ(errors_of(std::string(kValid) + replace(third, "reference = \"no_vel\"", "reference = \"no_vell\"")),
+            "F:30:13: [[variant]] reference 'no_vell' is not a variant id (did you mean 'no_vel'?)");
+  EXPECT_EQ(errors_of(std::string(kValid) + replace(third, "reference = \"no_vel\"", "reference = \"both\"")),
+            "F:30:13: variant 'both' names itself as its reference");
+}
+
 TEST_F(ExperimentFile, ClaimsAreReadAndTheirVariantsChecked) {
   const std::string claim = "\n[[claim]]\ntext = \"the full objective helps\"\nbetter = \"full\"\nworse = \"no_vel\"\n";
   const fs::path path = write(std::string(kValid) + claim);

@@ -71,7 +71,8 @@ TEST_F(Report, BoldsOnlyASeparatedBestAndPairsEpisodesForMcNemar) {
   std::ifstream csv(dir_ / "table.csv");
   std::string header;
   std::getline(csv, header);
-  EXPECT_EQ(header, "variant,label,task,shift,n,success,success_rate,success_low,success_high,grasp,grasp_rate,strict,mcnemar_p,"
+  EXPECT_EQ(header, "variant,label,task,shift,n,success,success_rate,success_low,success_high,grasp,grasp_rate,strict,"
+            "mcnemar_reference,mcnemar_p,"
             "success_by_training_seed,bootstrap_low,bootstrap_high");
 }
 
@@ -110,6 +111,31 @@ TEST_F(Report, SeedTableGivesEachTrainingSeedAndABootstrapOverSeeds) {
   EXPECT_EQ(seeds.at("by_training_seed").size(), 2u);
   EXPECT_EQ(seeds.at("by_training_seed").at(1).at("success"), 0);
   EXPECT_DOUBLE_EQ(seeds.at("bootstrap").at("high").get<double>(), 1.0);
+}
+
+TEST_F(Report, ARowNamingItsOwnReferenceIsPairedWithThatRow) {
+  // "both" differs from "weak" in one factor: its p-value is against "weak", not "ref".
+  json e = experiment(false);
+  e["rows"] = {{{"id", "ref"}, {"label", "Reference"}, {"reference", ""}},
+               {{"id", "weak"}, {"label", "Weak"}, {"reference", "ref"}},
+               {{"id", "both"}, {"label", "Weak, twice"}, {"reference", "weak"}}};
+  e["cells"].push_back({{"variant", "both"}, {"training_seed", 0}, {"cell_key", "k3"}, {"file", "cells/both.json"}});
+  write("experiment.json", e);
+  write("cells/ref.json", cell("ref", 20, 24));
+  write("cells/weak.json", cell("weak", 2, 24));
+  write("cells/both.json", cell("both", 5, 24));
+  const ReportSummary summary = write_report(dir_, "test");
+  char p[32];
+  std::snprintf(p, sizeof(p), "%.1e", mcnemar_exact_p(0, 18));
+  EXPECT_NE(summary.markdown.find("| Weak | Reference | " + std::string(p) + " (0/18) |"), std::string::npos)
+      << summary.markdown;
+  std::snprintf(p, sizeof(p), "%.3f", mcnemar_exact_p(3, 0));
+  EXPECT_NE(summary.markdown.find("| Weak, twice | Weak | " + std::string(p) + " (3/0) |"), std::string::npos)
+      << summary.markdown;
+  std::ifstream in(dir_ / "report.json");
+  const json report = json::parse(in);
+  EXPECT_EQ(report.at("data").at("counts").at(2).at("mcnemar").at("reference"), "weak");
+  EXPECT_TRUE(report.at("data").at("counts").at(0).at("mcnemar").is_null());
 }
 
 TEST_F(Report, MissingExperimentFileIsNamed) {
