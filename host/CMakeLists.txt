@@ -44,6 +44,7 @@ add_library(gambench_host STATIC
   src/core/png_file.cpp
   src/core/open_loop.cpp
   src/core/report.cpp
+  src/core/report_pages.cpp
   src/core/results_summary.cpp
   src/core/result_tables.cpp
   src/core/rollout.cpp
@@ -62,6 +63,11 @@ target_link_libraries(gambench_host PUBLIC gambench::sdk Boost::filesystem tomlp
 target_include_directories(gambench_host SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(gambench_host PUBLIC "GAMBENCH_PLUGIN_BUILD_TYPE=\"$<CONFIG>\"")
 gambench_set_warnings(gambench_host)
+# The build tree's figures package; an installed gambench finds its own copy in share/.
+set_source_files_properties(src/core/report_pages.cpp PROPERTIES COMPILE_DEFINITIONS
+  "GAMBENCH_REPORT_PACKAGE_SOURCE=\"${PROJECT_SOURCE_DIR}/python/gambench_report\"")
+install(DIRECTORY "${PROJECT_SOURCE_DIR}/python/gambench_report" DESTINATION "${CMAKE_INSTALL_DATADIR}/gambench"
+        PATTERN "__pycache__" EXCLUDE)
 
 add_executable(gambench
   src/cli/main.cpp

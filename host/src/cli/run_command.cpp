@@ -114,6 +114,11 @@ host::ChildInvocation invocation_of(const GlobalOptions& global, const PipelineO
   return invocation;
 }
 
+// The tables are the results; figures that could not be drawn are a warning, not a failure.
+void print_pages_outcome(const host::PagesOutcome& pages) {
+  (pages.written ? std::cout : std::cerr) << (pages.written ? "" : "warning: ") << pages.message << "\n";
+}
+
 int run_pipeline(const GlobalOptions& global, const PipelineOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   host::PluginRegistry registry;
@@ -138,6 +143,7 @@ int run_pipeline(const GlobalOptions& global, const PipelineOptions& options) {
             << ", table.csv, episodes.jsonl, report.json (" << outcome.report.cells_found << "/"
             << outcome.report.cells_expected << " cells, "
             << host::format_minutes(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()) << ")\n";
+  print_pages_outcome(outcome.pages);
   if (outcome.failures > 0) {
     std::cerr << outcome.failures
               << " piece(s) of work failed; the table lists missing cells. A second run retries only them.\n";
@@ -188,6 +194,7 @@ int run_report(const fs::path& results_dir) {
   const host::ReportSummary report = host::write_report(results_dir, "gambench report " + results_dir.string());
   std::cout << report.markdown << "\nwrote " << (results_dir / "table.md").string() << " from " << report.cells_found
             << "/" << report.cells_expected << " cells\n";
+  print_pages_outcome(host::write_report_pages(results_dir));
   return kExitOk;
 }
 
@@ -196,6 +203,7 @@ int run_summary(const fs::path& results_root) {
       host::write_results_summary(results_root, "gambench report --summary " + results_root.string());
   std::cout << summary.markdown << "\nwrote " << (results_root / "README.md").string() << " from "
             << summary.experiments << " experiment(s)\n";
+  print_pages_outcome(host::write_results_index(results_root));
   return kExitOk;
 }
 

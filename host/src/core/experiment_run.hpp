@@ -7,6 +7,7 @@
 #include "core/pipeline.hpp"
 #include "core/pipeline_executor.hpp"
 #include "core/report.hpp"
+#include "core/report_pages.hpp"
 
 namespace gambench::host {
 
@@ -21,6 +22,7 @@ struct RunOutcome {
   bool detached = false;  // submitted and not waited for; no tables written
   std::size_t failures = 0;
   ReportSummary report;
+  PagesOutcome pages;  // figures/ and report.html beside the tables
 };
 
 // Progress and failures go to stderr; the tables are written under plan.results.

@@ -1,0 +1,167 @@
+"""Figures of one results directory, drawn with matplotlib: success (and grasp) per
+variant and task with Wilson intervals and each training seed as a dot; for rows that
+sweep one numeric key, success against that key per policy; for experiments with
+shifts, success under each shift. Each figure is written as PNG and SVG."""
+
+from dataclasses import dataclass
+
+import matplotlib
+
+matplotlib.use("Agg")  # no display: files only
+import matplotlib.pyplot as plt  # noqa: E402
+
+from results import wilson  # noqa: E402
+
+
+@dataclass
+class Figure:
+    stem: str     # figures/<stem>.png and .svg
+    caption: str
+
+
+def _legend_label(row, width=70):
+    label = row["label"] if row["label"] != row["id"] else row["id"]
+    text = f"{row['id']}: {label}" if label != row["id"] else row["id"]
+    return text if len(text) <= width else text[: width - 1] + "…"
+
+
+def _save(figure, directory, stem):
+    directory.mkdir(parents=True, exist_ok=True)
+    for suffix in ("png", "svg"):
+        # A fixed date keeps the SVG the same for the same numbers.
+        figure.savefig(directory / f"{stem}.{suffix}", dpi=110, bbox_inches="tight",
+                       metadata={"Date": None} if suffix == "svg" else None)
+    plt.close(figure)
+
+
+def _rate_figure(results, out, measure):
+    tasks = list(results.experiment["tasks"])
+    columns = tasks + (["Average"] if len(tasks) > 1 else [])
+    rows = results.rows
+    width = 0.8 / max(len(rows), 1)
+    figure, axes = plt.subplots(figsize=(max(6.0, 1.6 * len(columns) + 0.25 * len(rows)), 4.2))
+    for r, row in enumerate(rows):
+        xs, rates, low, high = [], [], [], []
+        for c, column in enumerate(columns):
+            cell = results.cell(row["id"], None if column == "Average" else column)
+            if cell.n == 0:
+                continue
+            rate, down, up = _rate_and_errors(cell.success if measure == "success" else cell.grasp, cell.n)
+            xs.append(c - 0.4 + width * (r + 0.5))
+            rates.append(rate)
+            low.append(down)
+            high.append(up)
+            if measure == "success":
+                seeds = [100.0 * s / n for s, n in cell.by_seed.values() if n > 0]
+                axes.plot([xs[-1]] * len(seeds), seeds, "o", color="black", markersize=3, zorder=3)
+        axes.bar(xs, rates, width * 0.92, yerr=[low, high], capsize=2, label=_legend_label(row), zorder=2)
+    axes.set_xticks(range(len(columns)), columns)
+    axes.set_ylabel(f"{measure} rate (%)")
+    axes.set_ylim(0, 100)
+    axes.grid(axis="y", alpha=0.3, zorder=0)
+    axes.set_title(results.title, fontsize=10)
+    axes.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False)
+    stem = f"{measure}_by_variant"
+    _save(figure, out, stem)
+    seeds_note = ("; dots: each training seed" if measure == "success" else "")
+    return Figure(stem, f"{measure.capitalize()} rate per variant and task, pooled over training seeds, with Wilson "
+                        f"95% intervals{seeds_note}.")
+
+
+def _rate_and_errors(k, n):
+    """Rate in % and the distances down and up to its Wilson bounds (never negative)."""
+    lo, hi = wilson(k, n)
+    rate = 100.0 * k / n
+    return rate, max(0.0, rate - 100.0 * lo), max(0.0, 100.0 * hi - rate)
+
+
+def _numeric(value):
+    return isinstance(value, (int, float)) and not isinstance(value, bool)
+
+
+def sweeps(rows, reference_id):
+    """{key: {policy: [(value, row id)]}} for every numeric key some rows sweep: rows
+    that differ from the reference row in that key (and perhaps the policy) alone."""
+    reference = next((r for r in rows if r["id"] == reference_id), None)
+    if reference is None:
+        return {}
+    found = {}
+    for row in rows:
+        shared = set(row["config"]) & set(reference["config"])
+        changed = [k for k in shared if row["config"][k] != reference["config"][k] and k != "train.seed"]
+        if len(changed) > 1 or (changed and not _numeric(row["config"][changed[0]])):
+            continue
+        keys = changed or [k for k in shared if _numeric(reference["config"][k])]
+        for key in keys:
+            found.setdefault(key, {}).setdefault(row["policy"], []).append((row["config"][key], row["id"]))
+    # A key is swept where some policy's series has two or more values.
+    return {key: series for key, series in found.items()
+            if any(len({v for v, _ in points}) > 1 for points in series.values())}
+
+
+def _sweep_figure(results, out, key, series):
+    figure, axes = plt.subplots(figsize=(5.5, 3.8))
+    log_scale = all(v > 0 for points in series.values() for v, _ in points) and \
+        max(v for points in series.values() for v, _ in points) / min(v for points in series.values() for v, _ in points) >= 20
+    for policy, points in sorted(series.items()):
+        points = sorted(points)
+        xs, rates, low, high = [], [], [], []
+        for value, row_id in points:
+            cell = results.cell(row_id)
+            if cell.n == 0:
+                continue
+            rate, down, up = _rate_and_errors(cell.success, cell.n)
+            xs.append(value)
+            rates.append(rate)
+            low.append(down)
+            high.append(up)
+        axes.errorbar(xs, rates, yerr=[low, high], marker="o", capsize=3, label=policy)
+    if log_scale:
+        axes.set_xscale("log")
+    axes.set_xlabel(key)
+    axes.set_ylabel("success rate, all tasks (%)")
+    axes.set_ylim(0, 100)
+    axes.grid(alpha=0.3)
+    axes.legend(fontsize=8, frameon=False)
+    axes.set_title(results.title, fontsize=9)
+    stem = "success_by_" + key.replace(".", "_")
+    _save(figure, out, stem)
+    return Figure(stem, f"Success over all tasks against {key}, one line per policy, with Wilson 95% intervals.")
+
+
+def _shift_figure(results, out):
+    shifts = list(results.experiment["shifts"])
+    rows = results.rows
+    width = 0.8 / max(len(rows), 1)
+    figure, axes = plt.subplots(figsize=(max(5.0, 1.4 * len(shifts)), 3.8))
+    for r, row in enumerate(rows):
+        xs, rates, low, high = [], [], [], []
+        for s, shift in enumerate(shifts):
+            cell = results.cell(row["id"], None, shift)
+            if cell.n == 0:
+                continue
+            rate, down, up = _rate_and_errors(cell.success, cell.n)
+            xs.append(s - 0.4 + width * (r + 0.5))
+            rates.append(rate)
+            low.append(down)
+            high.append(up)
+        axes.bar(xs, rates, width * 0.92, yerr=[low, high], capsize=2, label=_legend_label(row))
+    axes.set_xticks(range(len(shifts)), ["nominal" if s == "none" else s for s in shifts])
+    axes.set_ylabel("success rate, all tasks (%)")
+    axes.set_ylim(0, 100)
+    axes.grid(axis="y", alpha=0.3)
+    axes.legend(fontsize=7, frameon=False)
+    axes.set_title(results.title, fontsize=9)
+    _save(figure, out, "success_by_shift")
+    return Figure("success_by_shift", "Success over all tasks, nominal and under each shift, with Wilson 95% intervals.")
+
+
+def draw_figures(results):
+    """Every figure of `results`, written under <results>/figures/."""
+    out = results.directory / "figures"
+    figures = [_rate_figure(results, out, "success"), _rate_figure(results, out, "grasp")]
+    for key, series in sorted(sweeps(results.rows, results.experiment["reference"]).items()):
+        figures.append(_sweep_figure(results, out, key, series))
+    if len(results.experiment.get("shifts", ["none"])) > 1:
+        figures.append(_shift_figure(results, out))
+    return figures

@@ -1,0 +1,68 @@
+import tempfile
+import unittest
+from pathlib import Path
+
+from fabricated import write_results
+from figures import draw_figures, sweeps
+from results import load_results, wilson
+
+
+class Wilson(unittest.TestCase):
+    def test_matches_the_tables_interval(self):
+        # The C++ tables print 83.3 [64.1, 93.3] for 20 of 24.
+        low, high = wilson(20, 24)
+        self.assertAlmostEqual(100 * low, 64.1, places=1)
+        self.assertAlmostEqual(100 * high, 93.3, places=1)
+
+    def test_no_episodes_is_an_empty_interval(self):
+        self.assertEqual(wilson(0, 0), (0.0, 0.0))
+
+
+class Sweeps(unittest.TestCase):
+    ROWS = [
+        {"id": "default", "policy": "gam", "config": {"lambda": 2.0, "k": 1024, "axes": "heading"}},
+        {"id": "lambda_0_1", "policy": "gam", "config": {"lambda": 0.1, "k": 1024, "axes": "heading"}},
+        {"id": "k_256", "policy": "gam", "config": {"lambda": 2.0, "k": 256, "axes": "heading"}},
+        {"id": "both", "policy": "gam", "config": {"lambda": 0.1, "k": 256, "axes": "heading"}},
+        {"id": "other_axes", "policy": "gam", "config": {"lambda": 2.0, "k": 1024, "axes": "principal"}},
+        {"id": "no_alp", "policy": "gam_no_alp", "config": {"lambda": 0.1, "k": 1024, "axes": "heading"}},
+    ]
+
+    def test_rows_moving_one_numeric_key_form_a_series_per_policy(self):
+        found = sweeps(self.ROWS, "default")
+        self.assertEqual(set(found), {"lambda", "k"})
+        self.assertEqual(sorted(found["lambda"]["gam"]), [(0.1, "lambda_0_1"), (2.0, "default")])
+        self.assertEqual(found["lambda"]["gam_no_alp"], [(0.1, "no_alp")])
+        self.assertEqual(sorted(found["k"]["gam"]), [(256, "k_256"), (1024, "default")])
+        # Two keys moved, or a non-numeric one: in no series.
+        for series in found.values():
+            for points in series.values():
+                self.assertNotIn("both", [row for _, row in points])
+                self.assertNotIn("other_axes", [row for _, row in points])
+
+    def test_no_sweep_without_a_reference_row(self):
+        self.assertEqual(sweeps(self.ROWS, "missing"), {})
+
+
+class DrawFigures(unittest.TestCase):
+    def test_every_figure_is_written_as_png_and_svg(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            directory = write_results(Path(tmp) / "sweep", [
+                ("default", "gam", {"lambda": 2.0}, ""), ("low", "gam", {"lambda": 0.1}, "default")],
+                {("default", "a", 0): 20, ("low", "a", 0): 5})
+            figures = draw_figures(load_results(directory))
+            self.assertEqual([f.stem for f in figures], ["success_by_variant", "grasp_by_variant", "success_by_lambda"])
+            for figure in figures:
+                for suffix in ("png", "svg"):
+                    path = directory / "figures" / f"{figure.stem}.{suffix}"
+                    self.assertGreater(path.stat().st_size, 1000, path)
+
+    def test_a_directory_without_a_report_is_named(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            with self.assertRaises(SystemExit) as raised:
+                load_results(tmp)
+            self.assertIn(f"{tmp}/report.json: cannot be read", str(raised.exception))
+
+
+if __name__ == "__main__":
+    unittest.main()
