@@ -28,6 +28,7 @@ add_custom_target(gambench_git_info
 # The host core: everything but main(), linked by the executable and the tests.
 # Never links Bullet or libtorch.
 add_library(gambench_host STATIC
+  src/core/chunk_records.cpp
   src/core/config_loader.cpp
   src/core/demo_file.cpp
   src/core/episode_journal.cpp
@@ -48,6 +49,7 @@ add_library(gambench_host STATIC
   src/core/results_summary.cpp
   src/core/result_tables.cpp
   src/core/rollout.cpp
+  src/core/saf_tool.cpp
   src/core/row_differences.cpp
   src/core/run_metadata.cpp
   src/core/slurm_executor.cpp
@@ -71,6 +73,7 @@ install(DIRECTORY "${PROJECT_SOURCE_DIR}/python/gambench_report" DESTINATION "${
 
 add_executable(gambench
   src/cli/main.cpp
+  src/cli/analyze_command.cpp
   src/cli/check_command.cpp
   src/cli/collect_command.cpp
   src/cli/eval_command.cpp

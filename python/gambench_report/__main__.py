@@ -4,6 +4,9 @@
   python3 gambench_report index RESULTS_ROOT    index.html linking every experiment's report
   python3 gambench_report nightly PREVIOUS CURRENT --out FILE
                                                 compare two nights' results (exit 1: a regression)
+  python3 gambench_report representation CHUNKS.h5 --out DIR
+                                                t-SNE, RDMs, Spearman rho and silhouette of a chunk
+                                                file written by gambench analyze
 """
 
 import argparse
@@ -55,11 +58,18 @@ def main(argv):
     nightly.add_argument("current")
     nightly.add_argument("--out", required=True)
     nightly.add_argument("--alpha", type=float, default=0.05)
+    representation = commands.add_parser("representation")
+    representation.add_argument("chunk_file")
+    representation.add_argument("--out", required=True)
+    representation.add_argument("--rsa-task", default="put_eggplant")
     args = parser.parse_args(argv)
     if args.command == "figures":
         return figures_command(args.results_dir)
     if args.command == "index":
         return index_command(args.results_root)
+    if args.command == "representation":
+        from representation import analyse
+        return analyse(Path(args.chunk_file), Path(args.out), args.rsa_task)
     from nightly import compare_nights
     return compare_nights(Path(args.previous), Path(args.current), Path(args.out), args.alpha)
 

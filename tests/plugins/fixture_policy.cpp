@@ -5,6 +5,7 @@
 // (nan, throw, segfault, hang) in act() or train() (`fault_in`), in every episode or
 // only in fixture_task's grid episode `fault_episode` (known by its goal's x = 0.1 i).
 // The fault is saved in the checkpoint, so `eval` and `run` meet it as users would.
+// Its embedding is the end-effector position it last observed (empty with embedding=false).
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -33,6 +34,7 @@ class FixturePolicy final : public gambench::Policy {
     schema.choice("fault_in", "act", {"act", "train"}, "where the fault happens");
     schema.integer("fault_episode", -1, -1.0, {}, "fixture_task grid episode of the fault (-1: every episode)");
     schema.real("train_seconds", 0.0, 0.0, 60.0, "seconds train() sleeps, as a long training would take (tests)");
+    schema.boolean("embedding", true, "expose the observed end-effector position as the embedding");
     return schema;
   }
 
@@ -42,6 +44,7 @@ class FixturePolicy final : public gambench::Policy {
     fault_ = config.string("fault");
     fault_in_ = config.string("fault_in");
     fault_episode_ = config.integer("fault_episode");
+    embedding_ = config.boolean("embedding");
     if (fault_in_ == "train") misbehave();
     std::this_thread::sleep_for(std::chrono::duration<double>(config.real("train_seconds")));
     double count = 0;
@@ -65,12 +68,12 @@ class FixturePolicy final : public gambench::Policy {
   void save(const std::string& directory) const override {
     std::ofstream out(directory + "/fixture_policy.txt");
     out << horizon_ << " " << mean_.position[0] << " " << mean_.position[1] << " " << mean_.position[2] << " "
-        << mean_.gripper << " " << fault_ << " " << fault_in_ << " " << fault_episode_ << "\n";
+        << mean_.gripper << " " << fault_ << " " << fault_in_ << " " << fault_episode_ << " " << embedding_ << "\n";
   }
   void load(const std::string& directory) override {
     std::ifstream in(directory + "/fixture_policy.txt");
     if (!(in >> horizon_ >> mean_.position[0] >> mean_.position[1] >> mean_.position[2] >> mean_.gripper >> fault_ >>
-          fault_in_ >> fault_episode_)) {
+          fault_in_ >> fault_episode_ >> embedding_)) {
       throw std::runtime_error("fixture_policy: no checkpoint in " + directory);
     }
   }
@@ -86,6 +89,8 @@ class FixturePolicy final : public gambench::Policy {
         }
       }
     }
+    const auto& ee = observation.proprio.end_effector.position;
+    observed_ = {static_cast<float>(ee[0]), static_cast<float>(ee[1]), static_cast<float>(ee[2])};
     gambench::ActionChunk chunk(static_cast<std::size_t>(horizon_), mean_);
     if (fault_in_ == "act" && in_fault_episode_) {
       if (fault_ == "nan") chunk.back().position[1] = std::numeric_limits<double>::quiet_NaN();
@@ -93,7 +98,7 @@ class FixturePolicy final : public gambench::Policy {
     }
     return chunk;
   }
-  std::vector<float> embedding() const override { return {}; }
+  std::vector<float> embedding() const override { return embedding_ ? observed_ : std::vector<float>{}; }
 
  private:
   void misbehave() const {
@@ -111,7 +116,8 @@ class FixturePolicy final : public gambench::Policy {
   gambench::Action mean_;
   std::string fault_ = "none", fault_in_ = "act";
   std::int64_t fault_episode_ = -1;
-  bool first_act_ = true, in_fault_episode_ = false;
+  bool first_act_ = true, in_fault_episode_ = false, embedding_ = true;
+  std::vector<float> observed_;
 };
 
 }  // namespace

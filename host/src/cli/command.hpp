@@ -21,6 +21,11 @@ struct GlobalOptions {
 // Scans the build's plugin folder, GAMBENCH_PLUGIN_PATH and --plugin-dir.
 host::PluginRegistry load_plugins(const GlobalOptions& options);
 
+// A policy plugin with a checkpoint loaded; a bad name or checkpoint is a ConfigErrors
+// naming --policy or --checkpoint.
+std::shared_ptr<Policy> load_trained_policy(const host::PluginRegistry& registry, const std::string& name,
+                                            const std::filesystem::path& checkpoint);
+
 // --call-timeout and --episode-timeout (seconds), for the commands that run episodes.
 void add_time_limit_options(CLI::App* command, host::TimeLimits& limits);
 
@@ -34,6 +39,7 @@ void add_collect_command(CLI::App& app, const GlobalOptions& options, Runner& ru
 void add_render_command(CLI::App& app, const GlobalOptions& options, Runner& run);
 void add_train_command(CLI::App& app, const GlobalOptions& options, Runner& run);
 void add_eval_command(CLI::App& app, const GlobalOptions& options, Runner& run);
+void add_analyze_command(CLI::App& app, const GlobalOptions& options, Runner& run);
 void add_pipeline_commands(CLI::App& app, const GlobalOptions& options, Runner& run);
 
 }  // namespace gambench::cli

@@ -157,14 +157,7 @@ int evaluate(const GlobalOptions& options, const EvalOptions& eval) {
     throw host::ConfigErrors({host::ConfigDiagnostic{"--resume", "needs --out: the finished episodes are kept in "
                                                                  "OUT.partial"}});
   }
-  auto created = registry.create_policy(eval.policy);
-  if (!created.ok()) throw host::ConfigErrors({{"--policy " + eval.policy, created.error().details}});
-  auto policy = std::move(created).value();
-  try {
-    policy->load(eval.checkpoint.string());
-  } catch (const std::exception& e) {
-    throw host::ConfigErrors({{"--checkpoint " + eval.checkpoint.string(), e.what()}});
-  }
+  const auto policy = load_trained_policy(registry, eval.policy, eval.checkpoint);
   if (!eval.offline.empty()) return offline(*policy, eval);
   if (eval.tasks.empty()) throw host::ConfigErrors({host::ConfigDiagnostic{"gambench eval", "give --task T (repeatable) or --offline DEMOS.hdf5"}});
   host::EvaluationRequest request;

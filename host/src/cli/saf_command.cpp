@@ -1,7 +1,6 @@
 // gambench saf: Schema-Affine Factorization of a user's trajectory CSV. The maths lives
 // in the libtorch policy core, so the host runs the gambench-saf tool built beside it
 // rather than linking libtorch itself.
-#include <boost/dll/runtime_symbol_info.hpp>
 #include <filesystem>
 #include <memory>
 #include <stdexcept>
@@ -10,6 +9,7 @@
 #include <unistd.h>
 
 #include "cli/command.hpp"
+#include "core/saf_tool.hpp"
 
 namespace gambench::cli {
 namespace {
@@ -20,13 +20,7 @@ struct SafOptions {
 };
 
 int run_saf_tool(const SafOptions& options) {
-  boost::dll::fs::error_code ec;
-  const std::filesystem::path tool =
-      std::filesystem::path(boost::dll::program_location(ec).parent_path().string()) / "gambench-saf";
-  if (ec || !std::filesystem::exists(tool)) {
-    throw std::runtime_error("gambench-saf not found beside the gambench executable (" + tool.string() +
-                             "); it is built with the policy plugins");
-  }
+  const std::filesystem::path tool = host::saf_tool_path();
   std::vector<std::string> arguments = {tool.string(), "--in", options.in, "--out", options.out};
   if (options.inverse) arguments.push_back("--inverse");
   if (!options.axes.empty()) arguments.insert(arguments.end(), {"--axes", options.axes});

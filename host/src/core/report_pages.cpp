@@ -59,6 +59,10 @@ std::string report_python() {
 
 PagesOutcome write_report_pages(const fs::path& results_dir) { return run_package({"figures", results_dir.string()}); }
 
+PagesOutcome write_representation_analysis(const fs::path& chunk_file, const fs::path& out_dir) {
+  return run_package({"representation", chunk_file.string(), "--out", out_dir.string()});
+}
+
 PagesOutcome write_results_index(const fs::path& results_root) { return run_package({"index", results_root.string()}); }
 
 }  // namespace gambench::host

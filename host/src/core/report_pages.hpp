@@ -21,6 +21,11 @@ PagesOutcome write_report_pages(const std::filesystem::path& results_dir);
 // index.html of a results root, linking every experiment's report.html.
 PagesOutcome write_results_index(const std::filesystem::path& results_root);
 
+// The representation analyses of a chunk file (gambench analyze): t-SNE, RDMs,
+// Spearman rho and silhouette, with figures and analysis.json in `out_dir`.
+PagesOutcome write_representation_analysis(const std::filesystem::path& chunk_file,
+                                           const std::filesystem::path& out_dir);
+
 // The package: $GAMBENCH_REPORT_PACKAGE, else share/gambench/gambench_report beside an
 // installed executable, else the source tree's. The interpreter: $GAMBENCH_PYTHON,
 // else /usr/bin/python3 (Debian's, with python3-matplotlib), else python3 on PATH.

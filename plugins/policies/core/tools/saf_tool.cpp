@@ -1,6 +1,9 @@
 // gambench-saf: Schema-Affine Factorization of a trajectory CSV, and its inverse.
 //   gambench-saf --in chunk.csv --out canonical.csv [--axes A] prints mu, U, sigma
 //   gambench-saf --inverse --in canonical.csv --out chunk.csv
+//   gambench-saf --chunk-length T --in chunks.csv --out canonical.csv
+//       every T consecutive rows are one chunk, factorised on its own; the canonical
+//       rows are written in the same order (no frame lines)
 // Exit codes: 0 ok, 2 bad input.
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -22,12 +25,17 @@ torch::Tensor to_tensor(const std::vector<Waypoint>& waypoints) {
   return chunk;
 }
 
-std::vector<Waypoint> to_waypoints(const torch::Tensor& chunk) {
-  const auto c = chunk.contiguous();
+// Every chunk of a (B, T, 7) batch, in order.
+std::vector<Waypoint> to_waypoints(const torch::Tensor& chunks) {
+  const auto c = chunks.contiguous();
   auto a = c.accessor<double, 3>();
-  std::vector<Waypoint> waypoints(static_cast<std::size_t>(c.size(1)));
-  for (std::size_t t = 0; t < waypoints.size(); ++t) {
-    for (int i = 0; i < 7; ++i) waypoints[t][static_cast<std::size_t>(i)] = a[0][static_cast<int64_t>(t)][i];
+  std::vector<Waypoint> waypoints;
+  waypoints.reserve(static_cast<std::size_t>(c.size(0) * c.size(1)));
+  for (int64_t b = 0; b < c.size(0); ++b) {
+    for (int64_t t = 0; t < c.size(1); ++t) {
+      Waypoint& w = waypoints.emplace_back();
+      for (int i = 0; i < 7; ++i) w[static_cast<std::size_t>(i)] = a[b][t][i];
+    }
   }
   return waypoints;
 }
@@ -69,6 +77,10 @@ int main(int argc, char** argv) {
   app.add_option("--axes", axes, "basis U: principal (the paper's), motion, upright or heading");
   app.add_option("--out", out_path, "output CSV")->required();
   app.add_flag("--inverse", inverse, "invert: read a canonical CSV (with its '# saf' frame lines) back to the world");
+  int64_t chunk_length = 0;
+  app.add_option("--chunk-length", chunk_length, "many chunks: every T consecutive rows are one chunk")
+      ->check(CLI::Range(int64_t{2}, int64_t{100000}))
+      ->excludes("--inverse");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -77,7 +89,18 @@ int main(int argc, char** argv) {
   try {
     ChunkFile input = read_chunk_csv(in_path);
     ChunkFile output;
-    if (inverse) {
+    if (chunk_length > 0) {
+      const auto rows = static_cast<int64_t>(input.waypoints.size());
+      if (rows == 0 || rows % chunk_length != 0) {
+        throw std::runtime_error(in_path + ": " + std::to_string(rows) + " rows are not a whole number of chunks of " +
+                                 std::to_string(chunk_length));
+      }
+      SafOptions options;
+      options.axes = saf_axes_named(axes);
+      const auto chunks = to_tensor(input.waypoints).view({rows / chunk_length, chunk_length, 7});
+      output.waypoints = to_waypoints(saf(chunks, options).canonical);
+      std::cout << "chunks: " << rows / chunk_length << "\n";
+    } else if (inverse) {
       if (!input.frame) throw std::runtime_error(in_path + ": no '# saf' frame lines; was it written by gambench saf?");
       output.waypoints = to_waypoints(decanonicalize(to_tensor(input.waypoints), from_csv_frame(*input.frame)));
     } else {

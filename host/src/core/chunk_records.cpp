@@ -1,0 +1,160 @@
+#include "core/chunk_records.hpp"
+
+#include <H5Cpp.h>
+#include <algorithm>
+#include <gambench/atomic_write.hpp>
+#include <map>
+#include <nlohmann/json.hpp>
+
+namespace gambench::host {
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Pending {
+  std::size_t episode = 0;
+  ChunkRecord record;
+};
+
+template <typename T>
+void write_dataset(H5::H5File& file, const std::string& name, const std::vector<hsize_t>& dims, const std::vector<T>& data,
+                   const H5::PredType& memory, const H5::PredType& stored) {
+  H5::DataSpace space(static_cast<int>(dims.size()), dims.data());
+  file.createDataSet(name, stored, space).write(data.data(), memory);
+}
+
+void write_text(H5::H5File& file, const std::string& name, const std::string& value) {
+  const H5::StrType type(H5::PredType::C_S1, H5T_VARIABLE);
+  file.createAttribute(name, type, H5::DataSpace(H5S_SCALAR)).write(type, value);
+}
+
+void write_count(H5::H5File& file, const std::string& name, std::int64_t value) {
+  file.createAttribute(name, H5::PredType::NATIVE_INT64, H5::DataSpace(H5S_SCALAR))
+      .write(H5::PredType::NATIVE_INT64, &value);
+}
+
+}  // namespace
+
+ChunkRecordSet record_chunks(const PluginRegistry& plugins, Policy& policy, const std::string& policy_name,
+                             const EvaluationRequest& request,
+                             const std::function<void(const EpisodeRecord&, std::size_t, std::size_t)>& on_episode) {
+  std::vector<Pending> pending;
+  const EvaluationStepObserver on_step = [&](std::size_t episode, const EpisodeSpec& spec, const PolicyStep& step) {
+    if (step.chunk_index == 0) {
+      Pending chunk;
+      chunk.episode = episode;
+      chunk.record.grid_index = spec.index;
+      chunk.record.noise_seed = static_cast<std::int64_t>(spec.seed);
+      chunk.record.replan = step.replan;
+      chunk.record.step = step.step;
+      // act() has returned this chunk: the embedding is the one that produced it.
+      chunk.record.embedding = policy.embedding();
+      pending.push_back(std::move(chunk));
+    }
+    const Action& a = *step.action;
+    pending.back().record.executed.push_back(
+        {a.position[0], a.position[1], a.position[2], a.rotation[0], a.rotation[1], a.rotation[2], a.gripper});
+  };
+  ChunkRecordSet set;
+  set.episodes = evaluate_policy(plugins, policy, request, on_episode, on_step);
+  // Checked here, not in the observer: an exception there would only fail its episode.
+  if (std::any_of(pending.begin(), pending.end(), [](const Pending& p) { return p.record.embedding.empty(); })) {
+    throw std::runtime_error("policy '" + policy_name +
+                             "' exposes no embedding (its Policy::embedding() was empty after act()): there is "
+                             "nothing to analyse");
+  }
+  // The executed length most chunks have (the policy's execute_steps); shorter ones were
+  // cut by the episode's end.
+  std::map<std::size_t, std::size_t> lengths;
+  for (const auto& p : pending) ++lengths[p.record.executed.size()];
+  const std::size_t length =
+      lengths.empty() ? 0
+                      : std::max_element(lengths.begin(), lengths.end(), [](const auto& a, const auto& b) {
+                          return a.second < b.second;
+                        })->first;
+  for (auto& p : pending) {
+    if (p.record.executed.size() != length) {
+      ++set.short_chunks_dropped;
+      continue;
+    }
+    const EpisodeRecord& episode = set.episodes.at(p.episode);
+    p.record.task = episode.task;
+    p.record.episode_success = episode.outcome.success;
+    set.chunks.push_back(std::move(p.record));
+  }
+  return set;
+}
+
+std::string task_grids_json(const PluginRegistry& plugins, const std::vector<std::string>& tasks,
+                            const std::vector<std::string>& task_overrides) {
+  nlohmann::json grids = nlohmann::json::object();
+  for (const auto& name : tasks) {
+    auto task = make_task(plugins, name, task_overrides);
+    nlohmann::json grid = nlohmann::json::array();
+    for (const EpisodeSpec& spec : task->episodes()) {
+      nlohmann::json parameters = nlohmann::json::object();
+      for (const auto& p : spec.parameters) parameters[p.name] = p.value;
+      grid.push_back({{"index", spec.index}, {"parameters", parameters}});
+    }
+    grids[name] = grid;
+  }
+  return grids.dump();
+}
+
+void write_chunk_file(const fs::path& path, const ChunkRecordSet& records, const ChunkFileInfo& info) {
+  if (records.chunks.empty()) throw std::runtime_error(path.string() + ": no chunks to write");
+  const std::size_t n = records.chunks.size(), dims = records.chunks[0].embedding.size(),
+                    length = records.chunks[0].executed.size();
+  std::vector<std::string> tasks;
+  std::vector<float> embedding;
+  std::vector<double> executed;
+  std::vector<std::int64_t> task_index, grid_index, noise_seed, replan, step, success;
+  std::vector<Waypoint7> all_waypoints;
+  for (const auto& c : records.chunks) {
+    if (c.embedding.size() != dims) {
+      throw std::runtime_error(path.string() + ": embeddings of " + std::to_string(dims) + " and " +
+                               std::to_string(c.embedding.size()) + " dimensions");
+    }
+    auto found = std::find(tasks.begin(), tasks.end(), c.task);
+    if (found == tasks.end()) found = tasks.insert(tasks.end(), c.task);
+    task_index.push_back(found - tasks.begin());
+    grid_index.push_back(c.grid_index);
+    noise_seed.push_back(c.noise_seed);
+    replan.push_back(c.replan);
+    step.push_back(c.step);
+    success.push_back(c.episode_success);
+    embedding.insert(embedding.end(), c.embedding.begin(), c.embedding.end());
+    for (const auto& w : c.executed) {
+      executed.insert(executed.end(), w.begin(), w.end());
+      all_waypoints.push_back(w);
+    }
+  }
+  const fs::path scratch = path.parent_path().empty() ? fs::current_path() : path.parent_path();
+  std::vector<double> canonical;
+  for (const auto& w : canonical_shapes(all_waypoints, length, info.saf_axes, scratch)) {
+    canonical.insert(canonical.end(), w.begin(), w.end());
+  }
+  const fs::path temporary = temporary_path_for(path);
+  {
+    H5::H5File file(temporary.string(), H5F_ACC_TRUNC);
+    write_dataset(file, "embedding", {n, dims}, embedding, H5::PredType::NATIVE_FLOAT, H5::PredType::IEEE_F32LE);
+    write_dataset(file, "executed", {n, length, 7}, executed, H5::PredType::NATIVE_DOUBLE, H5::PredType::IEEE_F64LE);
+    write_dataset(file, "canonical", {n, length, 7}, canonical, H5::PredType::NATIVE_DOUBLE, H5::PredType::IEEE_F64LE);
+    for (const auto& [name, values] : {std::pair{"task_index", &task_index}, {"grid_index", &grid_index},
+                                       {"noise_seed", &noise_seed}, {"replan", &replan}, {"step", &step},
+                                       {"episode_success", &success}}) {
+      write_dataset(file, name, {n}, *values, H5::PredType::NATIVE_INT64, H5::PredType::STD_I64LE);
+    }
+    write_text(file, "policy", info.policy);
+    write_text(file, "checkpoint", info.checkpoint);
+    write_text(file, "tasks", nlohmann::json(tasks).dump());
+    write_text(file, "grids", info.grids_json);
+    write_text(file, "saf_axes", info.saf_axes);
+    write_text(file, "git_commit", info.git_commit);
+    write_count(file, "chunk_length", static_cast<std::int64_t>(length));
+    write_count(file, "short_chunks_dropped", static_cast<std::int64_t>(records.short_chunks_dropped));
+  }
+  rename_into_place(temporary, path);
+}
+
+}  // namespace gambench::host
