@@ -46,6 +46,7 @@ add_library(gambench_host STATIC
   src/core/open_loop.cpp
   src/core/report.cpp
   src/core/report_pages.cpp
+  src/core/representation_run.cpp
   src/core/results_summary.cpp
   src/core/result_tables.cpp
   src/core/rollout.cpp

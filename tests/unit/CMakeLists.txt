@@ -7,6 +7,7 @@ add_executable(host_unit_tests
   host/png_file_test.cpp
   host/demo_file_test.cpp
   host/report_test.cpp
+  host/representation_table_test.cpp
   host/results_summary_test.cpp
   host/open_loop_test.cpp
   host/training_progress_test.cpp

@@ -38,6 +38,12 @@ int check_experiment(const GlobalOptions& options, const CheckOptions& check) {
                changed.empty() ? "-" : changed});
   }
   std::cout << table.render() << "* reference row\n";
+  if (const auto& r = experiment.representation; !r.variants.empty()) {
+    std::string variants;
+    for (const auto& v : r.variants) variants += (variants.empty() ? "" : ", ") + v;
+    std::cout << "representation analyses after the table: " << variants << " at training seed " << r.training_seed
+              << ", each grid x " << r.noise_seeds << " noise seed(s)\n";
+  }
   // What each row tests: its every difference from its reference row.
   std::cout << "\nEach row against its reference (default '" << experiment.reference << "'):\n";
   for (const auto& row : host::differences_from_reference(experiment)) {

@@ -136,14 +136,19 @@ int run_pipeline(const GlobalOptions& global, const PipelineOptions& options) {
     chosen = executor.get();
     if (options.demos_locally) chosen = &combined.emplace(local, *executor);
   }
+  const host::ChildInvocation children = invocation_of(global, options, plan);
   const host::RunOutcome outcome =
-      host::run_experiment(plan, *chosen, {command_line(options, "run"), options.from_cache, options.jobs});
+      host::run_experiment(plan, *chosen, {command_line(options, "run"), options.from_cache, options.jobs, &children});
   if (outcome.detached) return kExitOk;
   std::cout << outcome.report.markdown << "\nwrote " << (plan.results / "table.md").string()
             << ", table.csv, episodes.jsonl, report.json (" << outcome.report.cells_found << "/"
             << outcome.report.cells_expected << " cells, "
             << host::format_minutes(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()) << ")\n";
   print_pages_outcome(outcome.pages);
+  for (const auto& variant : outcome.representation.analysed) {
+    std::cout << "wrote " << (plan.results / "representation" / variant).string() << "/ (gambench analyze)\n";
+  }
+  for (const auto& problem : outcome.representation.problems) std::cerr << "warning: representation: " << problem << "\n";
   if (outcome.failures > 0) {
     std::cerr << outcome.failures
               << " piece(s) of work failed; the table lists missing cells. A second run retries only them.\n";

@@ -1,5 +1,6 @@
 #include "core/experiment.hpp"
 
+#include <algorithm>
 #include <set>
 
 #include "core/config_loader.hpp"
@@ -65,6 +66,15 @@ ConfigSchema claim_schema() {
   return schema;
 }
 
+ConfigSchema representation_schema() {
+  ConfigSchema schema;
+  schema.add({"variants", ValueKind::string_list, ConfigValue{std::vector<std::string>{}}, {}, {}, {},
+              "variant ids whose checkpoints `gambench analyze` examines after the tables"});
+  schema.integer("training_seed", -1, -1.0, {}, "the cells' training seed to analyse (-1: the first training seed)");
+  schema.integer("noise_seeds", 1, 1.0, 100.0, "each task's grid repeated this many times");
+  return schema;
+}
+
 ConfigSchema limits_schema() {
   const TimeLimits defaults;
   ConfigSchema schema;
@@ -85,7 +95,8 @@ ConfigSchema slurm_schema() {
   return schema;
 }
 
-const std::vector<std::string> kTopLevelKeys = {"experiment", "data", "smoke", "limits", "slurm", "variant", "claim"};
+const std::vector<std::string> kTopLevelKeys = {"experiment", "data",    "smoke", "limits",
+                                                "slurm",      "variant", "claim", "representation"};
 
 std::vector<std::string> names_of(const PluginRegistry& plugins, PluginKind kind) {
   std::vector<std::string> names;
@@ -159,6 +170,8 @@ Experiment load_experiment(const std::filesystem::path& path, const PluginRegist
   if (limits.contains("cell_seconds")) experiment.limits.cell_seconds = limits.real("cell_seconds");
   const Config slurm = validate_table(section(root, "slurm", diagnostics), slurm_schema(), file_location, "[slurm]",
                                       diagnostics);
+  const Config representation = validate_table(section(root, "representation", diagnostics), representation_schema(),
+                                               file_location, "[representation]", diagnostics);
   if (slurm.contains("partition")) experiment.slurm.partition = slurm.string("partition");
   if (slurm.contains("time")) experiment.slurm.time = slurm.string("time");
   if (slurm.contains("cpus")) experiment.slurm.cpus = slurm.integer("cpus");
@@ -316,6 +329,26 @@ Experiment load_experiment(const std::filesystem::path& path, const PluginRegist
     }
   }
   check_variant_id(experiment.reference, *root.at_path("experiment.reference").node(), "reference");
+  if (representation.contains("variants")) {
+    experiment.representation.variants = representation.string_list("variants");
+    const toml::array* listed = root.at_path("representation.variants").as_array();
+    for (std::size_t i = 0; i < experiment.representation.variants.size(); ++i) {
+      check_variant_id(experiment.representation.variants[i], *listed->get(i), "[representation] variant");
+    }
+  }
+  if (representation.contains("noise_seeds")) experiment.representation.noise_seeds = representation.integer("noise_seeds");
+  // At smoke scale the analysis follows the smoke's seeds.
+  if (!experiment.training_seeds.empty()) experiment.representation.training_seed = experiment.training_seeds.front();
+  if (representation.contains("training_seed") && representation.integer("training_seed") >= 0 && !smoke) {
+    experiment.representation.training_seed = representation.integer("training_seed");
+    if (std::find(experiment.training_seeds.begin(), experiment.training_seeds.end(),
+                  experiment.representation.training_seed) == experiment.training_seeds.end()) {
+      diagnostics.push_back({location_of(*root.at_path("representation.training_seed").node()),
+                             "[representation] training_seed " +
+                                 std::to_string(experiment.representation.training_seed) +
+                                 " is not one of the experiment's training seeds"});
+    }
+  }
   for (const auto& [variant, reference, node] : reference_nodes) {
     check_variant_id(reference, *node, "[[variant]] reference");
     if (reference == variant) {

@@ -41,6 +41,14 @@ struct ExperimentClaim {
   std::string better, worse;  // variant ids
 };
 
+// [representation]: after the tables, `gambench analyze` on the checkpoints of these
+// variants at one training seed, into results/<name>/representation/<variant>/.
+struct RepresentationSettings {
+  std::vector<std::string> variants;  // empty: no analysis
+  std::int64_t training_seed = 0;
+  std::int64_t noise_seeds = 1;  // each task's grid repeated this many times
+};
+
 struct Experiment {
   std::filesystem::path source;
   bool smoke = false;
@@ -60,6 +68,7 @@ struct Experiment {
   std::vector<ExperimentVariant> variants;
   TimeLimits limits;  // [limits]: per plugin call, episode and cell
   SlurmSettings slurm;  // [slurm]
+  RepresentationSettings representation;  // [representation]
 };
 
 // Parses and checks an experiment file against the loaded plugins. `overrides` are

@@ -63,6 +63,9 @@ RunOutcome run_experiment(const PipelinePlan& plan, PipelineExecutor& executor, 
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   outcome.report = collect_results(plan, seconds, request.jobs, request.command_line);
   outcome.pages = write_report_pages(plan.results);
+  if (request.children != nullptr && !request.from_cache) {
+    outcome.representation = run_representation_analyses(plan, *request.children);
+  }
   outcome.complete = outcome.report.cells_found == outcome.report.cells_expected;
   return outcome;
 }

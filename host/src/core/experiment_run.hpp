@@ -8,6 +8,7 @@
 #include "core/pipeline_executor.hpp"
 #include "core/report.hpp"
 #include "core/report_pages.hpp"
+#include "core/representation_run.hpp"
 
 namespace gambench::host {
 
@@ -15,6 +16,8 @@ struct RunRequest {
   std::string command_line;  // recorded beside the tables
   bool from_cache = false;   // run nothing; write the tables from finished cells
   int jobs = 1;              // recorded in experiment.json
+  // How the [representation] analyses are started; none without it.
+  const ChildInvocation* children = nullptr;
 };
 
 struct RunOutcome {
@@ -23,6 +26,7 @@ struct RunOutcome {
   std::size_t failures = 0;
   ReportSummary report;
   PagesOutcome pages;  // figures/ and report.html beside the tables
+  RepresentationOutcome representation;
 };
 
 // Progress and failures go to stderr; the tables are written under plan.results.

@@ -58,6 +58,18 @@ std::vector<std::string> ChildInvocation::cell_argv(const PipelinePlan& plan, co
   return argv;
 }
 
+std::vector<std::string> ChildInvocation::analyze_argv(const PipelinePlan& plan, const CellPlan& cell,
+                                                      std::int64_t noise_seeds, const fs::path& out) const {
+  auto argv = prefix(*this);
+  for (const std::string& a : {std::string("analyze"), std::string("--policy"), cell.policy, std::string("--checkpoint"),
+                               cell.checkpoint.string(), std::string("--noise-seeds"), std::to_string(noise_seeds),
+                               std::string("--out"), out.string(), std::string("--force")}) {
+    argv.push_back(a);
+  }
+  for (const auto& task : plan.experiment.tasks) argv.insert(argv.end(), {"--task", task});
+  return argv;
+}
+
 ExecutionResult LocalExecutor::collect_demos(const PipelinePlan& plan, const std::vector<const DemoSet*>& demos) {
   // This process holds each set's lock while its child collects, so a second run
   // waits instead of collecting it again.

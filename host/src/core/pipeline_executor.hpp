@@ -30,6 +30,9 @@ struct ChildInvocation {
 
   std::vector<std::string> collect_argv(const PipelinePlan& plan, const DemoSet& demos) const;
   std::vector<std::string> cell_argv(const PipelinePlan& plan, const CellPlan& cell) const;
+  // `gambench analyze` of a finished cell's checkpoint on the plan's tasks.
+  std::vector<std::string> analyze_argv(const PipelinePlan& plan, const CellPlan& cell, std::int64_t noise_seeds,
+                                        const std::filesystem::path& out) const;
 };
 
 // One piece of work that did not produce its artefact, and how that is known.

@@ -137,6 +137,19 @@ TEST_F(ExperimentFile, ARowMayNameItsOwnReferenceAndOtherwiseGetsTheExperiments)
             "F:30:13: variant 'both' names itself as its reference");
 }
 
+TEST_F(ExperimentFile, RepresentationSectionNamesVariantsAndOneTrainingSeed) {
+  const std::string section = "\n[representation]\nvariants = [\"full\", \"no_vel\"]\ntraining_seed = 1\n";
+  const Experiment e = load_experiment(write(std::string(kValid) + section), registry_, false, {});
+  EXPECT_EQ(e.representation.variants, (std::vector<std::string>{"full", "no_vel"}));
+  EXPECT_EQ(e.representation.training_seed, 1);
+  EXPECT_EQ(e.representation.noise_seeds, 1);
+  EXPECT_TRUE(load_experiment(write(kValid), registry_, false, {}).representation.variants.empty());
+  EXPECT_EQ(errors_of(std::string(kValid) + replace(section, "\"no_vel\"]", "\"no_vell\"]")),
+            "F:28:21: [representation] variant 'no_vell' is not a variant id (did you mean 'no_vel'?)");
+  EXPECT_EQ(errors_of(std::string(kValid) + replace(section, "training_seed = 1", "training_seed = 5")),
+            "F:29:17: [representation] training_seed 5 is not one of the experiment's training seeds");
+}
+
 TEST_F(ExperimentFile, ClaimsAreReadAndTheirVariantsChecked) {
   const std::string claim = "\n[[claim]]\ntext = \"the full objective helps\"\nbetter = \"full\"\nworse = \"no_vel\"\n";
   const fs::path path = write(std::string(kValid) + claim);
