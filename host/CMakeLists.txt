@@ -43,6 +43,7 @@ add_library(gambench_host STATIC
   src/core/pipeline_executor.cpp
   src/core/plugin_registry.cpp
   src/core/png_file.cpp
+  src/core/progress_line.cpp
   src/core/open_loop.cpp
   src/core/report.cpp
   src/core/report_pages.cpp

@@ -6,6 +6,7 @@ add_executable(host_unit_tests
   host/fingerprint_test.cpp
   host/png_file_test.cpp
   host/demo_file_test.cpp
+  host/progress_line_test.cpp
   host/report_test.cpp
   host/representation_table_test.cpp
   host/results_summary_test.cpp

@@ -9,6 +9,7 @@
 #include "core/plugin_registry.hpp"
 #include "core/rollout.hpp"
 #include "core/run_metadata.hpp"
+#include "core/progress_line.hpp"
 
 namespace gambench::cli {
 namespace {
@@ -37,6 +38,7 @@ int collect(const GlobalOptions& options, const CollectOptions& collect) {
   Dataset dataset;
   int attempts = 0, discarded = 0;
   const auto start = std::chrono::steady_clock::now();
+  host::ProgressLine progress = host::ProgressLine::on_stderr();
   // Give up after three times the requested number of attempts: an expert that fails
   // that often has a bug, and its data would not be trustworthy anyway.
   while (static_cast<int>(dataset.demos.size()) < collect.episodes && attempts < 3 * collect.episodes) {
@@ -49,13 +51,10 @@ int collect(const GlobalOptions& options, const CollectOptions& collect) {
     } else {
       ++discarded;
     }
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const double eta = elapsed / attempts * std::max(0, collect.episodes - static_cast<int>(dataset.demos.size()));
-    std::cerr << "\rcollect " << collect.task << ": " << dataset.demos.size() << "/" << collect.episodes << " demos, "
-              << discarded << " discarded, " << static_cast<int>(elapsed) << " s, eta " << static_cast<int>(eta) << " s   "
-              << std::flush;
+    progress.update("collect " + collect.task, dataset.demos.size(), static_cast<std::size_t>(collect.episodes), "demos",
+                    std::to_string(discarded) + " discarded");
   }
-  std::cerr << "\n";
+  progress.finish();
   if (static_cast<int>(dataset.demos.size()) < collect.episodes) {
     throw std::runtime_error("task '" + collect.task + "': only " + std::to_string(dataset.demos.size()) + " of " +
                              std::to_string(collect.episodes) + " demonstrations succeeded in " +

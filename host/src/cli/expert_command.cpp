@@ -8,6 +8,7 @@
 #include "cli/text_columns.hpp"
 #include "core/result_tables.hpp"
 #include "core/rollout.hpp"
+#include "core/progress_line.hpp"
 
 namespace gambench::cli {
 namespace {
@@ -43,6 +44,7 @@ int check_experts(const GlobalOptions& options, const ExpertOptions& expert) {
     const auto episodes = host::evaluation_episodes(*task, seeds);
     std::int64_t success = 0, grasp = 0, strict = 0, errors = 0;
     const auto start = std::chrono::steady_clock::now();
+    host::ProgressLine progress = host::ProgressLine::on_stderr();
     for (std::size_t i = 0; i < episodes.size(); ++i) {
       const auto outcome = host::run_expert_episode(*task, episodes[i], 1000 + i, nullptr);
       success += outcome.success;
@@ -50,14 +52,15 @@ int check_experts(const GlobalOptions& options, const ExpertOptions& expert) {
       strict += outcome.success_strict;
       if (!outcome.error.empty()) {
         ++errors;
-        std::cerr << name << " episode " << i << ": " << outcome.error << "\n";
+        progress.note(name + " episode " + std::to_string(i) + ": " + outcome.error);
       } else if (!outcome.success) {
-        std::cerr << "\r" << name << " --episode " << episodes[i].index << " --seed " << episodes[i].seed
-                  << " --expert-seed " << 1000 + i << " (" << outcome.strategy << "): " << outcome.failure_reason << "\n";
+        progress.note(name + " --episode " + std::to_string(episodes[i].index) + " --seed " +
+                      std::to_string(episodes[i].seed) + " --expert-seed " + std::to_string(1000 + i) + " (" +
+                      outcome.strategy + "): " + outcome.failure_reason);
       }
-      std::cerr << "\r" << name << ": " << (i + 1) << "/" << episodes.size() << " episodes" << std::flush;
+      progress.update("expert " + name, i + 1, episodes.size(), "episodes");
     }
-    std::cerr << "\n";
+    progress.finish();
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const auto n = static_cast<std::int64_t>(episodes.size());
     table.add({name, host::format_rate_cell(success, n), host::format_rate_cell(grasp, n),

@@ -9,6 +9,7 @@
 #include "core/demo_file.hpp"
 #include "core/episode_journal.hpp"
 #include "core/episode_watch.hpp"
+#include "core/progress_line.hpp"
 
 namespace gambench::host {
 
@@ -49,18 +50,16 @@ std::string shift_name(const Shift& shift) {
 }
 
 std::function<void(const EpisodeRecord&, std::size_t, std::size_t)> episode_counter_on_stderr() {
-  constexpr std::size_t kGridEpisodes = 24;
-  auto successes = std::make_shared<std::int64_t>(0);
-  const bool tty = isatty(STDERR_FILENO);
-  return [successes, tty](const EpisodeRecord& record, std::size_t done, std::size_t total) {
-    *successes += record.outcome.success;
-    if (!record.outcome.error.empty()) {
-      std::cerr << (tty ? "\n" : "") << record.task << ": " << record.outcome.error << "\n";
-    }
-    const bool last = done == total;
-    if (!tty && done % kGridEpisodes != 0 && !last) return;
-    std::cerr << (tty ? "\r" : "") << "evaluate " << done << "/" << total << " episodes, " << *successes
-              << " successes" << (tty && !last ? "" : "\n") << std::flush;
+  struct Counter {
+    ProgressLine line = ProgressLine::on_stderr();
+    std::int64_t successes = 0;
+  };
+  auto counter = std::make_shared<Counter>();
+  return [counter](const EpisodeRecord& record, std::size_t done, std::size_t total) {
+    counter->successes += record.outcome.success;
+    if (!record.outcome.error.empty()) counter->line.note(record.task + ": " + record.outcome.error);
+    counter->line.update("evaluate", done, total, "episodes", std::to_string(counter->successes) + " successes");
+    if (done == total) counter->line.finish();
   };
 }
 

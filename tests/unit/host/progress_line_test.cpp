@@ -1,0 +1,51 @@
+// The one progress format: its text, in place on a terminal, throttled in a log.
+#include "core/progress_line.hpp"
+
+#include <gtest/gtest.h>
+#include <sstream>
+
+namespace gambench::host {
+namespace {
+
+TEST(ProgressLine, FormatGivesCountsRateAndEta) {
+  EXPECT_EQ(format_progress("evaluate", 48, 384, "episodes", "3 successes", 32.0),
+            "evaluate 48/384 episodes, 3 successes | 1.50 episodes/s, eta 224 s");
+  EXPECT_EQ(format_progress("collect put_spoon", 0, 50, "demos", "", 5.0), "collect put_spoon 0/50 demos | 0.00 demos/s, eta ?");
+  EXPECT_EQ(format_progress("expert stack_block", 96, 96, "episodes", "", 8.0),
+            "expert stack_block 96/96 episodes | 12 episodes/s, eta 0 s");
+}
+
+TEST(ProgressLine, ALogGetsALineEveryIntervalAndTheLast) {
+  std::ostringstream out;
+  double now = 100;
+  {
+    ProgressLine line(out, /*terminal=*/false, 10.0, [&] { return now; });
+    for (int done = 0; done <= 25; ++done, now += 1) line.update("evaluate", done, 25, "episodes");
+  }
+  std::vector<std::string> lines;
+  std::istringstream in(out.str());
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  ASSERT_EQ(lines.size(), 4u) << out.str();  // at 0, 10 and 20 s, and the last item
+  EXPECT_EQ(lines[0].rfind("evaluate 0/25 episodes", 0), 0u);
+  EXPECT_EQ(lines[1].rfind("evaluate 10/25 episodes", 0), 0u);
+  EXPECT_EQ(lines[3].rfind("evaluate 25/25 episodes", 0), 0u);
+  EXPECT_EQ(out.str().find('\r'), std::string::npos);
+}
+
+TEST(ProgressLine, ATerminalLineIsRewrittenInPlaceAndNotesDoNotRunIntoIt) {
+  std::ostringstream out;
+  double now = 0;
+  {
+    ProgressLine line(out, /*terminal=*/true, 10.0, [&] { return now; });
+    line.update("collect t", 1, 2, "demos");
+    now = 1;
+    line.note("episode 3 failed");
+    line.update("collect t", 2, 2, "demos");
+  }
+  EXPECT_EQ(out.str(),
+            "\rcollect t 1/2 demos | 0.00 demos/s, eta ?\033[K\r\033[Kepisode 3 failed\n"
+            "\rcollect t 2/2 demos | 2.00 demos/s, eta 0 s\033[K\n");
+}
+
+}  // namespace
+}  // namespace gambench::host
