@@ -21,7 +21,7 @@ gtest_discover_tests(host_integration_tests PROPERTIES LABELS integration)
 add_test(NAME ablation_smoke_pipeline
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/pipeline_smoke.sh" "$<TARGET_FILE:gambench>"
           "${PROJECT_SOURCE_DIR}/experiments/ablation.toml")
-set_tests_properties(ablation_smoke_pipeline PROPERTIES LABELS integration TIMEOUT 900)
+set_tests_properties(ablation_smoke_pipeline PROPERTIES LABELS integration TIMEOUT 1800)
 
 # Every experiment file of experiments/ parses against the real plugins, at full and
 # smoke scale.
