@@ -4,7 +4,6 @@
 #include <map>
 #include <memory>
 #include <sstream>
-#include <unistd.h>
 
 #include "core/demo_file.hpp"
 #include "core/episode_journal.hpp"

@@ -32,9 +32,7 @@ ProgressLine::ProgressLine(std::ostream& out, bool terminal, double log_every_se
 
 ProgressLine ProgressLine::on_stderr() { return ProgressLine(std::cerr, isatty(STDERR_FILENO) != 0); }
 
-ProgressLine::~ProgressLine() {
-  if (out_ != nullptr) finish();
-}
+ProgressLine::~ProgressLine() { finish(); }
 
 void ProgressLine::update(const std::string& label, std::size_t done, std::size_t total, const std::string& unit,
                           const std::string& detail) {

@@ -25,7 +25,9 @@ class ProgressLine final {
   static ProgressLine on_stderr();
   ProgressLine(const ProgressLine&) = delete;
   ProgressLine& operator=(const ProgressLine&) = delete;
-  ProgressLine(ProgressLine&&) = default;
+  // Not movable: a moved-from line would end the same terminal line again. Returned by
+  // value through guaranteed copy elision only.
+  ProgressLine(ProgressLine&&) = delete;
   ~ProgressLine();
 
   void update(const std::string& label, std::size_t done, std::size_t total, const std::string& unit,
