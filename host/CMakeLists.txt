@@ -36,6 +36,7 @@ add_library(gambench_host STATIC
   src/core/evaluation.cpp
   src/core/experiment_run.cpp
   src/core/file_lock.cpp
+  src/core/hdf5_write.cpp
   src/core/experiment.cpp
   src/core/job_pool.cpp
   src/core/output_paths.cpp

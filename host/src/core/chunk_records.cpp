@@ -6,6 +6,8 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "core/hdf5_write.hpp"
+
 namespace gambench::host {
 namespace fs = std::filesystem;
 
@@ -15,23 +17,6 @@ struct Pending {
   std::size_t episode = 0;
   ChunkRecord record;
 };
-
-template <typename T>
-void write_dataset(H5::H5File& file, const std::string& name, const std::vector<hsize_t>& dims, const std::vector<T>& data,
-                   const H5::PredType& memory, const H5::PredType& stored) {
-  H5::DataSpace space(static_cast<int>(dims.size()), dims.data());
-  file.createDataSet(name, stored, space).write(data.data(), memory);
-}
-
-void write_text(H5::H5File& file, const std::string& name, const std::string& value) {
-  const H5::StrType type(H5::PredType::C_S1, H5T_VARIABLE);
-  file.createAttribute(name, type, H5::DataSpace(H5S_SCALAR)).write(type, value);
-}
-
-void write_count(H5::H5File& file, const std::string& name, std::int64_t value) {
-  file.createAttribute(name, H5::PredType::NATIVE_INT64, H5::DataSpace(H5S_SCALAR))
-      .write(H5::PredType::NATIVE_INT64, &value);
-}
 
 }  // namespace
 
@@ -137,22 +122,22 @@ void write_chunk_file(const fs::path& path, const ChunkRecordSet& records, const
   const fs::path temporary = temporary_path_for(path);
   {
     H5::H5File file(temporary.string(), H5F_ACC_TRUNC);
-    write_dataset(file, "embedding", {n, dims}, embedding, H5::PredType::NATIVE_FLOAT, H5::PredType::IEEE_F32LE);
-    write_dataset(file, "executed", {n, length, 7}, executed, H5::PredType::NATIVE_DOUBLE, H5::PredType::IEEE_F64LE);
-    write_dataset(file, "canonical", {n, length, 7}, canonical, H5::PredType::NATIVE_DOUBLE, H5::PredType::IEEE_F64LE);
+    hdf5::write_dataset(file, "embedding", {n, dims}, embedding.data(), H5::PredType::NATIVE_FLOAT, H5::PredType::IEEE_F32LE);
+    hdf5::write_dataset(file, "executed", {n, length, 7}, executed.data(), H5::PredType::NATIVE_DOUBLE, H5::PredType::IEEE_F64LE);
+    hdf5::write_dataset(file, "canonical", {n, length, 7}, canonical.data(), H5::PredType::NATIVE_DOUBLE, H5::PredType::IEEE_F64LE);
     for (const auto& [name, values] : {std::pair{"task_index", &task_index}, {"grid_index", &grid_index},
                                        {"noise_seed", &noise_seed}, {"replan", &replan}, {"step", &step},
                                        {"episode_success", &success}}) {
-      write_dataset(file, name, {n}, *values, H5::PredType::NATIVE_INT64, H5::PredType::STD_I64LE);
+      hdf5::write_dataset(file, name, {n}, values->data(), H5::PredType::NATIVE_INT64, H5::PredType::STD_I64LE);
     }
-    write_text(file, "policy", info.policy);
-    write_text(file, "checkpoint", info.checkpoint);
-    write_text(file, "tasks", nlohmann::json(tasks).dump());
-    write_text(file, "grids", info.grids_json);
-    write_text(file, "saf_axes", info.saf_axes);
-    write_text(file, "git_commit", info.git_commit);
-    write_count(file, "chunk_length", static_cast<std::int64_t>(length));
-    write_count(file, "short_chunks_dropped", static_cast<std::int64_t>(records.short_chunks_dropped));
+    hdf5::write_string_attribute(file, "policy", info.policy);
+    hdf5::write_string_attribute(file, "checkpoint", info.checkpoint);
+    hdf5::write_string_attribute(file, "tasks", nlohmann::json(tasks).dump());
+    hdf5::write_string_attribute(file, "grids", info.grids_json);
+    hdf5::write_string_attribute(file, "saf_axes", info.saf_axes);
+    hdf5::write_string_attribute(file, "git_commit", info.git_commit);
+    hdf5::write_integer_attribute(file, "chunk_length", static_cast<std::int64_t>(length));
+    hdf5::write_integer_attribute(file, "short_chunks_dropped", static_cast<std::int64_t>(records.short_chunks_dropped));
   }
   rename_into_place(temporary, path);
 }

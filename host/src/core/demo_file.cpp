@@ -10,47 +10,17 @@
 
 #include <gambench/atomic_write.hpp>
 
+#include "core/hdf5_write.hpp"
+
 namespace gambench::host {
 namespace {
 
 using Matrix = std::vector<double>;  // row-major rows x cols
 
-const H5::StrType& string_type() {
-  static const H5::StrType type(H5::PredType::C_S1, H5T_VARIABLE);
-  return type;
-}
-
-void write_string(H5::H5Object& object, const std::string& name, const std::string& value) {
-  object.createAttribute(name, string_type(), H5::DataSpace(H5S_SCALAR)).write(string_type(), value);
-}
-
-void write_number(H5::H5Object& object, const std::string& name, double value) {
-  object.createAttribute(name, H5::PredType::NATIVE_DOUBLE, H5::DataSpace(H5S_SCALAR))
-      .write(H5::PredType::NATIVE_DOUBLE, &value);
-}
-
-void write_integer(H5::H5Object& object, const std::string& name, std::int64_t value) {
-  object.createAttribute(name, H5::PredType::NATIVE_INT64, H5::DataSpace(H5S_SCALAR))
-      .write(H5::PredType::NATIVE_INT64, &value);
-}
-
-template <typename T>
-void write_dataset(H5::Group& group, const std::string& name, const std::vector<hsize_t>& dims, const T* data,
-                   const H5::PredType& memory, const H5::PredType& file) {
-  H5::DataSpace space(static_cast<int>(dims.size()), dims.data());
-  H5::DSetCreatPropList properties;
-  if (dims.size() == 4) {  // images: chunk per frame and compress
-    const std::array<hsize_t, 4> chunk = {1, dims[1], dims[2], dims[3]};
-    properties.setChunk(4, chunk.data());
-    properties.setDeflate(4);
-  }
-  group.createDataSet(name, file, space, properties).write(data, memory);
-}
-
 void write_matrix(H5::Group& group, const std::string& name, const Matrix& values, std::size_t cols,
                   const H5::PredType& file_type = H5::PredType::IEEE_F32LE) {
   const std::vector<hsize_t> dims = {values.size() / cols, cols};
-  write_dataset(group, name, dims, values.data(), H5::PredType::NATIVE_DOUBLE, file_type);
+  hdf5::write_dataset(group, name, dims, values.data(), H5::PredType::NATIVE_DOUBLE, file_type);
 }
 
 struct Reader {
@@ -157,15 +127,15 @@ void write_demo_file(const std::filesystem::path& path, const DemoFileInfo& info
     H5::Group data = file.createGroup("/data");
     std::int64_t total = 0;
     for (const auto& demo : dataset.demos) total += static_cast<std::int64_t>(demo.actions.size());
-    write_string(data, "task", info.task);
-    write_string(data, "instruction", info.instruction);
-    write_string(data, "action_convention", "absolute");
-    write_string(data, "macros_image_convention", "top_row_first");
-    write_string(data, "problem_info", nlohmann::json{{"language_instruction", info.instruction}}.dump());
-    write_string(data, "env_args", info.env_args.dump());
-    write_string(data, "gambench", info.metadata.dump());
-    write_integer(data, "num_demos", static_cast<std::int64_t>(dataset.demos.size()));
-    write_integer(data, "total", total);
+    hdf5::write_string_attribute(data, "task", info.task);
+    hdf5::write_string_attribute(data, "instruction", info.instruction);
+    hdf5::write_string_attribute(data, "action_convention", "absolute");
+    hdf5::write_string_attribute(data, "macros_image_convention", "top_row_first");
+    hdf5::write_string_attribute(data, "problem_info", nlohmann::json{{"language_instruction", info.instruction}}.dump());
+    hdf5::write_string_attribute(data, "env_args", info.env_args.dump());
+    hdf5::write_string_attribute(data, "gambench", info.metadata.dump());
+    hdf5::write_integer_attribute(data, "num_demos", static_cast<std::int64_t>(dataset.demos.size()));
+    hdf5::write_integer_attribute(data, "total", total);
     for (std::size_t d = 0; d < dataset.demos.size(); ++d) {
       const Demo& demo = dataset.demos[d];
       const std::size_t n = demo.actions.size();
@@ -175,12 +145,12 @@ void write_demo_file(const std::filesystem::path& path, const DemoFileInfo& info
                             " actions");
       }
       H5::Group group = data.createGroup("demo_" + std::to_string(d));
-      write_integer(group, "num_samples", static_cast<std::int64_t>(n));
-      write_string(group, "episode_spec", to_json(demo.spec));
-      write_integer(group, "seed", static_cast<std::int64_t>(demo.spec.seed));
-      write_string(group, "strategy", demo.strategy);
-      write_number(group, "speed_scale", demo.speed_scale);
-      write_number(group, "control_hz", demo.control_hz);
+      hdf5::write_integer_attribute(group, "num_samples", static_cast<std::int64_t>(n));
+      hdf5::write_string_attribute(group, "episode_spec", to_json(demo.spec));
+      hdf5::write_integer_attribute(group, "seed", static_cast<std::int64_t>(demo.spec.seed));
+      hdf5::write_string_attribute(group, "strategy", demo.strategy);
+      hdf5::write_number_attribute(group, "speed_scale", demo.speed_scale);
+      hdf5::write_number_attribute(group, "control_hz", demo.control_hz);
       Matrix actions, ee_pos, ee_ori, gripper, joints, objects;
       std::vector<std::string> object_names;
       for (std::size_t i = 0; i < n; ++i) {
@@ -209,7 +179,7 @@ void write_demo_file(const std::filesystem::path& path, const DemoFileInfo& info
         write_matrix(obs, "object_state", objects, 6 * object_names.size(), H5::PredType::IEEE_F64LE);
         std::string names;
         for (const auto& name : object_names) names += (names.empty() ? "" : ",") + name;
-        write_string(obs, "object_names", names);
+        hdf5::write_string_attribute(obs, "object_names", names);
       }
       if (n > 0 && !demo.observations[0].rgb.empty()) {
         const Image& first = demo.observations[0].rgb;
@@ -221,7 +191,7 @@ void write_demo_file(const std::filesystem::path& path, const DemoFileInfo& info
           }
           frames.insert(frames.end(), o.rgb.rgb.begin(), o.rgb.rgb.end());
         }
-        write_dataset(obs, "agentview_rgb",
+        hdf5::write_dataset(obs, "agentview_rgb",
                       {n, static_cast<hsize_t>(first.height), static_cast<hsize_t>(first.width), 3}, frames.data(),
                       H5::PredType::NATIVE_UINT8, H5::PredType::STD_U8LE);
       }

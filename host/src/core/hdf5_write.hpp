@@ -1,0 +1,22 @@
+#pragma once
+
+// Small writers for HDF5 attributes and datasets, shared by every file the host writes
+// (demonstrations, chunk records). An H5File is a Group, so both take either.
+
+#include <H5Cpp.h>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace gambench::host::hdf5 {
+
+void write_string_attribute(H5::H5Object& object, const std::string& name, const std::string& value);
+void write_number_attribute(H5::H5Object& object, const std::string& name, double value);
+void write_integer_attribute(H5::H5Object& object, const std::string& name, std::int64_t value);
+
+// `stored` is the type on disk, `memory` the type of `data`. Four-dimensional datasets
+// (frames) are chunked one frame at a time and compressed.
+void write_dataset(H5::Group& group, const std::string& name, const std::vector<hsize_t>& dims, const void* data,
+                   const H5::PredType& memory, const H5::PredType& stored);
+
+}  // namespace gambench::host::hdf5
