@@ -34,31 +34,40 @@ def _save(figure, directory, stem):
     plt.close(figure)
 
 
+def _grouped_bars(axes, rows, groups, cell_of, count_of, seed_dots=False):
+    """One bar per row in each group (a task, or a shift), with Wilson error bars and,
+    with `seed_dots`, each training seed's rate as a dot."""
+    width = 0.8 / max(len(rows), 1)
+    for r, row in enumerate(rows):
+        xs, rates, low, high = [], [], [], []
+        for g, group in enumerate(groups):
+            cell = cell_of(row["id"], group)
+            if cell.n == 0:
+                continue
+            rate, down, up = _rate_and_errors(count_of(cell), cell.n)
+            xs.append(g - 0.4 + width * (r + 0.5))
+            rates.append(rate)
+            low.append(down)
+            high.append(up)
+            if seed_dots:
+                seeds = [100.0 * s / n for s, n in cell.by_seed.values() if n > 0]
+                axes.plot([xs[-1]] * len(seeds), seeds, "o", color="black", markersize=3, zorder=3)
+        axes.bar(xs, rates, width * 0.92, yerr=[low, high], capsize=2, label=_legend_label(row), zorder=2)
+    axes.set_ylim(0, 100)
+    axes.grid(axis="y", alpha=0.3, zorder=0)
+
+
 def _rate_figure(results, out, measure):
     tasks = list(results.experiment["tasks"])
     columns = tasks + (["Average"] if len(tasks) > 1 else [])
     rows = results.rows
-    width = 0.8 / max(len(rows), 1)
     figure, axes = plt.subplots(figsize=(max(6.0, 1.6 * len(columns) + 0.25 * len(rows)), 4.2))
-    for r, row in enumerate(rows):
-        xs, rates, low, high = [], [], [], []
-        for c, column in enumerate(columns):
-            cell = results.cell(row["id"], None if column == "Average" else column)
-            if cell.n == 0:
-                continue
-            rate, down, up = _rate_and_errors(cell.success if measure == "success" else cell.grasp, cell.n)
-            xs.append(c - 0.4 + width * (r + 0.5))
-            rates.append(rate)
-            low.append(down)
-            high.append(up)
-            if measure == "success":
-                seeds = [100.0 * s / n for s, n in cell.by_seed.values() if n > 0]
-                axes.plot([xs[-1]] * len(seeds), seeds, "o", color="black", markersize=3, zorder=3)
-        axes.bar(xs, rates, width * 0.92, yerr=[low, high], capsize=2, label=_legend_label(row), zorder=2)
+    _grouped_bars(axes, rows, columns,
+                  lambda row_id, column: results.cell(row_id, None if column == "Average" else column),
+                  (lambda cell: cell.success) if measure == "success" else (lambda cell: cell.grasp),
+                  seed_dots=measure == "success")
     axes.set_xticks(range(len(columns)), columns)
     axes.set_ylabel(f"{measure} rate (%)")
-    axes.set_ylim(0, 100)
-    axes.grid(axis="y", alpha=0.3, zorder=0)
     axes.set_title(results.title, fontsize=10)
     axes.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False)
     stem = f"{measure}_by_variant"
@@ -131,25 +140,11 @@ def _sweep_figure(results, out, key, series):
 
 def _shift_figure(results, out):
     shifts = list(results.experiment["shifts"])
-    rows = results.rows
-    width = 0.8 / max(len(rows), 1)
     figure, axes = plt.subplots(figsize=(max(5.0, 1.4 * len(shifts)), 3.8))
-    for r, row in enumerate(rows):
-        xs, rates, low, high = [], [], [], []
-        for s, shift in enumerate(shifts):
-            cell = results.cell(row["id"], None, shift)
-            if cell.n == 0:
-                continue
-            rate, down, up = _rate_and_errors(cell.success, cell.n)
-            xs.append(s - 0.4 + width * (r + 0.5))
-            rates.append(rate)
-            low.append(down)
-            high.append(up)
-        axes.bar(xs, rates, width * 0.92, yerr=[low, high], capsize=2, label=_legend_label(row))
+    _grouped_bars(axes, results.rows, shifts, lambda row_id, shift: results.cell(row_id, None, shift),
+                  lambda cell: cell.success)
     axes.set_xticks(range(len(shifts)), ["nominal" if s == "none" else s for s in shifts])
     axes.set_ylabel("success rate, all tasks (%)")
-    axes.set_ylim(0, 100)
-    axes.grid(axis="y", alpha=0.3)
     axes.legend(fontsize=7, frameon=False)
     axes.set_title(results.title, fontsize=9)
     _save(figure, out, "success_by_shift")
