@@ -22,7 +22,7 @@ using namespace gambench::policy_core;
 struct ChunkRegressorImpl : torch::nn::Module {
   ChunkRegressorImpl(const Config& c, bool rgb) {
     const int64_t width = c.integer("model.width");
-    encoder = register_module("encoder", ObservationEncoder(width, rgb, frame_options(c).gripper_observations));
+    encoder = register_module("encoder", ObservationEncoder(width, rgb, frame_options(c).gripper_observations, image_encoder_options(c)));
     trunk = register_module("trunk", Trunk(width, c.integer("model.heads"), c.integer("model.trunk_layers")));
     query = register_parameter("query", 0.02 * torch::randn({1, 1, width}));
     head = register_module("head", torch::nn::Linear(width, c.integer("horizon") * kContinuousWaypointDims));

@@ -380,8 +380,30 @@ TEST_F(GamPolicies, ImageShiftChangesWhatRgbPoliciesLearnAndIsRefusedWithoutFram
       ADD_FAILURE() << name << ": expected a ConfigError";
     } catch (const ConfigError& e) {
       EXPECT_EQ(e.key(), "train.image_shift") << name;
-      EXPECT_EQ(std::string(e.what()), "train.image_shift (2) moves frames, and observation=state has none; set "
-                                       "observation=rgb or train.image_shift=0")
+      EXPECT_EQ(std::string(e.what()), "train.image_shift (2) concerns frames, and observation=state has none; set "
+                                       "observation=rgb or leave train.image_shift at its default")
+          << name;
+    }
+  }
+}
+
+TEST_F(GamPolicies, KeypointAndGroupNormEncodersTrainSaveAndLoadForEveryRgbPolicy) {
+  for (const std::string name : {"gam", "regression"}) {
+    const auto grid = trained(name, {"observation=rgb"});
+    for (const std::string encoder : {"encoder.image_pooling=keypoints", "encoder.image_norm=group"}) {
+      const auto policy = trained(name, {"observation=rgb", encoder, "encoder.keypoints=8"});
+      EXPECT_NE(act(*grid, 0)[0].position, act(*policy, 0)[0].position) << name << " " << encoder;
+      expect_same(act(*policy, 0), act(*saved_and_loaded(*policy, name, "encoder-" + name), 0));
+    }
+    auto policy = std::move(registry_.create_policy(name)).value();
+    Silent progress;
+    try {
+      policy->train(data_, config(name, {"train.steps=2", "encoder.image_pooling=keypoints"}), progress);
+      ADD_FAILURE() << name << ": expected a ConfigError";
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.key(), "encoder.image_pooling") << name;
+      EXPECT_EQ(std::string(e.what()), "encoder.image_pooling (keypoints) concerns frames, and observation=state has "
+                                       "none; set observation=rgb or leave encoder.image_pooling at its default")
           << name;
     }
   }

@@ -65,7 +65,7 @@ struct GamPolicy::Model {
                                         .learning_rate = c.real("tokenizer.learning_rate")});
     planner = Planner(PlannerOptions{width, c.integer("model.heads"), c.integer("model.trunk_layers"),
                                      c.integer("tokenizer.levels"), c.integer("tokenizer.codebook_size"), rgb,
-                                     frame.gripper_observations});
+                                     frame.gripper_observations, image_encoder_options(c)});
     executor = Executor(ExecutorOptions{executor_rows(), width, c.integer("model.heads"),
                                         c.integer("model.executor_blocks"), width});
   }

@@ -7,7 +7,6 @@
 namespace gambench::policy_core {
 namespace {
 
-constexpr int64_t kImageGrid = 4;  // the frame becomes kImageGrid^2 tokens
 constexpr int64_t kMaxObjects = 8;
 enum TokenKind : int64_t { kProprioToken = 0, kObjectToken = 1, kImageToken = 2, kWordToken = 3 };
 
@@ -22,7 +21,9 @@ torch::Tensor feature_mask(int64_t dims, const std::array<int64_t, N>& gripper_f
 
 }  // namespace
 
-ObservationEncoderImpl::ObservationEncoderImpl(int64_t width, bool rgb_mode, bool gripper_frame) : rgb(rgb_mode) {
+ObservationEncoderImpl::ObservationEncoderImpl(int64_t width, bool rgb_mode, bool gripper_frame,
+                                               const ImageEncoderOptions& image_options)
+    : rgb(rgb_mode) {
   proprio_mask = feature_mask(kProprioDims, kProprioGripperFrameFeatures, gripper_frame);
   object_mask = feature_mask(kObjectDims, kObjectGripperFrameFeatures, gripper_frame);
   proprio = register_module("proprio", torch::nn::Linear(kProprioDims, width));
@@ -30,15 +31,7 @@ ObservationEncoderImpl::ObservationEncoderImpl(int64_t width, bool rgb_mode, boo
   kinds = register_module("kinds", torch::nn::Embedding(4, width));
   word_positions = register_parameter("word_positions", 0.02 * torch::randn({kInstructionTokens, width}));
   if (rgb) {
-    using torch::nn::Conv2dOptions;
-    cnn = register_module("cnn", torch::nn::Sequential(
-                                     torch::nn::Conv2d(Conv2dOptions(3, 32, 5).stride(2).padding(2)), torch::nn::ReLU(),
-                                     torch::nn::Conv2d(Conv2dOptions(32, 64, 3).stride(2).padding(1)), torch::nn::ReLU(),
-                                     torch::nn::Conv2d(Conv2dOptions(64, 64, 3).stride(2).padding(1)), torch::nn::ReLU(),
-                                     torch::nn::Conv2d(Conv2dOptions(64, 128, 3).stride(2).padding(1)), torch::nn::ReLU(),
-                                     torch::nn::AdaptiveAvgPool2d(torch::nn::AdaptiveAvgPool2dOptions(kImageGrid))));
-    image_projection = register_module("image_projection", torch::nn::Linear(128, width));
-    image_positions = register_parameter("image_positions", 0.02 * torch::randn({kImageGrid * kImageGrid, width}));
+    image = register_module("image", ImageEncoder(width, image_options));
   } else {
     object = register_module("object", torch::nn::Linear(kObjectDims, width));
     // Attention is blind to order: without a slot per object the policy could not
@@ -86,8 +79,7 @@ torch::Tensor ObservationEncoderImpl::forward(const ObservationTensors& observat
   if (rgb) {
     if (!observations.images.defined()) throw std::invalid_argument("rgb policy given an observation without a frame");
     const auto pixels = observations.images.permute({0, 3, 1, 2}).to(torch::kFloat32) / 255.0 - 0.5;
-    const auto features = cnn->forward(pixels).flatten(2).transpose(1, 2);  // (B, 16, 128)
-    tokens.push_back(image_projection->forward(features) + image_positions + kinds->weight[kImageToken]);
+    tokens.push_back(image->forward(pixels) + kinds->weight[kImageToken]);
   } else {
     const int64_t objects = observations.objects.size(1);
     if (objects > kMaxObjects) {

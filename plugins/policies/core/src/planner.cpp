@@ -10,7 +10,7 @@ torch::nn::Sequential head(int64_t width, int64_t out) {
 }  // namespace
 
 PlannerImpl::PlannerImpl(const PlannerOptions& o) : options(o) {
-  encoder = register_module("encoder", ObservationEncoder(o.width, o.rgb, o.gripper_frame));
+  encoder = register_module("encoder", ObservationEncoder(o.width, o.rgb, o.gripper_frame, o.image));
   trunk = register_module("trunk", Trunk(o.width, o.heads, o.layers));
   code_embedding = register_module("code_embedding", torch::nn::Embedding(o.levels * o.codebook_size, o.width));
   start_token = register_parameter("start_token", 0.02 * torch::randn({1, 1, o.width}));

@@ -72,6 +72,13 @@ void add_common_keys(ConfigSchema& schema, int64_t default_steps, int64_t defaul
   schema.integer("train.image_shift", 0, 0.0, 16.0,
                  "largest random shift in pixels of each training frame, per axis, border repeated (rgb only; 0: "
                  "none)");
+  schema.choice("encoder.image_pooling", "grid", {"grid", "keypoints"},
+                "how the CNN's feature maps become image tokens: a 4x4 grid of averaged features, or spatial-softmax "
+                "keypoints, the expected image position of each learnt feature map (rgb only)");
+  schema.choice("encoder.image_norm", "none", {"none", "group"},
+                "normalisation after each convolution of the CNN: none, or GroupNorm of 8 groups (rgb only)");
+  schema.integer("encoder.keypoints", 32, 1.0, 256.0,
+                 "image tokens with encoder.image_pooling=keypoints: one per learnt feature map (rgb only)");
   schema.real("train.ema_decay", 0.999, 0.0, 0.99999,
               "decay of the exponential moving average of the weights the checkpoint keeps (0: the last step's)");
   schema.integer("train.threads", 2, 1.0, 256.0, "CPU threads for libtorch (training and inference)");
@@ -89,11 +96,23 @@ void check_common_keys(const Config& config) {
                                          ") must be a multiple of model.heads (" +
                                          std::to_string(config.integer("model.heads")) + ")");
   }
-  if (config.integer("train.image_shift") > 0 && config.string("observation") != "rgb") {
-    throw ConfigError("train.image_shift", "train.image_shift (" + std::to_string(config.integer("train.image_shift")) +
-                                               ") moves frames, and observation=" + config.string("observation") +
-                                               " has none; set observation=rgb or train.image_shift=0");
+  if (config.string("observation") != "rgb") {
+    // Keys that only change how frames are seen are refused without frames, rather
+    // than silently ignored.
+    auto refuse = [&](const std::string& key, const std::string& value) {
+      throw ConfigError(key, key + " (" + value + ") concerns frames, and observation=" + config.string("observation") +
+                                 " has none; set observation=rgb or leave " + key + " at its default");
+    };
+    if (config.integer("train.image_shift") > 0) refuse("train.image_shift", std::to_string(config.integer("train.image_shift")));
+    if (config.string("encoder.image_pooling") != "grid") refuse("encoder.image_pooling", config.string("encoder.image_pooling"));
+    if (config.string("encoder.image_norm") != "none") refuse("encoder.image_norm", config.string("encoder.image_norm"));
   }
+}
+
+ImageEncoderOptions image_encoder_options(const Config& config) {
+  return {.pooling = config.string("encoder.image_pooling") == "keypoints" ? ImagePooling::keypoints : ImagePooling::grid,
+          .group_norm = config.string("encoder.image_norm") == "group",
+          .keypoints = config.integer("encoder.keypoints")};
 }
 
 double learning_rate_factor(int64_t step, int64_t steps, int64_t warmup, double floor) {

@@ -1,7 +1,8 @@
 // The observation encoder shared by GAM's planner and the regression baseline: each
 // observation becomes a sequence of width-D tokens, one for proprioception, one per
-// object (state mode, each with its own slot embedding) or a 4x4 grid of CNN features
-// of the frame (rgb mode), and one per instruction word. Input normalisation lives in buffers, so it is saved with the
+// object (state mode, each with its own slot embedding) or the image tokens of the
+// frame (rgb mode: a grid of CNN features or keypoints, see image_encoder.hpp), and one
+// per instruction word. Input normalisation lives in buffers, so it is saved with the
 // weights. With gripper_frame, only the features that do not change when the whole
 // scene moves or turns about the vertical reach the model: heights, the gripper's
 // opening, and each object's offset and yaw in the gripper's heading frame.
@@ -9,12 +10,13 @@
 
 #include <torch/torch.h>
 
+#include "policy_core/image_encoder.hpp"
 #include "policy_core/samples.hpp"
 
 namespace gambench::policy_core {
 
 struct ObservationEncoderImpl : torch::nn::Module {
-  ObservationEncoderImpl(int64_t width, bool rgb, bool gripper_frame = false);
+  ObservationEncoderImpl(int64_t width, bool rgb, bool gripper_frame = false, const ImageEncoderOptions& image = {});
 
   // Statistics of proprio and object features from the training observations.
   void fit_normalization(const ObservationTensors& observations);
@@ -28,10 +30,10 @@ struct ObservationEncoderImpl : torch::nn::Module {
   // 1 for every feature the model sees, 0 for the world-frame ones gripper_frame hides.
   // Derived from the config, not saved: the weights keep one layout in both frames.
   torch::Tensor proprio_mask, object_mask;
-  torch::nn::Linear proprio{nullptr}, object{nullptr}, image_projection{nullptr};
-  torch::nn::Sequential cnn{nullptr};
+  torch::nn::Linear proprio{nullptr}, object{nullptr};
+  ImageEncoder image{nullptr};
   torch::nn::Embedding words{nullptr}, kinds{nullptr};
-  torch::Tensor image_positions, word_positions, object_slots;
+  torch::Tensor word_positions, object_slots;
   torch::Tensor proprio_mean, proprio_std, object_mean, object_std;
 };
 TORCH_MODULE(ObservationEncoder);

@@ -19,6 +19,7 @@ struct PlannerOptions {
   int64_t codebook_size = 1024;
   bool rgb = false;
   bool gripper_frame = false;  // the encoder's gripper-frame features only
+  ImageEncoderOptions image{};  // rgb: the CNN and its pooling
 };
 
 struct PlannerOutput {

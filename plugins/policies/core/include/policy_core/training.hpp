@@ -10,6 +10,7 @@
 #include <torch/torch.h>
 
 #include "policy_core/checkpoint.hpp"
+#include "policy_core/image_encoder.hpp"
 #include "policy_core/samples.hpp"
 
 namespace gambench::policy_core {
@@ -21,6 +22,9 @@ void add_common_keys(ConfigSchema& schema, int64_t default_steps, int64_t defaul
 
 // Rules across keys (execute_steps <= horizon); throws ConfigError naming the key.
 void check_common_keys(const Config& config);
+
+// encoder.image_pooling, encoder.image_norm and encoder.keypoints as the CNN's options.
+ImageEncoderOptions image_encoder_options(const Config& config);
 
 // The start of every policy's train(): the rules across keys checked, torch's thread
 // count and global seed set from the config. Returns train.seed.

@@ -1,0 +1,41 @@
+// The CNN that turns a camera frame into image tokens for the observation encoder.
+// Two ways of pooling its feature maps: a 4x4 grid of averaged features (what each
+// region looks like), or spatial-softmax keypoints (where each learned feature is: the
+// expected image position of a softmax over one feature map), which keeps the object
+// positions a manipulation policy needs. GroupNorm between the convolutions is an
+// option; it does not depend on the batch, so training and inference agree.
+#pragma once
+
+#include <torch/torch.h>
+
+namespace gambench::policy_core {
+
+enum class ImagePooling { grid, keypoints };
+
+struct ImageEncoderOptions {
+  ImagePooling pooling = ImagePooling::grid;
+  bool group_norm = false;
+  int64_t keypoints = 32;  // with ImagePooling::keypoints: tokens, one per keypoint
+};
+
+// features (B, K, H, W) -> (B, K, 2): each map's expected (x, y) under a softmax over
+// its H*W positions at `temperature`, x along the width, both in [-1, 1] (pixel
+// centres from -1 to 1).
+torch::Tensor spatial_soft_argmax(const torch::Tensor& features, const torch::Tensor& temperature);
+
+struct ImageEncoderImpl : torch::nn::Module {
+  ImageEncoderImpl(int64_t width, const ImageEncoderOptions& options);
+  // pixels (B, 3, H, W) in [-0.5, 0.5] -> (B, tokens(), width), before kind embeddings.
+  torch::Tensor forward(const torch::Tensor& pixels);
+  int64_t tokens() const;
+
+  ImageEncoderOptions options;
+  torch::nn::Sequential cnn{nullptr};
+  torch::nn::Conv2d keypoint_maps{nullptr};
+  torch::nn::Linear projection{nullptr};
+  torch::Tensor positions;        // one embedding per grid cell or keypoint
+  torch::Tensor log_temperature;  // keypoints: the softmax's learnt sharpness
+};
+TORCH_MODULE(ImageEncoder);
+
+}  // namespace gambench::policy_core

@@ -1,0 +1,66 @@
+#include <gtest/gtest.h>
+
+#include "policy_core/image_encoder.hpp"
+
+namespace gambench::policy_core {
+namespace {
+
+TEST(SpatialSoftArgmax, ASharpPeakGivesItsOwnPixelCentreWithXAlongTheWidth) {
+  const int64_t height = 7, width = 11;
+  for (const auto& [row, column] : std::vector<std::pair<int64_t, int64_t>>{{0, 0}, {3, 8}, {6, 10}, {2, 5}}) {
+    auto maps = torch::zeros({1, 1, height, width});
+    maps[0][0][row][column] = 1.0;
+    const auto point = spatial_soft_argmax(maps, torch::full({1}, 0.01));
+    EXPECT_NEAR(point[0][0][0].item<double>(), -1.0 + 2.0 * column / (width - 1), 1e-4);
+    EXPECT_NEAR(point[0][0][1].item<double>(), -1.0 + 2.0 * row / (height - 1), 1e-4);
+  }
+}
+
+TEST(SpatialSoftArgmax, AFlatMapGivesTheCentreAndEachMapIsReadOnItsOwn) {
+  auto maps = torch::zeros({2, 3, 5, 5});
+  maps[1][2][4][0] = 50.0;  // only the third map of the second frame has a peak
+  const auto points = spatial_soft_argmax(maps, torch::ones({1}));
+  for (int64_t b = 0; b < 2; ++b) {
+    for (int64_t k = 0; k < 3; ++k) {
+      if (b == 1 && k == 2) continue;
+      EXPECT_NEAR(points[b][k][0].item<double>(), 0.0, 1e-6);
+      EXPECT_NEAR(points[b][k][1].item<double>(), 0.0, 1e-6);
+    }
+  }
+  EXPECT_NEAR(points[1][2][0].item<double>(), -1.0, 1e-4);
+  EXPECT_NEAR(points[1][2][1].item<double>(), 1.0, 1e-4);
+}
+
+TEST(SpatialSoftArgmax, GradientsReachTheMapsAndTheTemperature) {
+  auto maps = torch::randn({2, 4, 6, 6}).requires_grad_(true);
+  auto temperature = torch::full({1}, 0.7).requires_grad_(true);
+  spatial_soft_argmax(maps, temperature).pow(2).sum().backward();
+  EXPECT_TRUE(maps.grad().isfinite().all().item<bool>());
+  EXPECT_GT(maps.grad().abs().sum().item<double>(), 0.0);
+  EXPECT_GT(temperature.grad().abs().item<double>(), 0.0);
+}
+
+TEST(ImageEncoder, GridGivesSixteenTokensAndKeypointsOnePerKeypoint) {
+  torch::manual_seed(0);
+  const auto pixels = torch::rand({3, 3, 32, 32}) - 0.5;
+  ImageEncoder grid(24, ImageEncoderOptions{});
+  EXPECT_EQ(grid->tokens(), 16);
+  EXPECT_EQ(grid->forward(pixels).sizes(), (std::vector<int64_t>{3, 16, 24}));
+  ImageEncoder keypoints(24, ImageEncoderOptions{.pooling = ImagePooling::keypoints, .group_norm = false, .keypoints = 5});
+  EXPECT_EQ(keypoints->tokens(), 5);
+  EXPECT_EQ(keypoints->forward(pixels).sizes(), (std::vector<int64_t>{3, 5, 24}));
+}
+
+TEST(ImageEncoder, WithGroupNormAFramesTokensDoNotDependOnTheRestOfTheBatch) {
+  torch::manual_seed(1);
+  const auto pixels = torch::rand({4, 3, 32, 32}) - 0.5;
+  for (const ImagePooling pooling : {ImagePooling::grid, ImagePooling::keypoints}) {
+    ImageEncoder encoder(16, ImageEncoderOptions{.pooling = pooling, .group_norm = true, .keypoints = 6});
+    const auto batch = encoder->forward(pixels);
+    const auto alone = encoder->forward(pixels.narrow(0, 2, 1));
+    EXPECT_TRUE(torch::allclose(batch.narrow(0, 2, 1), alone, 1e-5, 1e-6));
+  }
+}
+
+}  // namespace
+}  // namespace gambench::policy_core
