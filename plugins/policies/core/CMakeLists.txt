@@ -13,6 +13,7 @@ add_library(gambench_policy_core STATIC
   src/chunk_frame.cpp
   src/executor.cpp
   src/gam_policy.cpp
+  src/held_out.cpp
   src/image_encoder.cpp
   src/observation_encoder.cpp
   src/planner.cpp

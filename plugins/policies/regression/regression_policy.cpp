@@ -9,6 +9,7 @@
 #include <gambench/plugin.hpp>
 
 #include "policy_core/chunk_frame.hpp"
+#include "policy_core/held_out.hpp"
 #include "policy_core/observation_encoder.hpp"
 #include "policy_core/saf.hpp"
 #include "policy_core/samples.hpp"
@@ -55,11 +56,12 @@ class RegressionPolicy final : public Policy {
     const std::uint64_t seed = begin_training(config);
     const bool rgb = config.string("observation") == "rgb";
     const FrameOptions frame = frame_options(config);
-    SampleSet samples = training_samples(data, config, frame.anchored(), seed);
+    const DemoSplit split = split_held_out(data, config.real("train.holdout_fraction"));
+    SampleSet samples = training_samples(split.train, config, frame.anchored(), seed);
     if (frame.anchored()) samples.chunks = chunks_relative_to_first_pose(samples.chunks);
     config_ = config;
     data_key_ = data.key;
-    control_hz_ = demonstration_rate(data);
+    control_hz_ = demonstration_rate(split.train);
     image_size_ = rgb ? static_cast<int>(samples.observations.images.size(1)) : 0;
     model_ = ChunkRegressor(config, rgb);
     model_->encoder->fit_normalization(samples.observations);
@@ -98,6 +100,7 @@ class RegressionPolicy final : public Policy {
                 {"image_size", static_cast<double>(image_size_)},
                 {"control_hz", control_hz_},
                 {"waypoint_dims", static_cast<double>(kContinuousWaypointDims)}};
+    append_held_out_metrics(metrics_, *this, split.held_out);
     return {metrics_};
   }
 

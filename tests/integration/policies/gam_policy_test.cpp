@@ -409,6 +409,25 @@ TEST_F(GamPolicies, KeypointAndGroupNormEncodersTrainSaveAndLoadForEveryRgbPolic
   }
 }
 
+TEST_F(GamPolicies, HeldOutDemosAreKeptOutOfTrainingAndMeasuredOpenLoop) {
+  for (const std::string name : {"gam", "regression"}) {
+    TrainSummary all, half;
+    trained(name, {}, &all);  // 0.1 of each task's 2 demos rounds to none held out
+    for (const auto& m : all.metrics) EXPECT_EQ(m.name.rfind("heldout_", 0), std::string::npos) << name << " " << m.name;
+    trained(name, {"train.holdout_fraction=0.5"}, &half);
+    EXPECT_EQ(metric(half, "heldout_demos"), 1.0) << name;
+    EXPECT_GT(metric(half, "heldout_position_error"), 0.0) << name;
+    EXPECT_TRUE(std::isfinite(metric(half, "heldout_rotation_error"))) << name;
+    EXPECT_GE(metric(half, "heldout_gripper_agreement"), 0.0) << name;
+    EXPECT_LE(metric(half, "heldout_gripper_agreement"), 1.0) << name;
+    EXPECT_LT(metric(half, "samples"), metric(all, "samples")) << name;
+    if (name == "gam") {
+      EXPECT_GE(metric(half, "heldout_token_accuracy"), 0.0);
+      EXPECT_LE(metric(half, "heldout_token_accuracy"), 1.0);
+    }
+  }
+}
+
 TEST_F(GamPolicies, PolicyEpisodeRunsToTheEndWithFiniteActions) {
   auto policy = trained("gam");
   auto task = make_task(registry_, "stack_block", {});

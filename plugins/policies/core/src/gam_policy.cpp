@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "policy_core/alp.hpp"
+#include "policy_core/held_out.hpp"
 #include "policy_core/anchor.hpp"
 #include "policy_core/chunk_frame.hpp"
 #include "policy_core/executor.hpp"
@@ -140,10 +141,11 @@ TrainSummary GamPolicy::train(const Dataset& data, const Config& config, Progres
   const auto horizon = config.integer("horizon");
   // Building the model draws torch's randomness; the samples draw none of it.
   auto model = std::make_unique<Model>(config, rgb, variant_.saf);
-  SampleSet samples = training_samples(data, config, model->frame.anchored(), seed);
+  const DemoSplit split = split_held_out(data, config.real("train.holdout_fraction"));
+  SampleSet samples = training_samples(split.train, config, model->frame.anchored(), seed);
   if (model->relative_to_pose()) samples.chunks = chunks_relative_to_first_pose(samples.chunks);
   model->data_key = data.key;
-  model->control_hz = demonstration_rate(data);
+  model->control_hz = demonstration_rate(split.train);
   if (rgb) model->image_size = samples.observations.images.size(1);
   model->planner->encoder->fit_normalization(samples.observations);
 
@@ -258,9 +260,12 @@ TrainSummary GamPolicy::train(const Dataset& data, const Config& config, Progres
   model->planner->eval();
   model->executor->eval();
   torch::NoGradGuard no_grad;
-  const auto planned = model->planner->plan(samples.observations.rows(torch::arange(std::min<int64_t>(samples.observations.size(), 512))));
-  const double token_accuracy =
-      planned.logits.argmax(2).eq(codes_all.narrow(0, 0, planned.logits.size(0))).to(torch::kFloat64).mean().item<double>();
+  // Greedy codes of the planner against the tokenizer's, on the first 512 samples.
+  auto token_accuracy_on = [&](const ObservationTensors& observations, const torch::Tensor& codes) {
+    const auto planned = model->planner->plan(observations.rows(torch::arange(std::min<int64_t>(observations.size(), 512))));
+    return planned.logits.argmax(2).eq(codes.narrow(0, 0, planned.logits.size(0))).to(torch::kFloat64).mean().item<double>();
+  };
+  const double token_accuracy = token_accuracy_on(samples.observations, codes_all);
   model->metrics = {{"samples", static_cast<double>(samples.observations.size())},
                     {"tokenizer_mae", tokens.reconstruction_mae},
                     // Waypoint 0 of an anchored chunk is the observed pose: only the
@@ -281,7 +286,14 @@ TrainSummary GamPolicy::train(const Dataset& data, const Config& config, Progres
     model->metrics.push_back({"perplexity_level" + std::to_string(level + 1), tokens.perplexity[level]});
   }
   for (auto& stage : clock.seconds_by_stage()) model->metrics.push_back(std::move(stage));
+  if (!split.held_out.demos.empty()) {
+    SampleSet held = held_out_samples(split.held_out, config, model->frame.anchored());
+    if (model->relative_to_pose()) held.chunks = chunks_relative_to_first_pose(held.chunks);
+    const auto held_codes = model->tokenizer->codes(model->shape.apply(shapes_of(held.chunks, variant_.saf, model->saf_options()).shapes));
+    model->metrics.push_back({"heldout_token_accuracy", token_accuracy_on(held.observations, held_codes)});
+  }
   model_ = std::move(model);
+  append_held_out_metrics(model_->metrics, *this, split.held_out);
   return {model_->metrics};
 }
 

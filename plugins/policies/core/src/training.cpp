@@ -31,16 +31,19 @@ std::uint64_t begin_training(const Config& config) {
   return seed;
 }
 
-SampleSet training_samples(const Dataset& data, const Config& config, bool start_at_observed_pose, std::uint64_t seed) {
+namespace {
+
+SampleSet samples_of(const Dataset& data, const Config& config, bool start_at_observed_pose, bool augmented,
+                     std::uint64_t seed) {
   const bool rgb = config.string("observation") == "rgb";
   std::mt19937_64 rng(seed);
   try {
     return build_samples(data,
                          {.horizon = static_cast<int>(config.integer("horizon")),
-                          .jitter_delta = config.real("train.speed_jitter"),
+                          .jitter_delta = augmented ? config.real("train.speed_jitter") : 0.0,
                           .with_images = rgb,
                           .start_at_observed_pose = start_at_observed_pose,
-                          .perturbed_copies = static_cast<int>(config.integer("train.perturbed_copies")),
+                          .perturbed_copies = augmented ? static_cast<int>(config.integer("train.perturbed_copies")) : 0,
                           .perturb_position = config.real("train.perturb_position"),
                           .perturb_yaw = config.real("train.perturb_yaw")},
                          rng);
@@ -48,6 +51,16 @@ SampleSet training_samples(const Dataset& data, const Config& config, bool start
     if (rgb) throw ConfigError("observation", std::string("rgb observations need frames in every demo: ") + e.what());
     throw;
   }
+}
+
+}  // namespace
+
+SampleSet training_samples(const Dataset& data, const Config& config, bool start_at_observed_pose, std::uint64_t seed) {
+  return samples_of(data, config, start_at_observed_pose, true, seed);
+}
+
+SampleSet held_out_samples(const Dataset& data, const Config& config, bool start_at_observed_pose) {
+  return samples_of(data, config, start_at_observed_pose, false, 0);
 }
 
 void add_common_keys(ConfigSchema& schema, int64_t default_steps, int64_t default_batch) {
@@ -79,6 +92,9 @@ void add_common_keys(ConfigSchema& schema, int64_t default_steps, int64_t defaul
                 "normalisation after each convolution of the CNN: none, or GroupNorm of 8 groups (rgb only)");
   schema.integer("encoder.keypoints", 32, 1.0, 256.0,
                  "image tokens with encoder.image_pooling=keypoints: one per learnt feature map (rgb only)");
+  schema.real("train.holdout_fraction", 0.1, 0.0, 0.5,
+              "share of each task's demos (its last ones) kept out of training, on which the training metrics "
+              "report the open-loop action error (and GAM's token accuracy); 0: none");
   schema.real("train.ema_decay", 0.999, 0.0, 0.99999,
               "decay of the exponential moving average of the weights the checkpoint keeps (0: the last step's)");
   schema.integer("train.threads", 2, 1.0, 256.0, "CPU threads for libtorch (training and inference)");

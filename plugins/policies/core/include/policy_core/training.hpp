@@ -34,6 +34,8 @@ std::uint64_t begin_training(const Config& config);
 // jittered by a generator seeded with `seed`. In rgb mode a demo without frames is a
 // ConfigError on "observation".
 SampleSet training_samples(const Dataset& data, const Config& config, bool start_at_observed_pose, std::uint64_t seed);
+// The same samples without speed jitter or recovery copies: what a held-out demo shows.
+SampleSet held_out_samples(const Dataset& data, const Config& config, bool start_at_observed_pose);
 
 // The control rate every demo of `data` was recorded at. A chunk's waypoints are one
 // control period apart, so demos at different rates are refused, naming both rates.
