@@ -46,7 +46,8 @@ struct ObjectState {
 };
 
 struct Observation {
-  Image rgb;  // empty in state-only mode or where rendering is unavailable
+  Image rgb;        // empty in state-only mode or where rendering is unavailable
+  Image wrist_rgb;  // the gripper camera's frame, where the task renders one
   Proprio proprio;
   std::vector<ObjectState> objects;
   std::string instruction;
@@ -103,6 +104,7 @@ struct ObservationSpec {
   int image_width = 0;
   int image_height = 0;
   std::vector<std::string> objects;
+  bool wrist_rgb = false;  // a gripper camera's frame too, at the same size
 };
 
 struct TaskInfo {

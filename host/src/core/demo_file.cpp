@@ -23,6 +23,45 @@ void write_matrix(H5::Group& group, const std::string& name, const Matrix& value
   hdf5::write_dataset(group, name, dims, values.data(), H5::PredType::NATIVE_DOUBLE, file_type);
 }
 
+// Every observation's frame of one camera as an N x H x W x 3 dataset; nothing where
+// the first observation has none.
+void write_frames(H5::Group& obs, const std::string& name, const std::vector<Observation>& observations,
+                  Image Observation::*camera, const std::string& demo) {
+  if (observations.empty() || (observations[0].*camera).empty()) return;
+  const Image& first = observations[0].*camera;
+  std::vector<std::uint8_t> frames;
+  frames.reserve(observations.size() * first.rgb.size());
+  for (const auto& o : observations) {
+    const Image& image = o.*camera;
+    if (image.width != first.width || image.height != first.height) throw DemoFileError(demo + " changes " + name + " size");
+    frames.insert(frames.end(), image.rgb.begin(), image.rgb.end());
+  }
+  hdf5::write_dataset(obs, name,
+                      {observations.size(), static_cast<hsize_t>(first.height), static_cast<hsize_t>(first.width), 3},
+                      frames.data(), H5::PredType::NATIVE_UINT8, H5::PredType::STD_U8LE);
+}
+
+struct Frames {
+  std::vector<hsize_t> dims;  // N x H x W x 3
+  Matrix values;
+};
+
+// Frame i, top row first.
+Image frame_at(const Frames& frames, std::size_t i, bool upside_down) {
+  const std::size_t h = frames.dims[1], w = frames.dims[2], size = h * w * 3;
+  Image image;
+  image.width = static_cast<int>(w);
+  image.height = static_cast<int>(h);
+  image.rgb.resize(size);
+  for (std::size_t y = 0; y < h; ++y) {
+    const std::size_t source_row = upside_down ? h - 1 - y : y;
+    for (std::size_t x = 0; x < w * 3; ++x) {
+      image.rgb[y * w * 3 + x] = static_cast<std::uint8_t>(frames.values[i * size + source_row * w * 3 + x]);
+    }
+  }
+  return image;
+}
+
 struct Reader {
   std::filesystem::path path;
   H5::H5File file;
@@ -64,6 +103,15 @@ struct Reader {
       }
     }
     return values;
+  }
+
+  // An N x H x W x 3 frame dataset, or no frames where the file has none.
+  Frames frames(const std::string& name, std::size_t n) const {
+    Frames out;
+    if (!exists(name)) return out;
+    out.values = read(name, out.dims);
+    if (out.dims.size() != 4 || out.dims[0] != n || out.dims[3] != 3) fail("dataset " + name + " must be N x H x W x 3");
+    return out;
   }
 
   Matrix read_columns(const std::string& name, std::size_t rows, std::size_t cols) const {
@@ -181,20 +229,9 @@ void write_demo_file(const std::filesystem::path& path, const DemoFileInfo& info
         for (const auto& name : object_names) names += (names.empty() ? "" : ",") + name;
         hdf5::write_string_attribute(obs, "object_names", names);
       }
-      if (n > 0 && !demo.observations[0].rgb.empty()) {
-        const Image& first = demo.observations[0].rgb;
-        std::vector<std::uint8_t> frames;
-        frames.reserve(n * first.rgb.size());
-        for (const auto& o : demo.observations) {
-          if (o.rgb.width != first.width || o.rgb.height != first.height) {
-            throw DemoFileError(path.string() + ": demo " + std::to_string(d) + " changes image size");
-          }
-          frames.insert(frames.end(), o.rgb.rgb.begin(), o.rgb.rgb.end());
-        }
-        hdf5::write_dataset(obs, "agentview_rgb",
-                      {n, static_cast<hsize_t>(first.height), static_cast<hsize_t>(first.width), 3}, frames.data(),
-                      H5::PredType::NATIVE_UINT8, H5::PredType::STD_U8LE);
-      }
+      write_frames(obs, "agentview_rgb", demo.observations, &Observation::rgb, path.string() + ": demo " + std::to_string(d));
+      write_frames(obs, "eye_in_hand_rgb", demo.observations, &Observation::wrist_rgb,
+                   path.string() + ": demo " + std::to_string(d));
     }
     file.close();
   } catch (const H5::Exception& e) {
@@ -280,12 +317,8 @@ Dataset read_demo_file(const std::filesystem::path& path) {
         std::string item;
         while (std::getline(names, item, ',')) object_names.push_back(item);
       }
-      std::vector<hsize_t> idims;
-      Matrix frames;
-      if (reader.exists(base + "/obs/agentview_rgb")) {
-        frames = reader.read(base + "/obs/agentview_rgb", idims);
-        if (idims.size() != 4 || idims[0] != n || idims[3] != 3) reader.fail("dataset " + base + "/obs/agentview_rgb must be N x H x W x 3");
-      }
+      const Frames agentview = reader.frames(base + "/obs/agentview_rgb", n);
+      const Frames eye_in_hand = reader.frames(base + "/obs/eye_in_hand_rgb", n);
 
       Demo demo;
       demo.task = task;
@@ -322,18 +355,8 @@ Dataset read_demo_file(const std::filesystem::path& path) {
           }
           o.objects.push_back(object);
         }
-        if (!frames.empty()) {
-          const std::size_t h = idims[1], w = idims[2], frame = h * w * 3;
-          o.rgb.width = static_cast<int>(w);
-          o.rgb.height = static_cast<int>(h);
-          o.rgb.rgb.resize(frame);
-          for (std::size_t y = 0; y < h; ++y) {
-            const std::size_t source_row = upside_down ? h - 1 - y : y;
-            for (std::size_t x = 0; x < w * 3; ++x) {
-              o.rgb.rgb[y * w * 3 + x] = static_cast<std::uint8_t>(frames[i * frame + source_row * w * 3 + x]);
-            }
-          }
-        }
+        if (!agentview.values.empty()) o.rgb = frame_at(agentview, i, upside_down);
+        if (!eye_in_hand.values.empty()) o.wrist_rgb = frame_at(eye_in_hand, i, upside_down);
         demo.observations.push_back(std::move(o));
         Action a;
         if (delta) {

@@ -12,6 +12,7 @@ add_library(gambench_sim STATIC
   src/pick_place_task.cpp
   src/renderer.cpp
   src/widowx.cpp
+  src/wrist_camera.cpp
   src/urdf_model.cpp
   src/world.cpp)
 target_include_directories(gambench_sim PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include"

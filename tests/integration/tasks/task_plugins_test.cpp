@@ -190,7 +190,43 @@ TEST_P(TaskPlugins, VisualAndCameraShiftsChangeTheImageAndNoShiftIsDeterministic
   EXPECT_EQ(differing(ShiftKind::dynamics), 0.0);  // same scene to the eye
 }
 
+TEST_P(TaskPlugins, WristCameraFramesAreDeterministicAndMoveWithTheGripper) {
+  auto task = make_task(registry_, GetParam(), {"image_size=32", "wrist_camera=true"});
+  EXPECT_TRUE(task->info().observation.wrist_rgb);
+  const EpisodeSpec spec = task->episodes()[0];
+  const Observation first = task->reset(spec);
+  ASSERT_EQ(first.wrist_rgb.width, 32);
+  ASSERT_EQ(first.wrist_rgb.rgb.size(), 32u * 32u * 3u);
+  EXPECT_NE(first.wrist_rgb.rgb, first.rgb.rgb);  // another viewpoint than the scene camera's
+  EXPECT_EQ(task->reset(spec).wrist_rgb.rgb, first.wrist_rgb.rgb);
+  Action move;
+  move.position = first.proprio.end_effector.position;
+  move.position[1] += 0.05;  // the view slides over the table and its objects
+  move.position[2] -= 0.04;
+  move.rotation = first.proprio.end_effector.rotation;
+  Observation moved;
+  for (int i = 0; i < 3; ++i) moved = task->step(move).observation;
+  std::size_t changed = 0;
+  for (std::size_t i = 0; i < moved.wrist_rgb.rgb.size(); ++i) changed += moved.wrist_rgb.rgb[i] != first.wrist_rgb.rgb[i];
+  EXPECT_GT(static_cast<double>(changed) / static_cast<double>(moved.wrist_rgb.rgb.size()), 0.02) << GetParam();
+  EXPECT_TRUE(make_task(registry_, GetParam(), {"image_size=32"})->reset(spec).wrist_rgb.empty());
+}
+
 INSTANTIATE_TEST_SUITE_P(AllTasks, TaskPlugins, ::testing::ValuesIn(kTasks));
+
+TEST(TaskConfig, AWristCameraWithoutFramesIsRefusedNamingTheKey) {
+  PluginRegistry registry;
+  registry.scan({GAMBENCH_BUILD_PLUGIN_DIR});
+  try {
+    make_task(registry, "put_carrot", {"wrist_camera=true"});
+    FAIL() << "expected a ConfigError";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("wrist_camera=true renders at image_size, which is 0 (state only); set "
+                                         "image_size > 0 or wrist_camera=false"),
+              std::string::npos)
+        << e.what();
+  }
+}
 
 TEST(TaskConfig, BadOverrideNamesTheTaskAndKey) {
   PluginRegistry registry;

@@ -32,7 +32,12 @@ Dataset synthetic(bool with_images) {
       o.proprio.gripper = i % 2 ? -1.0 : 1.0;
       o.proprio.joint_positions = {0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.02, 0.02};
       o.objects = {{"source", {{0.3, 0.0, 0.015}, {0, 0, 0.1 * i}}}, {"target", {{0.3, 0.1, 0.015}, {0, 0, 0}}}};
-      if (with_images) o.rgb = {3, 2, std::vector<std::uint8_t>(18, static_cast<std::uint8_t>(10 * i + d))};
+      if (with_images) {
+        o.rgb = {3, 2, std::vector<std::uint8_t>(18, static_cast<std::uint8_t>(10 * i + d))};
+        std::vector<std::uint8_t> wrist(2 * 4 * 3);
+        for (std::size_t p = 0; p < wrist.size(); ++p) wrist[p] = static_cast<std::uint8_t>(100 + 7 * i + p);
+        o.wrist_rgb = {2, 4, wrist};  // another size than the scene camera's
+      }
       demo.observations.push_back(o);
       demo.actions.push_back({{0.1 * i, 0.2, 0.3 - 0.01 * i}, {0.0, 3.0, 0.0}, i > 2 ? -1.0 : 1.0});
     }
@@ -89,6 +94,9 @@ TEST_F(DemoFile, RoundTripKeepsEveryField) {
       EXPECT_DOUBLE_EQ(b.observations[i].objects[0].pose.rotation[2], a.observations[i].objects[0].pose.rotation[2]);
       EXPECT_EQ(b.observations[i].rgb.rgb, a.observations[i].rgb.rgb);
       EXPECT_EQ(b.observations[i].rgb.width, 3);
+      EXPECT_EQ(b.observations[i].wrist_rgb.rgb, a.observations[i].wrist_rgb.rgb);
+      EXPECT_EQ(b.observations[i].wrist_rgb.width, 2);
+      EXPECT_EQ(b.observations[i].wrist_rgb.height, 4);
     }
   }
 }
@@ -125,7 +133,7 @@ TEST_F(DemoFile, MissingDatasetIsNamed) {
   EXPECT_EQ(error_reading(dir_ / "m.hdf5"), (dir_ / "m.hdf5").string() + ": missing dataset /data/demo_0/obs/ee_pos");
 }
 
-TEST_F(DemoFile, LiberoDeltaFileBecomesAbsoluteWaypointsWithImagesUpright) {
+TEST_F(DemoFile, LiberoDeltaFileBecomesAbsoluteWaypointsWithBothCamerasUpright) {
   {
     H5::H5File file((dir_ / "libero.hdf5").string(), H5F_ACC_TRUNC);
     H5::Group data = file.createGroup("/data");
@@ -149,6 +157,7 @@ TEST_F(DemoFile, LiberoDeltaFileBecomesAbsoluteWaypointsWithImagesUpright) {
     std::vector<double> frames;
     for (int i = 0; i < 3; ++i) frames.insert(frames.end(), {200, 200, 200, 0, 0, 0});
     put(obs, "agentview_rgb", {3, 2, 1, 3}, frames);
+    put(obs, "eye_in_hand_rgb", {3, 2, 1, 3}, frames);  // LIBERO's wrist camera, stored the same way
   }
   const Dataset dataset = read_demo_file(dir_ / "libero.hdf5");
   ASSERT_EQ(dataset.demos.size(), 1u);
@@ -162,6 +171,8 @@ TEST_F(DemoFile, LiberoDeltaFileBecomesAbsoluteWaypointsWithImagesUpright) {
   EXPECT_DOUBLE_EQ(demo.actions[1].gripper, -1.0);
   EXPECT_EQ(demo.observations[0].rgb.rgb[0], 0);    // flipped upright: top row first
   EXPECT_EQ(demo.observations[0].rgb.rgb[3], 200);
+  EXPECT_EQ(demo.observations[2].wrist_rgb.rgb[0], 0);
+  EXPECT_EQ(demo.observations[2].wrist_rgb.rgb[3], 200);
 }
 
 // A minimal delta-action file of one demo; env_args as given (empty: no attribute).

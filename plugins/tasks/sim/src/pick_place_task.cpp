@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "sim/widowx.hpp"
+#include "sim/wrist_camera.hpp"
 
 namespace gambench::sim {
 namespace {
@@ -244,6 +245,8 @@ ConfigSchema PickPlaceTask::config_schema() const {
   schema.real("physics_hz", 500.0, 50.0, 5000.0, "physics steps per second (a multiple of control_hz)");
   schema.integer("max_steps", definition_.max_steps, 1.0, 10000.0, "control steps per episode");
   schema.integer("image_size", 0, 0.0, 1024.0, "square RGB observation size in pixels (0: state only)");
+  schema.boolean("wrist_camera", false,
+                 "also render the camera on the gripper (eye_in_hand_rgb) at image_size; needs image_size > 0");
   return schema;
 }
 
@@ -257,6 +260,11 @@ void PickPlaceTask::configure(const Config& config) {
   }
   max_steps_ = static_cast<int>(config.integer("max_steps"));
   image_size_ = static_cast<int>(config.integer("image_size"));
+  wrist_camera_ = config.boolean("wrist_camera");
+  if (wrist_camera_ && image_size_ == 0) {
+    throw ConfigError("wrist_camera", "wrist_camera=true renders at image_size, which is 0 (state only); set image_size "
+                                      "> 0 or wrist_camera=false");
+  }
 }
 
 TaskInfo PickPlaceTask::info() const {
@@ -266,7 +274,7 @@ TaskInfo PickPlaceTask::info() const {
   info.control_hz = control_hz_;
   info.physics_hz = physics_hz_;
   info.max_steps = max_steps_;
-  info.observation = {image_size_ > 0, image_size_, image_size_, {"source", "target"}};
+  info.observation = {image_size_ > 0, image_size_, image_size_, {"source", "target"}, wrist_camera_};
   return info;
 }
 
@@ -394,10 +402,14 @@ Observation PickPlaceTask::observe() {
   observation.objects = {{"source", to_pose(world_->object("source").pose())},
                          {"target", to_pose(world_->object("target").pose())}};
   if (image_size_ > 0) observation.rgb = render(image_size_, image_size_);
+  // The robot stands at the world origin, so its base frame is the world's.
+  if (wrist_camera_) observation.wrist_rgb = render_from(wrist_camera(tool, image_size_, image_size_));
   return observation;
 }
 
-Image PickPlaceTask::render(int width, int height) {
+Image PickPlaceTask::render(int width, int height) { return render_from(camera_.resized(width, height)); }
+
+Image PickPlaceTask::render_from(const Camera& camera) {
   if (!world_) throw std::logic_error("render() before reset()");
   if (!renderer_) {
     if (!renderer_error_.empty()) throw std::runtime_error(renderer_error_);
@@ -415,7 +427,7 @@ Image PickPlaceTask::render(int width, int height) {
       item.checker_rgba = table_checker_;
     }
   }
-  const RgbImage frame = renderer_->render(items, camera_.resized(width, height), lighting_);
+  const RgbImage frame = renderer_->render(items, camera, lighting_);
   return Image{frame.width, frame.height, frame.rgb};
 }
 

@@ -92,12 +92,14 @@ class PickPlaceTask : public Task {
 
  private:
   Observation observe();
+  Image render_from(const Camera& camera);
   const Camera& camera() const { return camera_; }
 
   PickPlaceDefinition definition_;
   double control_hz_ = 5, physics_hz_ = 500;
   int max_steps_ = 60;
   int image_size_ = 0;
+  bool wrist_camera_ = false;
   UrdfModel robot_, table_, source_, target_;
   std::unique_ptr<World> world_;
   std::unique_ptr<ArmController> controller_;
