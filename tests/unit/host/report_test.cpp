@@ -88,6 +88,19 @@ TEST_F(Report, OverlappingIntervalsAreNotBoldAndMissingCellsAreListed) {
   EXPECT_NE(summary.markdown.find("weak/seed1"), std::string::npos);
 }
 
+TEST_F(Report, NamesTheCommitsTheCellsWereComputedAt) {
+  write("experiment.json", experiment(false));
+  json ref = cell("ref", 12, 24), weak = cell("weak", 10, 24);
+  ref["context"] = {{"git_commit", "1234567890abcdef"}, {"git_dirty", false}};
+  weak["context"] = {{"git_commit", "fedcba0987654321"}, {"git_dirty", true}};
+  write("cells/ref.json", ref);
+  write("cells/weak.json", weak);
+  const ReportSummary summary = write_report(dir_, "test");
+  EXPECT_NE(summary.markdown.find("Cells computed at commit `1234567`, `fedcba0` (dirty). Tables written at commit `"),
+            std::string::npos)
+      << summary.markdown;
+}
+
 // Seed 0 solves every episode and seed 1 none: the pooled Wilson interval is narrow
 // around 50%, the seed bootstrap spans everything from 0 to 100.
 TEST_F(Report, SeedTableGivesEachTrainingSeedAndABootstrapOverSeeds) {
