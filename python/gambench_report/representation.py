@@ -23,6 +23,7 @@ from sklearn.metrics import silhouette_score
 import matplotlib
 
 matplotlib.use("Agg")
+matplotlib.rcParams["svg.hashsalt"] = "gambench"  # reruns give the same SVG bytes
 import matplotlib.pyplot as plt  # noqa: E402
 
 BOOTSTRAP_REPLICATES = 200

@@ -57,6 +57,14 @@ class DrawFigures(unittest.TestCase):
                     path = directory / "figures" / f"{figure.stem}.{suffix}"
                     self.assertGreater(path.stat().st_size, 1000, path)
 
+    def test_the_same_numbers_give_the_same_svg_bytes(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            directory = write_results(Path(tmp) / "t", [("default", "gam", {}, "")], {("default", "a", 0): 20})
+            draw_figures(load_results(directory))
+            first = (directory / "figures" / "success_by_variant.svg").read_bytes()
+            draw_figures(load_results(directory))
+            self.assertEqual((directory / "figures" / "success_by_variant.svg").read_bytes(), first)
+
     def test_a_directory_without_a_report_is_named(self):
         with tempfile.TemporaryDirectory() as tmp:
             with self.assertRaises(SystemExit) as raised:
