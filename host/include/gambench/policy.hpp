@@ -35,6 +35,9 @@ class Policy {
   // The square frame size a trained or loaded policy observes (0: it needs no frame);
   // the host has the task render observations at this size.
   virtual int observed_image_size() const { return 0; }
+  // Whether it also observes the gripper camera's frame (Observation::wrist_rgb), at
+  // the same size; the host then has the task render it.
+  virtual bool observes_wrist_camera() const { return false; }
 };
 
 }  // namespace gambench::inline GAMBENCH_ABI_NAMESPACE

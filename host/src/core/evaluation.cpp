@@ -68,6 +68,7 @@ std::vector<EpisodeRecord> evaluate_policy(
     const EvaluationStepObserver& on_step, const EvaluationSafeguards& safeguards) {
   std::vector<std::string> overrides;
   if (policy.observed_image_size() > 0) overrides.push_back("image_size=" + std::to_string(policy.observed_image_size()));
+  if (policy.observes_wrist_camera()) overrides.push_back("wrist_camera=true");
   overrides.insert(overrides.end(), request.task_overrides.begin(), request.task_overrides.end());
   std::vector<std::pair<std::shared_ptr<Task>, std::vector<EpisodeSpec>>> plan;
   std::size_t total = 0;

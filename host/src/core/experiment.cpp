@@ -32,6 +32,8 @@ ConfigSchema data_schema() {
   schema.integer("demos_per_task", 50, 1.0, {}, "expert demonstrations collected per task");
   schema.integer("seed", 1000, 0.0, {}, "seed of the demonstration episodes");
   schema.integer("image_size", 0, 0.0, 1024.0, "square frames recorded in the demos (needed for rgb)");
+  schema.boolean("wrist_camera", false,
+                 "also record the gripper camera's frames (eye_in_hand_rgb), for policies with encoder.wrist_camera");
   return schema;
 }
 
@@ -193,6 +195,7 @@ Experiment load_experiment(const std::filesystem::path& path, const PluginRegist
   if (data.contains("demos_per_task")) experiment.demos_per_task = data.integer("demos_per_task");
   if (data.contains("seed")) experiment.data_seed = data.integer("seed");
   if (data.contains("image_size")) experiment.image_size = data.integer("image_size");
+  if (data.contains("wrist_camera")) experiment.wrist_camera = data.boolean("wrist_camera");
   for (std::size_t i = 0; i < experiment.shifts.size(); ++i) {
     try {
       parse_shift(experiment.shifts[i]);
@@ -205,6 +208,10 @@ Experiment load_experiment(const std::filesystem::path& path, const PluginRegist
   }
   if (experiment.observation == "rgb" && experiment.image_size == 0 && data.contains("image_size")) {
     diagnostics.push_back({file_location, "rgb experiments need [data] image_size > 0 (frames to record)"});
+  }
+  if (experiment.wrist_camera && experiment.image_size == 0) {
+    diagnostics.push_back({file_location, "[data] wrist_camera = true records frames at image_size, which is 0; set "
+                                          "[data] image_size > 0"});
   }
   if (smoke) {
     if (smoke_config.contains("training_seeds")) experiment.training_seeds = smoke_config.integer_list("training_seeds");

@@ -65,6 +65,7 @@ struct Experiment {
   std::int64_t demos_per_task = 0;
   std::int64_t data_seed = 0;
   std::int64_t image_size = 0;  // frames recorded in the demos (rgb experiments)
+  bool wrist_camera = false;    // the demos also record the gripper camera's frames
   std::vector<ExperimentVariant> variants;
   TimeLimits limits;  // [limits]: per plugin call, episode and cell
   SlurmSettings slurm;  // [slurm]

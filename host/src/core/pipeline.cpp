@@ -59,7 +59,8 @@ PipelinePlan plan_pipeline(const Experiment& experiment, const PluginRegistry& p
                          {"library", library_key(record->path)},
                          {"episodes", experiment.demos_per_task},
                          {"seed", experiment.data_seed},
-                         {"image_size", experiment.image_size}};
+                         {"image_size", experiment.image_size},
+                         {"wrist_camera", experiment.wrist_camera}};
     demos.key = content_key(demos.description);
     demos.path = cache / "demos" / (task + "-" + demos.key + ".hdf5");
     data_keys.push_back(demos.key);

@@ -44,6 +44,10 @@ std::vector<std::string> ChildInvocation::collect_argv(const PipelinePlan& plan,
         std::string("--image-size"), std::to_string(e.image_size), std::string("--out"), demos.path.string()}) {
     argv.push_back(a);
   }
+  if (e.wrist_camera) {
+    argv.push_back("--set");
+    argv.push_back("wrist_camera=true");
+  }
   return argv;
 }
 

@@ -153,7 +153,7 @@ class RegressionPolicy final : public Policy {
     if (!model_) throw std::runtime_error("regression: act() before train() or load()");
     torch::NoGradGuard no_grad;
     const bool rgb = image_size_ > 0;
-    const auto normalised = model_->forward(observation_tensors({&observation}, rgb));
+    const auto normalised = model_->forward(observation_tensors({&observation}, rgb, observes_wrist_camera()));
     const auto continuous = chunks_.invert(normalised.view({config_.integer("horizon"), kContinuousWaypointDims}));
     auto chunk = from_continuous_waypoints(continuous.to(torch::kFloat64).unsqueeze(0));
     if (frame_options(config_).anchored()) chunk = chunks_from_pose_frame(chunk, observed_pose(observation));
@@ -165,6 +165,9 @@ class RegressionPolicy final : public Policy {
 
   std::vector<float> embedding() const override { return embedding_; }
   int observed_image_size() const override { return image_size_; }
+  bool observes_wrist_camera() const override {
+    return model_ && config_.string("observation") == "rgb" && config_.boolean("encoder.wrist_camera");
+  }
 
  private:
   Config config_;

@@ -1,10 +1,13 @@
 #include "core/experiment.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
 
 #include "core/config_loader.hpp"
+#include "core/pipeline.hpp"
+#include "core/pipeline_executor.hpp"
 
 namespace gambench::host {
 namespace {
@@ -83,6 +86,26 @@ TEST_F(ExperimentFile, ValidFileExpandsToVariantsWithValidatedConfigs) {
   EXPECT_EQ(e.training_seeds, (std::vector<std::int64_t>{0, 1}));
   EXPECT_EQ(e.noise_seeds, (std::vector<std::int64_t>{0, 1, 2}));  // the default
   EXPECT_EQ(e.demos_per_task, 10);
+}
+
+TEST_F(ExperimentFile, AWristCameraIsRecordedOnlyWithFramesAndIsPassedToCollection) {
+  EXPECT_NE(errors_of(replace(kValid, "demos_per_task = 10", "demos_per_task = 10\nwrist_camera = true"))
+                .find("[data] wrist_camera = true records frames at image_size, which is 0; set [data] image_size > 0"),
+            std::string::npos);
+  const fs::path path = write(replace(kValid, "demos_per_task = 10", "demos_per_task = 10\nimage_size = 32\nwrist_camera = true"));
+  const Experiment with_wrist = load_experiment(path, registry_, false, {});
+  EXPECT_TRUE(with_wrist.wrist_camera);
+  const PipelinePlan plan = plan_pipeline(with_wrist, registry_, "/cache", "/results");
+  const PipelinePlan without = plan_pipeline(load_experiment(write(replace(kValid, "demos_per_task = 10",
+                                                                           "demos_per_task = 10\nimage_size = 32")),
+                                                             registry_, false, {}),
+                                             registry_, "/cache", "/results");
+  EXPECT_NE(plan.demos[0].key, without.demos[0].key);
+  const ChildInvocation invocation{"/bin/gambench", {}, path, {}};
+  const auto collect = invocation.collect_argv(plan, plan.demos[0]);
+  const auto set = std::find(collect.begin(), collect.end(), "--set");
+  ASSERT_NE(set, collect.end());
+  EXPECT_EQ(*(set + 1), "wrist_camera=true");
 }
 
 TEST_F(ExperimentFile, SmokeScaleAppliesItsSectionAndOverrides) {

@@ -409,6 +409,40 @@ TEST_F(GamPolicies, KeypointAndGroupNormEncodersTrainSaveAndLoadForEveryRgbPolic
   }
 }
 
+TEST_F(GamPolicies, WristCameraPoliciesTrainOnBothFramesAndAskForTheWristOne) {
+  Dataset with_wrist;
+  auto task = make_task(registry_, "stack_block", {"image_size=32", "wrist_camera=true"});
+  for (std::uint64_t seed = 0; seed < 2; ++seed) {
+    Demo demo;
+    run_expert_episode(*task, task->random_episode(seed), seed, &demo);
+    with_wrist.demos.push_back(demo);
+  }
+  with_wrist.key = "wrist";
+  for (const std::string name : {"gam", "regression"}) {
+    std::vector<std::string> overrides = name == "regression" ? kTinyRegression : kTiny;
+    overrides.insert(overrides.end(), {"observation=rgb", "encoder.wrist_camera=true"});
+    auto policy = std::move(registry_.create_policy(name)).value();
+    Silent progress;
+    policy->train(with_wrist, config(name, overrides), progress);
+    EXPECT_TRUE(policy->observes_wrist_camera()) << name;
+    policy->reset({"stack_block", "", 0, with_wrist.demos[0].control_hz, 60});
+    const Observation& seen = with_wrist.demos[0].observations[1];
+    EXPECT_EQ(policy->act(seen).size(), 4u) << name;
+    Observation without_wrist = seen;
+    without_wrist.wrist_rgb = {};
+    EXPECT_THROW(policy->act(without_wrist), std::invalid_argument) << name;
+    // Demos without the wrist camera's frames are refused naming the key.
+    auto other = std::move(registry_.create_policy(name)).value();
+    try {
+      other->train(data_, config(name, overrides), progress);
+      ADD_FAILURE() << name << ": expected a ConfigError";
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.key(), "encoder.wrist_camera") << name;
+    }
+    EXPECT_FALSE(trained(name, {"observation=rgb"})->observes_wrist_camera()) << name;
+  }
+}
+
 TEST_F(GamPolicies, HeldOutDemosAreKeptOutOfTrainingAndMeasuredOpenLoop) {
   for (const std::string name : {"gam", "regression"}) {
     TrainSummary all, half;

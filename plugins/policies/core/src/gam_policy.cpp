@@ -360,7 +360,14 @@ ActionChunk GamPolicy::act(const Observation& observation) {
                                 std::to_string(model_->image_size) + " frames, the observation has " +
                                 std::to_string(observation.rgb.width) + "x" + std::to_string(observation.rgb.height));
   }
-  const PlannerOutput plan = model_->planner->plan(observation_tensors({&observation}, rgb));
+  const bool wrist = observes_wrist_camera();
+  if (wrist && (observation.wrist_rgb.width != model_->image_size || observation.wrist_rgb.height != model_->image_size)) {
+    throw std::invalid_argument(variant_.name + " was trained on " + std::to_string(model_->image_size) +
+                                "-pixel wrist camera frames, the observation has " +
+                                std::to_string(observation.wrist_rgb.width) + "x" +
+                                std::to_string(observation.wrist_rgb.height));
+  }
+  const PlannerOutput plan = model_->planner->plan(observation_tensors({&observation}, rgb, wrist));
   const auto noise = model_->config.real("inference.noise_scale") *
                      torch::randn({1, model_->executor_rows(), kContinuousWaypointDims}, model_->noise, torch::kFloat32);
   const auto x1 = model_->executor->sample(noise, plan.h_intent, model_->config.integer("inference.flow_steps"));
@@ -392,5 +399,9 @@ ActionChunk GamPolicy::act(const Observation& observation) {
 std::vector<float> GamPolicy::embedding() const { return model_ ? model_->h_intent : std::vector<float>{}; }
 
 int GamPolicy::observed_image_size() const { return model_ ? static_cast<int>(model_->image_size) : 0; }
+
+bool GamPolicy::observes_wrist_camera() const {
+  return model_ && model_->config.string("observation") == "rgb" && model_->config.boolean("encoder.wrist_camera");
+}
 
 }  // namespace gambench::policy_core

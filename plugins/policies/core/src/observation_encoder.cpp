@@ -8,7 +8,7 @@ namespace gambench::policy_core {
 namespace {
 
 constexpr int64_t kMaxObjects = 8;
-enum TokenKind : int64_t { kProprioToken = 0, kObjectToken = 1, kImageToken = 2, kWordToken = 3 };
+enum TokenKind : int64_t { kProprioToken = 0, kObjectToken = 1, kImageToken = 2, kWordToken = 3, kWristToken = 4 };
 
 // 1 for every feature, or only for the gripper-frame ones.
 template <std::size_t N>
@@ -28,10 +28,11 @@ ObservationEncoderImpl::ObservationEncoderImpl(int64_t width, bool rgb_mode, boo
   object_mask = feature_mask(kObjectDims, kObjectGripperFrameFeatures, gripper_frame);
   proprio = register_module("proprio", torch::nn::Linear(kProprioDims, width));
   words = register_module("words", torch::nn::Embedding(kInstructionVocabulary, width));
-  kinds = register_module("kinds", torch::nn::Embedding(4, width));
+  kinds = register_module("kinds", torch::nn::Embedding(5, width));
   word_positions = register_parameter("word_positions", 0.02 * torch::randn({kInstructionTokens, width}));
   if (rgb) {
     image = register_module("image", ImageEncoder(width, image_options));
+    if (image_options.wrist_camera) wrist_image = register_module("wrist_image", ImageEncoder(width, image_options));
   } else {
     object = register_module("object", torch::nn::Linear(kObjectDims, width));
     // Attention is blind to order: without a slot per object the policy could not
@@ -80,6 +81,13 @@ torch::Tensor ObservationEncoderImpl::forward(const ObservationTensors& observat
     if (!observations.images.defined()) throw std::invalid_argument("rgb policy given an observation without a frame");
     const auto pixels = observations.images.permute({0, 3, 1, 2}).to(torch::kFloat32) / 255.0 - 0.5;
     tokens.push_back(image->forward(pixels) + kinds->weight[kImageToken]);
+    if (wrist_image) {
+      if (!observations.wrist_images.defined()) {
+        throw std::invalid_argument("policy trained with the wrist camera given an observation without its frame");
+      }
+      const auto wrist = observations.wrist_images.permute({0, 3, 1, 2}).to(torch::kFloat32) / 255.0 - 0.5;
+      tokens.push_back(wrist_image->forward(wrist) + kinds->weight[kWristToken]);
+    }
   } else {
     const int64_t objects = observations.objects.size(1);
     if (objects > kMaxObjects) {

@@ -38,15 +38,16 @@ std::vector<int64_t> instruction_tokens(const std::string& instruction) {
 
 ObservationTensors ObservationTensors::rows(const torch::Tensor& index) const {
   ObservationTensors out{proprio.index_select(0, index), objects.index_select(0, index),
-                         instruction.index_select(0, index), {}};
+                         instruction.index_select(0, index), {}, {}};
   if (images.defined()) out.images = images.index_select(0, index);
+  if (wrist_images.defined()) out.wrist_images = wrist_images.index_select(0, index);
   return out;
 }
 
-ObservationTensors with_shifted_frames(const ObservationTensors& observations, int64_t max_shift,
-                                       at::Generator& generator) {
-  if (max_shift == 0 || !observations.images.defined()) return observations;
-  const int64_t n = observations.size(), height = observations.images.size(1), width = observations.images.size(2);
+namespace {
+
+torch::Tensor shifted(const torch::Tensor& images, int64_t max_shift, at::Generator& generator) {
+  const int64_t n = images.size(0), height = images.size(1), width = images.size(2);
   const auto offsets = torch::randint(-max_shift, max_shift + 1, {n, 2}, generator, torch::kLong);
   const auto accessor = offsets.accessor<int64_t, 2>();
   const auto rows = torch::arange(height, torch::kLong), columns = torch::arange(width, torch::kLong);
@@ -54,16 +55,45 @@ ObservationTensors with_shifted_frames(const ObservationTensors& observations, i
   frames.reserve(static_cast<std::size_t>(n));
   for (int64_t i = 0; i < n; ++i) {
     // Reading row y + dy (clamped) moves the picture up by dy: clamping repeats the border.
-    frames.push_back(observations.images[i]
+    frames.push_back(images[i]
                          .index_select(0, (rows + accessor[i][0]).clamp(0, height - 1))
                          .index_select(1, (columns + accessor[i][1]).clamp(0, width - 1)));
   }
+  return torch::stack(frames);
+}
+
+// The frames of one camera as (N, H, W, 3) uint8.
+torch::Tensor frames_of(const std::vector<const Observation*>& observations, Image Observation::*camera,
+                        const std::string& what) {
+  const Image& first = observations.front()->*camera;
+  if (first.empty()) throw std::invalid_argument(what + " requested but the observation has no such frame");
+  const auto n = static_cast<int64_t>(observations.size());
+  auto frames = torch::empty({n, first.height, first.width, 3}, torch::kUInt8);
+  for (int64_t i = 0; i < n; ++i) {
+    const Image& image = observations[static_cast<std::size_t>(i)]->*camera;
+    if (image.width != first.width || image.height != first.height || image.empty()) {
+      throw std::invalid_argument(what + " " + std::to_string(i) + " is " + std::to_string(image.width) + "x" +
+                                  std::to_string(image.height) + ", expected " + std::to_string(first.width) + "x" +
+                                  std::to_string(first.height));
+    }
+    std::memcpy(frames[i].data_ptr<std::uint8_t>(), image.rgb.data(), image.rgb.size());
+  }
+  return frames;
+}
+
+}  // namespace
+
+ObservationTensors with_shifted_frames(const ObservationTensors& observations, int64_t max_shift,
+                                       at::Generator& generator) {
+  if (max_shift == 0 || !observations.images.defined()) return observations;
   ObservationTensors out = observations;
-  out.images = torch::stack(frames);
+  out.images = shifted(observations.images, max_shift, generator);
+  if (observations.wrist_images.defined()) out.wrist_images = shifted(observations.wrist_images, max_shift, generator);
   return out;
 }
 
-ObservationTensors observation_tensors(const std::vector<const Observation*>& observations, bool with_images) {
+ObservationTensors observation_tensors(const std::vector<const Observation*>& observations, bool with_images,
+                                       bool with_wrist_images) {
   if (observations.empty()) throw std::invalid_argument("no observations");
   const auto n = static_cast<int64_t>(observations.size());
   const auto objects = static_cast<int64_t>(observations.front()->objects.size());
@@ -109,20 +139,8 @@ ObservationTensors observation_tensors(const std::vector<const Observation*>& ob
                            -1)
                     .to(torch::kFloat32);
   out.instruction = torch::tensor(words, torch::kInt64).view({n, kInstructionTokens});
-  if (with_images) {
-    const Image& first = observations.front()->rgb;
-    if (first.empty()) throw std::invalid_argument("rgb observations requested but the observation has no frame");
-    out.images = torch::empty({n, first.height, first.width, 3}, torch::kUInt8);
-    for (int64_t i = 0; i < n; ++i) {
-      const Image& image = observations[static_cast<std::size_t>(i)]->rgb;
-      if (image.width != first.width || image.height != first.height || image.empty()) {
-        throw std::invalid_argument("frame " + std::to_string(i) + " is " + std::to_string(image.width) + "x" +
-                                    std::to_string(image.height) + ", expected " + std::to_string(first.width) +
-                                    "x" + std::to_string(first.height));
-      }
-      std::memcpy(out.images[i].data_ptr<std::uint8_t>(), image.rgb.data(), image.rgb.size());
-    }
-  }
+  if (with_images) out.images = frames_of(observations, &Observation::rgb, "rgb frame");
+  if (with_wrist_images) out.wrist_images = frames_of(observations, &Observation::wrist_rgb, "wrist camera frame");
   return out;
 }
 
@@ -200,7 +218,7 @@ SampleSet build_samples(const Dataset& data, const SampleOptions& options, std::
   if (observations.empty()) throw std::invalid_argument("the dataset has no demonstration steps");
   SampleSet out;
   try {
-    out.observations = observation_tensors(observations, options.with_images);
+    out.observations = observation_tensors(observations, options.with_images, options.with_wrist_images);
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(std::string("demonstrations: ") + e.what());
   }

@@ -42,12 +42,18 @@ SampleSet samples_of(const Dataset& data, const Config& config, bool start_at_ob
                          {.horizon = static_cast<int>(config.integer("horizon")),
                           .jitter_delta = augmented ? config.real("train.speed_jitter") : 0.0,
                           .with_images = rgb,
+                          .with_wrist_images = rgb && config.boolean("encoder.wrist_camera"),
                           .start_at_observed_pose = start_at_observed_pose,
                           .perturbed_copies = augmented ? static_cast<int>(config.integer("train.perturbed_copies")) : 0,
                           .perturb_position = config.real("train.perturb_position"),
                           .perturb_yaw = config.real("train.perturb_yaw")},
                          rng);
   } catch (const std::invalid_argument& e) {
+    if (rgb && config.boolean("encoder.wrist_camera") && std::string(e.what()).find("wrist camera") != std::string::npos) {
+      throw ConfigError("encoder.wrist_camera",
+                        std::string("encoder.wrist_camera needs the gripper camera's frame in every demo "
+                                    "(eye_in_hand_rgb; collect with wrist_camera=true): ") + e.what());
+    }
     if (rgb) throw ConfigError("observation", std::string("rgb observations need frames in every demo: ") + e.what());
     throw;
   }
@@ -90,6 +96,9 @@ void add_common_keys(ConfigSchema& schema, int64_t default_steps, int64_t defaul
                 "keypoints, the expected image position of each learnt feature map (rgb only)");
   schema.choice("encoder.image_norm", "none", {"none", "group"},
                 "normalisation after each convolution of the CNN: none, or GroupNorm of 8 groups (rgb only)");
+  schema.boolean("encoder.wrist_camera", false,
+                 "also encode the frame of the camera on the gripper, through a CNN of its own (rgb only; the demos "
+                 "need eye_in_hand_rgb, and evaluation renders it)");
   schema.integer("encoder.keypoints", 32, 1.0, 256.0,
                  "image tokens with encoder.image_pooling=keypoints: one per learnt feature map (rgb only)");
   schema.real("train.holdout_fraction", 0.1, 0.0, 0.5,
@@ -122,13 +131,15 @@ void check_common_keys(const Config& config) {
     if (config.integer("train.image_shift") > 0) refuse("train.image_shift", std::to_string(config.integer("train.image_shift")));
     if (config.string("encoder.image_pooling") != "grid") refuse("encoder.image_pooling", config.string("encoder.image_pooling"));
     if (config.string("encoder.image_norm") != "none") refuse("encoder.image_norm", config.string("encoder.image_norm"));
+    if (config.boolean("encoder.wrist_camera")) refuse("encoder.wrist_camera", "true");
   }
 }
 
 ImageEncoderOptions image_encoder_options(const Config& config) {
   return {.pooling = config.string("encoder.image_pooling") == "keypoints" ? ImagePooling::keypoints : ImagePooling::grid,
           .group_norm = config.string("encoder.image_norm") == "group",
-          .keypoints = config.integer("encoder.keypoints")};
+          .keypoints = config.integer("encoder.keypoints"),
+          .wrist_camera = config.boolean("encoder.wrist_camera")};
 }
 
 double learning_rate_factor(int64_t step, int64_t steps, int64_t warmup, double floor) {

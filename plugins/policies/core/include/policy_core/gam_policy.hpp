@@ -26,6 +26,7 @@ class GamPolicy : public Policy {
   ActionChunk act(const Observation& observation) override;
   std::vector<float> embedding() const override;
   int observed_image_size() const override;
+  bool observes_wrist_camera() const override;
 
  private:
   struct Model;

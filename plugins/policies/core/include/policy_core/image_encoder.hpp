@@ -16,6 +16,7 @@ struct ImageEncoderOptions {
   ImagePooling pooling = ImagePooling::grid;
   bool group_norm = false;
   int64_t keypoints = 32;  // with ImagePooling::keypoints: tokens, one per keypoint
+  bool wrist_camera = false;  // also the gripper camera's frame, through a CNN of its own
 };
 
 // features (B, K, H, W) -> (B, K, 2): each map's expected (x, y) under a softmax over

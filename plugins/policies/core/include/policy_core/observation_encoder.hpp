@@ -31,7 +31,7 @@ struct ObservationEncoderImpl : torch::nn::Module {
   // Derived from the config, not saved: the weights keep one layout in both frames.
   torch::Tensor proprio_mask, object_mask;
   torch::nn::Linear proprio{nullptr}, object{nullptr};
-  ImageEncoder image{nullptr};
+  ImageEncoder image{nullptr}, wrist_image{nullptr};
   torch::nn::Embedding words{nullptr}, kinds{nullptr};
   torch::Tensor word_positions, object_slots;
   torch::Tensor proprio_mean, proprio_std, object_mean, object_std;

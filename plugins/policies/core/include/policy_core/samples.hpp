@@ -42,6 +42,7 @@ struct ObservationTensors {
   torch::Tensor objects;      // (N, O, 13) float32
   torch::Tensor instruction;  // (N, 12) int64
   torch::Tensor images;       // (N, H, W, 3) uint8; undefined in state mode
+  torch::Tensor wrist_images; // (N, H, W, 3) uint8 of the gripper camera; undefined without it
 
   int64_t size() const { return proprio.size(0); }
   ObservationTensors rows(const torch::Tensor& index) const;
@@ -49,14 +50,17 @@ struct ObservationTensors {
 
 // Every frame moved by its own whole-pixel offset of up to `max_shift` in x and in y,
 // the border repeated into the gap (the random-shift augmentation of image policies
-// trained on few demos). Only the frames change; offsets come from `generator`, and
+// trained on few demos); the wrist camera's frames get offsets of their own, drawn
+// after the scene camera's. Only the frames change; offsets come from `generator`, and
 // none is drawn when max_shift is 0 or there are no frames.
 ObservationTensors with_shifted_frames(const ObservationTensors& observations, int64_t max_shift,
                                        at::Generator& generator);
 
 // Throws std::invalid_argument when observations disagree on their object count, or
-// when `with_images` and a frame is missing or of another size than the first.
-ObservationTensors observation_tensors(const std::vector<const Observation*>& observations, bool with_images);
+// when `with_images` (or `with_wrist_images`) and a frame of that camera is missing or
+// of another size than the first.
+ObservationTensors observation_tensors(const std::vector<const Observation*>& observations, bool with_images,
+                                       bool with_wrist_images = false);
 
 struct SampleSet {
   ObservationTensors observations;
@@ -67,6 +71,7 @@ struct SampleOptions {
   int horizon = 30;
   double jitter_delta = 0;  // > 0: beta ~ U[-delta, delta] per sample, chunk resampled at alpha = e^beta
   bool with_images = false;
+  bool with_wrist_images = false;  // the gripper camera's frames too
   // Waypoint 0 of every chunk is the observed end-effector pose (and gripper opening),
   // so a policy can decode its chunk relative to where the arm is.
   bool start_at_observed_pose = false;
