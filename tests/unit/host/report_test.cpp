@@ -96,7 +96,7 @@ TEST_F(Report, NamesTheCommitsTheCellsWereComputedAt) {
   write("cells/ref.json", ref);
   write("cells/weak.json", weak);
   const ReportSummary summary = write_report(dir_, "test");
-  EXPECT_NE(summary.markdown.find("Cells computed at commit `1234567`, `fedcba0` (dirty). Tables written at commit `"),
+  EXPECT_NE(summary.markdown.find("from 2/2 cells, computed at commit `1234567`, `fedcba0` (dirty).\n"),
             std::string::npos)
       << summary.markdown;
 }
