@@ -5,15 +5,8 @@ shifts, success under each shift. Each figure is written as PNG and SVG."""
 
 from dataclasses import dataclass
 
-import matplotlib
-
-matplotlib.use("Agg")  # no display: files only
-# SVG element ids come from a hash salted per process unless fixed: a fixed salt keeps
-# a figure's SVG byte for byte the same for the same numbers, so reruns diff clean.
-matplotlib.rcParams["svg.hashsalt"] = "gambench"
-import matplotlib.pyplot as plt  # noqa: E402
-
-from results import wilson  # noqa: E402
+from plotting import plt
+from results import wilson
 
 
 @dataclass

@@ -20,11 +20,7 @@ from scipy.stats import spearmanr
 from sklearn.manifold import TSNE
 from sklearn.metrics import silhouette_score
 
-import matplotlib
-
-matplotlib.use("Agg")
-matplotlib.rcParams["svg.hashsalt"] = "gambench"  # reruns give the same SVG bytes
-import matplotlib.pyplot as plt  # noqa: E402
+from plotting import plt
 
 BOOTSTRAP_REPLICATES = 200
 TSNE_PERPLEXITY = 30

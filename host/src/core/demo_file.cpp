@@ -1,7 +1,6 @@
 #include "core/demo_file.hpp"
 
 #include <H5Cpp.h>
-#include <array>
 #include <cmath>
 #include <fstream>
 #include <optional>
