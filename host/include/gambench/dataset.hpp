@@ -20,6 +20,9 @@ struct Demo {
   std::string strategy;     // which of the expert's strategies produced it
   double speed_scale = 1.0; // the expert's global speed factor
   double control_hz = 5.0;
+  // Kept out of training: policies report their open-loop error on it. Demo files mark
+  // these demos as robomimic does, in the mask/valid list.
+  bool held_out = false;
   ActionConvention convention = ActionConvention::absolute;
   std::vector<Observation> observations;  // observations[i] precedes actions[i]
   std::vector<Action> actions;

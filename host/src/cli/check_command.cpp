@@ -24,7 +24,8 @@ int check_experiment(const GlobalOptions& options, const CheckOptions& check) {
             << "experiment '" << experiment.name << "': " << experiment.variants.size() << " variant(s) x "
             << experiment.training_seeds.size() << " training seed(s) = " << cells << " cell(s); "
             << experiment.tasks.size() << " task(s); " << experiment.noise_seeds.size()
-            << " noise seed(s) per task grid; " << experiment.demos_per_task << " demos per task; observation "
+            << " noise seed(s) per task grid; " << experiment.demos_per_task << " demos per task (+"
+            << experiment.held_out_demos_per_task << " held out); observation "
             << experiment.observation << "\n\n";
   TextColumns table({"VARIANT", "LABEL", "POLICY", "NON-DEFAULT CONFIG"});
   for (const auto& variant : experiment.variants) {

@@ -1,9 +1,11 @@
 #include "core/demo_file.hpp"
 
 #include <H5Cpp.h>
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <unistd.h>
 
@@ -38,6 +40,19 @@ void write_frames(H5::Group& obs, const std::string& name, const std::vector<Obs
   hdf5::write_dataset(obs, name,
                       {observations.size(), static_cast<hsize_t>(first.height), static_cast<hsize_t>(first.width), 3},
                       frames.data(), H5::PredType::NATIVE_UINT8, H5::PredType::STD_U8LE);
+}
+
+// robomimic's filter keys: mask/train and mask/valid list the demos of each split.
+// Written only where a demo is held out; a file without them trains on every demo.
+void write_masks(H5::H5File& file, const Dataset& dataset) {
+  std::vector<std::string> train, valid;
+  for (std::size_t d = 0; d < dataset.demos.size(); ++d) {
+    (dataset.demos[d].held_out ? valid : train).push_back("demo_" + std::to_string(d));
+  }
+  if (valid.empty()) return;
+  H5::Group mask = file.createGroup("/mask");
+  hdf5::write_string_list(mask, "train", train);
+  hdf5::write_string_list(mask, "valid", valid);
 }
 
 struct Frames {
@@ -130,6 +145,34 @@ struct Reader {
     std::string value;
     attribute.read(attribute.getStrType(), value);
     return value;
+  }
+
+  // A 1-D dataset of strings, fixed-length (numpy's "S") or variable-length.
+  std::vector<std::string> string_list(const std::string& name) const {
+    H5::DataSet set = file.openDataSet(name);
+    H5::DataSpace space = set.getSpace();
+    if (set.getTypeClass() != H5T_STRING || space.getSimpleExtentNdims() != 1) {
+      fail("dataset " + name + " must be a list of strings (demo names)");
+    }
+    hsize_t count = 0;
+    space.getSimpleExtentDims(&count);
+    const H5::StrType type = set.getStrType();
+    std::vector<std::string> values;
+    if (type.isVariableStr()) {
+      std::vector<char*> pointers(count, nullptr);
+      set.read(pointers.data(), type);
+      for (char* p : pointers) values.emplace_back(p != nullptr ? p : "");
+      H5::DataSet::vlenReclaim(pointers.data(), type, space);
+    } else {
+      const std::size_t width = type.getSize();
+      std::string packed(width * count, '\0');
+      set.read(packed.data(), type);
+      for (hsize_t i = 0; i < count; ++i) {
+        const std::string item = packed.substr(i * width, width);
+        values.push_back(item.substr(0, item.find('\0')));
+      }
+    }
+    return values;
   }
 
   std::optional<double> number_attribute(const H5::H5Object& object, const std::string& name) const {
@@ -232,6 +275,7 @@ void write_demo_file(const std::filesystem::path& path, const DemoFileInfo& info
       write_frames(obs, "eye_in_hand_rgb", demo.observations, &Observation::wrist_rgb,
                    path.string() + ": demo " + std::to_string(d));
     }
+    write_masks(file, dataset);
     file.close();
   } catch (const H5::Exception& e) {
     std::filesystem::remove(temporary);
@@ -291,6 +335,16 @@ Dataset read_demo_file(const std::filesystem::path& path) {
     });
     if (demo_names.empty()) reader.fail("/data holds no demo_<i> groups");
 
+    std::set<std::string> held_out;
+    if (reader.exists("/mask/valid")) {
+      for (const auto& name : reader.string_list("/mask/valid")) {
+        if (std::find(demo_names.begin(), demo_names.end(), name) == demo_names.end()) {
+          reader.fail("/mask/valid names " + name + ", which /data does not hold");
+        }
+        held_out.insert(name);
+      }
+    }
+
     Dataset dataset;
     for (const auto& name : demo_names) {
       const std::string base = "/data/" + name;
@@ -326,6 +380,7 @@ Dataset read_demo_file(const std::filesystem::path& path) {
       if (auto spec = reader.string_attribute(group, "episode_spec")) demo.spec = episode_spec_from_json(*spec);
       demo.strategy = reader.string_attribute(group, "strategy").value_or("");
       demo.speed_scale = reader.number_attribute(group, "speed_scale").value_or(1.0);
+      demo.held_out = held_out.count(name) > 0;
       const std::optional<double> control_hz = reader.number_attribute(group, "control_hz");
       if (!control_hz && !file_control_hz) {
         reader.fail("control rate unknown: " + base + " has no control_hz attribute and /data's env_args has no "

@@ -30,6 +30,9 @@ ConfigSchema experiment_schema() {
 ConfigSchema data_schema() {
   ConfigSchema schema;
   schema.integer("demos_per_task", 50, 1.0, {}, "expert demonstrations collected per task");
+  schema.integer("held_out_demos_per_task", 5, 0.0, {},
+                 "further demonstrations per task, kept out of training; the training metrics report each policy's "
+                 "open-loop error on them");
   schema.integer("seed", 1000, 0.0, {}, "seed of the demonstration episodes");
   schema.integer("image_size", 0, 0.0, 1024.0, "square frames recorded in the demos (needed for rgb)");
   schema.boolean("wrist_camera", false,
@@ -44,6 +47,7 @@ ConfigSchema smoke_schema() {
   schema.add({"noise_seeds", ValueKind::integer_list, ConfigValue{std::vector<std::int64_t>{0}}, 0.0, {}, {},
               "noise seeds at --smoke"});
   schema.integer("demos_per_task", 5, 1.0, {}, "demonstrations per task at --smoke");
+  schema.integer("held_out_demos_per_task", 1, 0.0, {}, "held-out demonstrations per task at --smoke");
   schema.add({"set", ValueKind::string_list, ConfigValue{std::vector<std::string>{}}, {}, {}, {},
               "key=value overrides applied to every variant at --smoke"});
   return schema;
@@ -193,6 +197,7 @@ Experiment load_experiment(const std::filesystem::path& path, const PluginRegist
   if (meta.contains("noise_seeds")) experiment.noise_seeds = meta.integer_list("noise_seeds");
   if (meta.contains("shifts")) experiment.shifts = meta.string_list("shifts");
   if (data.contains("demos_per_task")) experiment.demos_per_task = data.integer("demos_per_task");
+  if (data.contains("held_out_demos_per_task")) experiment.held_out_demos_per_task = data.integer("held_out_demos_per_task");
   if (data.contains("seed")) experiment.data_seed = data.integer("seed");
   if (data.contains("image_size")) experiment.image_size = data.integer("image_size");
   if (data.contains("wrist_camera")) experiment.wrist_camera = data.boolean("wrist_camera");
@@ -217,6 +222,9 @@ Experiment load_experiment(const std::filesystem::path& path, const PluginRegist
     if (smoke_config.contains("training_seeds")) experiment.training_seeds = smoke_config.integer_list("training_seeds");
     if (smoke_config.contains("noise_seeds")) experiment.noise_seeds = smoke_config.integer_list("noise_seeds");
     if (smoke_config.contains("demos_per_task")) experiment.demos_per_task = smoke_config.integer("demos_per_task");
+    if (smoke_config.contains("held_out_demos_per_task")) {
+      experiment.held_out_demos_per_task = smoke_config.integer("held_out_demos_per_task");
+    }
   }
 
   const toml::node* tasks_node = root.at_path("experiment.tasks").node();

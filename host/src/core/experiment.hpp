@@ -63,6 +63,7 @@ struct Experiment {
   std::vector<std::int64_t> noise_seeds;
   std::vector<std::string> shifts;  // "none", "visual", "camera:0.5", ...
   std::int64_t demos_per_task = 0;
+  std::int64_t held_out_demos_per_task = 0;  // collected after the training demos, kept out of training
   std::int64_t data_seed = 0;
   std::int64_t image_size = 0;  // frames recorded in the demos (rgb experiments)
   bool wrist_camera = false;    // the demos also record the gripper camera's frames

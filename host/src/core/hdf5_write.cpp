@@ -1,5 +1,6 @@
 #include "core/hdf5_write.hpp"
 
+#include <algorithm>
 #include <array>
 
 namespace gambench::host::hdf5 {
@@ -17,6 +18,17 @@ void write_number_attribute(H5::H5Object& object, const std::string& name, doubl
 void write_integer_attribute(H5::H5Object& object, const std::string& name, std::int64_t value) {
   object.createAttribute(name, H5::PredType::NATIVE_INT64, H5::DataSpace(H5S_SCALAR))
       .write(H5::PredType::NATIVE_INT64, &value);
+}
+
+void write_string_list(H5::Group& group, const std::string& name, const std::vector<std::string>& values) {
+  std::size_t width = 1;
+  for (const auto& value : values) width = std::max(width, value.size());
+  std::string packed(width * values.size(), '\0');
+  for (std::size_t i = 0; i < values.size(); ++i) packed.replace(i * width, values[i].size(), values[i]);
+  const H5::StrType type(H5::PredType::C_S1, width);
+  type.setStrpad(H5T_STR_NULLPAD);
+  const hsize_t count = values.size();
+  group.createDataSet(name, type, H5::DataSpace(1, &count)).write(packed.data(), type);
 }
 
 void write_dataset(H5::Group& group, const std::string& name, const std::vector<hsize_t>& dims, const void* data,

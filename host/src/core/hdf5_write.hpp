@@ -14,6 +14,10 @@ void write_string_attribute(H5::H5Object& object, const std::string& name, const
 void write_number_attribute(H5::H5Object& object, const std::string& name, double value);
 void write_integer_attribute(H5::H5Object& object, const std::string& name, std::int64_t value);
 
+// A 1-D dataset of fixed-length strings, as numpy writes an array of dtype "S"
+// (robomimic's mask/<filter> lists of demo names).
+void write_string_list(H5::Group& group, const std::string& name, const std::vector<std::string>& values);
+
 // `stored` is the type on disk, `memory` the type of `data`. Four-dimensional datasets
 // (frames) are chunked one frame at a time and compressed.
 void write_dataset(H5::Group& group, const std::string& name, const std::vector<hsize_t>& dims, const void* data,

@@ -58,6 +58,7 @@ PipelinePlan plan_pipeline(const Experiment& experiment, const PluginRegistry& p
                          {"fingerprint", record->fingerprint},
                          {"library", library_key(record->path)},
                          {"episodes", experiment.demos_per_task},
+                         {"held_out", experiment.held_out_demos_per_task},
                          {"seed", experiment.data_seed},
                          {"image_size", experiment.image_size},
                          {"wrist_camera", experiment.wrist_camera}};
@@ -236,6 +237,7 @@ nlohmann::json experiment_description(const PipelinePlan& plan) {
           {"training_seeds", e.training_seeds},
           {"noise_seeds", e.noise_seeds},
           {"demos_per_task", e.demos_per_task},
+          {"held_out_demos_per_task", e.held_out_demos_per_task},
           {"data_seed", e.data_seed},
           {"demos", demos},
           {"rows", rows},

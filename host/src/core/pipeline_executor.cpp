@@ -40,7 +40,8 @@ std::vector<std::string> ChildInvocation::collect_argv(const PipelinePlan& plan,
   auto argv = prefix(*this);
   for (const std::string& a :
        {std::string("collect"), std::string("--task"), demos.task, std::string("--episodes"),
-        std::to_string(e.demos_per_task), std::string("--seed"), std::to_string(e.data_seed),
+        std::to_string(e.demos_per_task), std::string("--held-out"), std::to_string(e.held_out_demos_per_task),
+        std::string("--seed"), std::to_string(e.data_seed),
         std::string("--image-size"), std::to_string(e.image_size), std::string("--out"), demos.path.string()}) {
     argv.push_back(a);
   }

@@ -56,7 +56,7 @@ class RegressionPolicy final : public Policy {
     const std::uint64_t seed = begin_training(config);
     const bool rgb = config.string("observation") == "rgb";
     const FrameOptions frame = frame_options(config);
-    const DemoSplit split = split_held_out(data, config.real("train.holdout_fraction"));
+    const DemoSplit split = split_held_out(data);
     SampleSet samples = training_samples(split.train, config, frame.anchored(), seed);
     if (frame.anchored()) samples.chunks = chunks_relative_to_first_pose(samples.chunks);
     config_ = config;

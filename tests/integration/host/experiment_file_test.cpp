@@ -86,6 +86,24 @@ TEST_F(ExperimentFile, ValidFileExpandsToVariantsWithValidatedConfigs) {
   EXPECT_EQ(e.training_seeds, (std::vector<std::int64_t>{0, 1}));
   EXPECT_EQ(e.noise_seeds, (std::vector<std::int64_t>{0, 1, 2}));  // the default
   EXPECT_EQ(e.demos_per_task, 10);
+  EXPECT_EQ(e.held_out_demos_per_task, 5);  // the default
+}
+
+TEST_F(ExperimentFile, HeldOutDemosAreExtraOnesThatKeyTheDemoSetAndReachCollection) {
+  const fs::path path = write(replace(kValid, "demos_per_task = 10", "demos_per_task = 10\nheld_out_demos_per_task = 3"));
+  const Experiment e = load_experiment(path, registry_, false, {});
+  EXPECT_EQ(e.held_out_demos_per_task, 3);
+  EXPECT_EQ(e.demos_per_task, 10);
+  const PipelinePlan plan = plan_pipeline(e, registry_, "/cache", "/results");
+  const PipelinePlan defaults = plan_pipeline(load_experiment(write(kValid), registry_, false, {}), registry_, "/cache",
+                                              "/results");
+  EXPECT_NE(plan.demos[0].key, defaults.demos[0].key);
+  const ChildInvocation invocation{"/bin/gambench", {}, path, {}};
+  const auto collect = invocation.collect_argv(plan, plan.demos[0]);
+  const auto held_out = std::find(collect.begin(), collect.end(), "--held-out");
+  ASSERT_NE(held_out, collect.end());
+  EXPECT_EQ(*(held_out + 1), "3");
+  EXPECT_EQ(load_experiment(path, registry_, true, {}).held_out_demos_per_task, 1);  // [smoke]'s default
 }
 
 TEST_F(ExperimentFile, AWristCameraIsRecordedOnlyWithFramesAndIsPassedToCollection) {

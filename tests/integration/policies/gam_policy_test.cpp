@@ -443,22 +443,46 @@ TEST_F(GamPolicies, WristCameraPoliciesTrainOnBothFramesAndAskForTheWristOne) {
   }
 }
 
-TEST_F(GamPolicies, HeldOutDemosAreKeptOutOfTrainingAndMeasuredOpenLoop) {
+TEST_F(GamPolicies, HeldOutDemosAreMeasuredOpenLoopAndLeaveTrainingAsItWas) {
+  auto task = make_task(registry_, "stack_block", {"image_size=32"});
+  Dataset with_held_out = data_;
+  Demo extra;
+  run_expert_episode(*task, task->random_episode(2), 2, &extra);
+  extra.held_out = true;
+  with_held_out.demos.push_back(extra);
   for (const std::string name : {"gam", "regression"}) {
-    TrainSummary all, half;
-    trained(name, {}, &all);  // 0.1 of each task's 2 demos rounds to none held out
-    for (const auto& m : all.metrics) EXPECT_EQ(m.name.rfind("heldout_", 0), std::string::npos) << name << " " << m.name;
-    trained(name, {"train.holdout_fraction=0.5"}, &half);
-    EXPECT_EQ(metric(half, "heldout_demos"), 1.0) << name;
-    EXPECT_GT(metric(half, "heldout_position_error"), 0.0) << name;
-    EXPECT_TRUE(std::isfinite(metric(half, "heldout_rotation_error"))) << name;
-    EXPECT_GE(metric(half, "heldout_gripper_agreement"), 0.0) << name;
-    EXPECT_LE(metric(half, "heldout_gripper_agreement"), 1.0) << name;
-    EXPECT_LT(metric(half, "samples"), metric(all, "samples")) << name;
+    const std::vector<std::string> overrides = name == "regression" ? kTinyRegression : kTiny;
+    Silent progress;
+    auto plain = std::move(registry_.create_policy(name)).value();
+    const TrainSummary without = plain->train(data_, config(name, overrides), progress);
+    for (const auto& m : without.metrics) EXPECT_EQ(m.name.rfind("heldout_", 0), std::string::npos) << name << " " << m.name;
+    auto measured = std::move(registry_.create_policy(name)).value();
+    const TrainSummary with = measured->train(with_held_out, config(name, overrides), progress);
+    EXPECT_EQ(metric(with, "heldout_demos"), 1.0) << name;
+    EXPECT_GT(metric(with, "heldout_position_error"), 0.0) << name;
+    EXPECT_TRUE(std::isfinite(metric(with, "heldout_rotation_error"))) << name;
+    EXPECT_GE(metric(with, "heldout_gripper_agreement"), 0.0) << name;
+    EXPECT_LE(metric(with, "heldout_gripper_agreement"), 1.0) << name;
+    EXPECT_EQ(metric(with, "samples"), metric(without, "samples")) << name;
     if (name == "gam") {
-      EXPECT_GE(metric(half, "heldout_token_accuracy"), 0.0);
-      EXPECT_LE(metric(half, "heldout_token_accuracy"), 1.0);
+      EXPECT_GE(metric(with, "heldout_token_accuracy"), 0.0);
+      EXPECT_LE(metric(with, "heldout_token_accuracy"), 1.0);
     }
+    // The held-out demo reaches neither the samples nor the weights.
+    expect_same(act(*plain, 5), act(*measured, 5));
+  }
+}
+
+TEST_F(GamPolicies, ADatasetWhoseDemosAreAllHeldOutIsRefused) {
+  Dataset all_held_out = data_;
+  for (auto& demo : all_held_out.demos) demo.held_out = true;
+  Silent progress;
+  auto policy = std::move(registry_.create_policy("regression")).value();
+  try {
+    policy->train(all_held_out, config("regression", kTinyRegression), progress);
+    ADD_FAILURE() << "expected an error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("all 2 demos are marked held out"), std::string::npos) << e.what();
   }
 }
 

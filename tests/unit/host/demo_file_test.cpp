@@ -101,6 +101,46 @@ TEST_F(DemoFile, RoundTripKeepsEveryField) {
   }
 }
 
+TEST_F(DemoFile, HeldOutDemosRoundTripAsRobomimicsValidMask) {
+  Dataset original = synthetic(false);
+  write_demo_file(dir_ / "none.hdf5", {"t", "i", {}, {}}, original);
+  {
+    H5::H5File file((dir_ / "none.hdf5").string(), H5F_ACC_RDONLY);
+    EXPECT_FALSE(file.nameExists("/mask"));  // no split: no filter keys
+  }
+  original.demos[1].held_out = true;
+  write_demo_file(dir_ / "split.hdf5", {"t", "i", {}, {}}, original);
+  const Dataset back = read_demo_file(dir_ / "split.hdf5");
+  ASSERT_EQ(back.demos.size(), 2u);
+  EXPECT_FALSE(back.demos[0].held_out);
+  EXPECT_TRUE(back.demos[1].held_out);
+  H5::H5File file((dir_ / "split.hdf5").string(), H5F_ACC_RDONLY);
+  H5::DataSet train = file.openDataSet("/mask/train");
+  const H5::StrType type = train.getStrType();
+  EXPECT_FALSE(type.isVariableStr());
+  std::string name(type.getSize(), '\0');
+  train.read(name.data(), type);
+  EXPECT_EQ(name.substr(0, name.find('\0')), "demo_0");
+}
+
+TEST_F(DemoFile, AVariableLengthValidMaskIsReadAndAnUnknownDemoInItIsNamed) {
+  write_demo_file(dir_ / "d.hdf5", {"t", "i", {}, {}}, synthetic(false));
+  auto write_valid = [&](std::vector<const char*> names) {
+    H5::H5File file((dir_ / "d.hdf5").string(), H5F_ACC_RDWR);
+    if (file.nameExists("/mask")) file.unlink("/mask");
+    const H5::StrType type(H5::PredType::C_S1, H5T_VARIABLE);
+    const hsize_t count = names.size();
+    file.createGroup("/mask").createDataSet("valid", type, H5::DataSpace(1, &count)).write(names.data(), type);
+  };
+  write_valid({"demo_0"});
+  const Dataset back = read_demo_file(dir_ / "d.hdf5");
+  EXPECT_TRUE(back.demos[0].held_out);
+  EXPECT_FALSE(back.demos[1].held_out);
+  write_valid({"demo_7"});
+  EXPECT_EQ(error_reading(dir_ / "d.hdf5"),
+            (dir_ / "d.hdf5").string() + ": /mask/valid names demo_7, which /data does not hold");
+}
+
 TEST_F(DemoFile, TruncatedFileIsRefusedNamingIt) {
   write_demo_file(dir_ / "d.hdf5", {"t", "i", {}, {}}, synthetic(false));
   const auto size = fs::file_size(dir_ / "d.hdf5");

@@ -141,7 +141,7 @@ TrainSummary GamPolicy::train(const Dataset& data, const Config& config, Progres
   const auto horizon = config.integer("horizon");
   // Building the model draws torch's randomness; the samples draw none of it.
   auto model = std::make_unique<Model>(config, rgb, variant_.saf);
-  const DemoSplit split = split_held_out(data, config.real("train.holdout_fraction"));
+  const DemoSplit split = split_held_out(data);
   SampleSet samples = training_samples(split.train, config, model->frame.anchored(), seed);
   if (model->relative_to_pose()) samples.chunks = chunks_relative_to_first_pose(samples.chunks);
   model->data_key = data.key;

@@ -2,7 +2,8 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
-#include <map>
+#include <algorithm>
+#include <stdexcept>
 
 namespace gambench::policy_core {
 namespace {
@@ -27,19 +28,15 @@ void add_metric(std::vector<NamedValue>& metrics, const char* name, double value
 
 }  // namespace
 
-DemoSplit split_held_out(const Dataset& data, double fraction) {
-  std::map<std::string, std::vector<std::size_t>> by_task;
-  for (std::size_t i = 0; i < data.demos.size(); ++i) by_task[data.demos[i].task].push_back(i);
-  std::vector<bool> held(data.demos.size(), false);
-  for (const auto& [task, indices] : by_task) {
-    const auto n = static_cast<long>(indices.size());
-    const long count = std::min(std::lround(fraction * static_cast<double>(n)), n - 1);
-    for (long k = n - count; k < n; ++k) held[indices[static_cast<std::size_t>(k)]] = true;
-  }
+DemoSplit split_held_out(const Dataset& data) {
   DemoSplit split;
   split.train.key = data.key;
   split.held_out.key = data.key + "/held-out";
-  for (std::size_t i = 0; i < data.demos.size(); ++i) (held[i] ? split.held_out : split.train).demos.push_back(data.demos[i]);
+  for (const Demo& demo : data.demos) (demo.held_out ? split.held_out : split.train).demos.push_back(demo);
+  if (split.train.demos.empty() && !data.demos.empty()) {
+    throw std::invalid_argument("all " + std::to_string(data.demos.size()) +
+                                " demos are marked held out (mask/valid); none is left to train on");
+  }
   return split;
 }
 

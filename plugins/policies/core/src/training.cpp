@@ -101,9 +101,6 @@ void add_common_keys(ConfigSchema& schema, int64_t default_steps, int64_t defaul
                  "need eye_in_hand_rgb, and evaluation renders it)");
   schema.integer("encoder.keypoints", 32, 1.0, 256.0,
                  "image tokens with encoder.image_pooling=keypoints: one per learnt feature map (rgb only)");
-  schema.real("train.holdout_fraction", 0.1, 0.0, 0.5,
-              "share of each task's demos (its last ones) kept out of training, on which the training metrics "
-              "report the open-loop action error (and GAM's token accuracy); 0: none");
   schema.real("train.ema_decay", 0.999, 0.0, 0.99999,
               "decay of the exponential moving average of the weights the checkpoint keeps (0: the last step's)");
   schema.integer("train.threads", 2, 1.0, 256.0, "CPU threads for libtorch (training and inference)");

@@ -24,19 +24,37 @@ std::vector<std::uint64_t> seeds_of(const Dataset& data, const std::string& task
   return seeds;
 }
 
-TEST(HeldOutSplit, HoldsOutTheLastDemosOfEachTaskAndKeepsOneForTraining) {
+TEST(HeldOutSplit, SeparatesTheMarkedDemosAndKeepsFileOrder) {
   Dataset data;
   data.key = "k";
-  for (std::uint64_t i = 0; i < 20; ++i) data.demos.push_back(demo_of(i % 2 == 0 ? "a" : "b", i, 1, {}));
-  data.demos.push_back(demo_of("c", 99, 1, {}));
-  const DemoSplit split = split_held_out(data, 0.2);  // 2 of each task's 10
-  EXPECT_EQ(seeds_of(split.held_out, "a"), (std::vector<std::uint64_t>{16, 18}));
-  EXPECT_EQ(seeds_of(split.held_out, "b"), (std::vector<std::uint64_t>{17, 19}));
-  EXPECT_TRUE(seeds_of(split.held_out, "c").empty());  // its only demo stays in training
-  EXPECT_EQ(split.train.demos.size(), 17u);
+  for (std::uint64_t i = 0; i < 6; ++i) {
+    data.demos.push_back(demo_of(i % 2 == 0 ? "a" : "b", i, 1, {}));
+    data.demos.back().held_out = i >= 4;
+  }
+  const DemoSplit split = split_held_out(data);
+  EXPECT_EQ(seeds_of(split.train, "a"), (std::vector<std::uint64_t>{0, 2}));
+  EXPECT_EQ(seeds_of(split.train, "b"), (std::vector<std::uint64_t>{1, 3}));
+  EXPECT_EQ(seeds_of(split.held_out, "a"), (std::vector<std::uint64_t>{4}));
+  EXPECT_EQ(seeds_of(split.held_out, "b"), (std::vector<std::uint64_t>{5}));
   EXPECT_EQ(split.train.key, "k");
-  EXPECT_TRUE(split_held_out(data, 0.0).held_out.demos.empty());
-  EXPECT_EQ(split_held_out(data, 0.0).train.demos.size(), data.demos.size());
+  EXPECT_NE(split.held_out.key, "k");
+}
+
+TEST(HeldOutSplit, AFileWithoutMarksTrainsOnEveryDemo) {
+  Dataset data;
+  for (std::uint64_t i = 0; i < 3; ++i) data.demos.push_back(demo_of("a", i, 1, {}));
+  const DemoSplit split = split_held_out(data);
+  EXPECT_EQ(split.train.demos.size(), 3u);
+  EXPECT_TRUE(split.held_out.demos.empty());
+}
+
+TEST(HeldOutSplit, RefusesToHoldOutEveryDemo) {
+  Dataset data;
+  for (std::uint64_t i = 0; i < 2; ++i) {
+    data.demos.push_back(demo_of("a", i, 1, {}));
+    data.demos.back().held_out = true;
+  }
+  EXPECT_THROW(split_held_out(data), std::invalid_argument);
 }
 
 // Sends the same chunk whatever it sees, and counts its calls.

@@ -13,10 +13,10 @@ struct DemoSplit {
   Dataset held_out;
 };
 
-// Holds out round(fraction x n) of each task's n demos, its last ones in file order,
-// but never all of them: a task keeps at least one training demo. Fraction 0 holds out
-// nothing.
-DemoSplit split_held_out(const Dataset& data, double fraction);
+// The demos marked held_out against the rest, each in file order. The held-out demos
+// are extra ones (collect --held-out), so the training set is the same whether or not
+// a file has them. Throws std::invalid_argument when every demo is held out.
+DemoSplit split_held_out(const Dataset& data);
 
 // The policy run open loop on each held-out demo (absolute actions only): act() at the
 // demo's observation wherever a chunk starts, its executed actions compared with the
