@@ -2,8 +2,8 @@
 #include <gambench/plugin.hpp>
 
 namespace {
-const gambench::PluginManifest manifest{gambench::kAbiVersion + 998, sizeof(gambench::PluginManifest),
-                                        gambench::PluginKind::policy, "future_policy", "built for ABI 999",
+const gambench::PluginManifest manifest{1000, sizeof(gambench::PluginManifest), gambench::PluginKind::policy,
+                                        "future_policy", "built for ABI 1000",
                                         GAMBENCH_BUILD_FINGERPRINT, nullptr, nullptr};
 }
 BOOST_DLL_ALIAS(manifest, gambench_manifest)

@@ -36,7 +36,8 @@ TEST_F(BrokenPlugins, MissingManifestIsRefusedAtMissingSymbol) {
 TEST_F(BrokenPlugins, WrongAbiVersionIsRefusedWithBothVersions) {
   const LoadError& e = refused("broken_wrong_abi_version");
   EXPECT_EQ(e.stage, LoadStage::abi_mismatch);
-  EXPECT_NE(e.details.find("plugin ABI version 1000, host supports 2"), std::string::npos) << e.details;
+  EXPECT_NE(e.details.find("plugin ABI version 1000, host supports " + std::to_string(kAbiVersion)), std::string::npos)
+      << e.details;
 }
 
 TEST_F(BrokenPlugins, WrongStructSizeIsRefusedAsAbiMismatch) {

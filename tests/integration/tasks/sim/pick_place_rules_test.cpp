@@ -34,6 +34,7 @@ class PickPlaceRules : public ::testing::Test {
     config.set("physics_hz", 500.0, "test");
     config.set("max_steps", std::int64_t{60}, "test");
     config.set("image_size", std::int64_t{0}, "test");
+    config.set("wrist_camera", false, "test");
     task_.configure(config);
   }
   // Holds the arm still (at its home pose, gripper open) for n control steps.
@@ -133,6 +134,7 @@ TEST_F(PickPlaceRules, ConfigRefusesAPhysicsRateThatIsNotAMultipleOfTheControlRa
   config.set("physics_hz", 500.0, "test");
   config.set("max_steps", std::int64_t{60}, "test");
   config.set("image_size", std::int64_t{0}, "test");
+  config.set("wrist_camera", false, "test");
   try {
     task_.configure(config);
     FAIL() << "expected ConfigError";
