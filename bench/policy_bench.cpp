@@ -41,12 +41,14 @@ struct Silent final : Progress {
   bool stop_requested() const override { return false; }
 };
 
-std::shared_ptr<Policy> trained(const std::string& policy, const std::string& observation, double* seconds) {
+std::shared_ptr<Policy> trained(const std::string& policy, const std::string& observation, double* seconds,
+                                const std::vector<std::string>& encoder = {}) {
   Fixture& f = fixture();
   const host::PluginRecord* record = f.registry.find(PluginKind::policy, policy);
   std::vector<std::string> overrides{"observation=" + observation, "train.steps=" + std::to_string(kTrainSteps),
                                      "train.batch_size=" + std::to_string(kBatch), "train.threads=1"};
   if (record->schema.find("tokenizer.steps") != nullptr) overrides.push_back("tokenizer.steps=5");
+  overrides.insert(overrides.end(), encoder.begin(), encoder.end());
   const Config config = host::build_config(record->schema, {}, overrides, "bench", policy);
   auto p = std::move(f.registry.create_policy(policy)).value();
   Silent progress;
@@ -58,10 +60,11 @@ std::shared_ptr<Policy> trained(const std::string& policy, const std::string& ob
 }
 
 // Stage-2 optimiser steps of kBatch samples (the tokenizer stage is excluded).
-void BM_TrainSamplesPerSecond(benchmark::State& state, const std::string& policy, const std::string& observation) {
+void BM_TrainSamplesPerSecond(benchmark::State& state, const std::string& policy, const std::string& observation,
+                              const std::vector<std::string>& encoder = {}) {
   for (auto _ : state) {
     double seconds = 0;
-    trained(policy, observation, &seconds);
+    trained(policy, observation, &seconds, encoder);
     state.SetIterationTime(seconds);
   }
   state.counters["samples_per_s"] =
@@ -122,6 +125,10 @@ BENCHMARK_CAPTURE(BM_EvaluationEpisodes, gam_state, "gam")->Iterations(24)->Unit
 BENCHMARK_CAPTURE(BM_EvaluationEpisodes, regression_state, "regression")->Iterations(24)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_TrainSamplesPerSecond, gam_state, "gam", "state")->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_TrainSamplesPerSecond, gam_rgb, "gam", "rgb")->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
+// The image encoder of the rgb pilot's candidate default.
+BENCHMARK_CAPTURE(BM_TrainSamplesPerSecond, gam_rgb_keypoints_groupnorm, "gam", "rgb",
+                  std::vector<std::string>{"encoder.image_pooling=keypoints", "encoder.image_norm=group"})
+    ->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_TrainSamplesPerSecond, regression_state, "regression", "state")->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_TrainSamplesPerSecond, regression_rgb, "regression", "rgb")->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ActLatency, gam_state, "gam", "state")->Unit(benchmark::kMillisecond);
