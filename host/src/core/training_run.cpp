@@ -77,10 +77,18 @@ TrainedCheckpoint train_checkpoint(const PluginRegistry& plugins, const std::str
   const std::string subject = "policy '" + policy_name + "'";
   check_output_path(out, OutputKind::checkpoint_directory, files, force, "--out " + out.string());
   const Dataset data = read_demo_files(files);
-  std::size_t steps = 0;
-  for (const auto& demo : data.demos) steps += demo.actions.size();
-  std::cerr << "training " << policy_name << " on " << data.demos.size() << " demos (" << steps << " steps) from "
-            << files.size() << " file(s)\n";
+  std::size_t steps = 0, held_out = 0;
+  for (const auto& demo : data.demos) {
+    if (demo.held_out) {
+      ++held_out;
+    } else {
+      steps += demo.actions.size();
+    }
+  }
+  std::cerr << "training " << policy_name << " on " << data.demos.size() - held_out << " demos (" << steps
+            << " steps) from " << files.size() << " file(s)";
+  if (held_out > 0) std::cerr << "; " << held_out << " held out, measured after training";
+  std::cerr << "\n";
   auto created = plugins.create_policy(policy_name);
   if (!created.ok()) throw std::runtime_error(created.error().message());
   auto policy = std::move(created).value();
