@@ -165,9 +165,7 @@ class RegressionPolicy final : public Policy {
 
   std::vector<float> embedding() const override { return embedding_; }
   int observed_image_size() const override { return image_size_; }
-  bool observes_wrist_camera() const override {
-    return model_ && config_.string("observation") == "rgb" && config_.boolean("encoder.wrist_camera");
-  }
+  bool observes_wrist_camera() const override { return model_ && reads_wrist_camera(config_); }
 
  private:
   Config config_;

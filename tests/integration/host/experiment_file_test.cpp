@@ -14,6 +14,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// What follows `flag` on the command line that collects the plan's first demo set
+// ("(missing)" when the flag is not there).
+std::string collect_argument(const fs::path& experiment_file, const PipelinePlan& plan, const std::string& flag) {
+  const ChildInvocation invocation{"/bin/gambench", {}, experiment_file, {}};
+  const auto argv = invocation.collect_argv(plan, plan.demos[0]);
+  const auto found = std::find(argv.begin(), argv.end(), flag);
+  return found == argv.end() || found + 1 == argv.end() ? "(missing)" : *(found + 1);
+}
+
 const char* kValid = R"([experiment]
 name = "fixture_ablation"
 tasks = ["fixture_task"]
@@ -98,11 +107,7 @@ TEST_F(ExperimentFile, HeldOutDemosAreExtraOnesThatKeyTheDemoSetAndReachCollecti
   const PipelinePlan defaults = plan_pipeline(load_experiment(write(kValid), registry_, false, {}), registry_, "/cache",
                                               "/results");
   EXPECT_NE(plan.demos[0].key, defaults.demos[0].key);
-  const ChildInvocation invocation{"/bin/gambench", {}, path, {}};
-  const auto collect = invocation.collect_argv(plan, plan.demos[0]);
-  const auto held_out = std::find(collect.begin(), collect.end(), "--held-out");
-  ASSERT_NE(held_out, collect.end());
-  EXPECT_EQ(*(held_out + 1), "3");
+  EXPECT_EQ(collect_argument(path, plan, "--held-out"), "3");
   EXPECT_EQ(load_experiment(path, registry_, true, {}).held_out_demos_per_task, 1);  // [smoke]'s default
 }
 
@@ -119,11 +124,7 @@ TEST_F(ExperimentFile, AWristCameraIsRecordedOnlyWithFramesAndIsPassedToCollecti
                                                              registry_, false, {}),
                                              registry_, "/cache", "/results");
   EXPECT_NE(plan.demos[0].key, without.demos[0].key);
-  const ChildInvocation invocation{"/bin/gambench", {}, path, {}};
-  const auto collect = invocation.collect_argv(plan, plan.demos[0]);
-  const auto set = std::find(collect.begin(), collect.end(), "--set");
-  ASSERT_NE(set, collect.end());
-  EXPECT_EQ(*(set + 1), "wrist_camera=true");
+  EXPECT_EQ(collect_argument(path, plan, "--set"), "wrist_camera=true");
 }
 
 TEST_F(ExperimentFile, SmokeScaleAppliesItsSectionAndOverrides) {

@@ -89,6 +89,19 @@ Shapes shapes_of(const torch::Tensor& chunks, bool use_saf, const SafOptions& op
           frame_to_zpose(result.frame).to(torch::kFloat32)};
 }
 
+// Frames of another size than the training frames would be encoded without complaint
+// by the pooling layers, and mean nothing to the weights.
+void check_frame_sizes(const std::string& policy, const Observation& observation, int64_t image_size, bool wrist) {
+  auto check = [&](const Image& image, const char* camera) {
+    if (image.width == image_size && image.height == image_size) return;
+    throw std::invalid_argument(policy + " was trained on " + std::to_string(image_size) + "x" +
+                                std::to_string(image_size) + " " + camera + " frames, the observation has " +
+                                std::to_string(image.width) + "x" + std::to_string(image.height));
+  };
+  check(observation.rgb, "scene camera");
+  if (wrist) check(observation.wrist_rgb, "wrist camera");
+}
+
 }  // namespace
 
 GamPolicy::GamPolicy(GamVariant variant) : variant_(std::move(variant)) {}
@@ -355,18 +368,8 @@ ActionChunk GamPolicy::act(const Observation& observation) {
   if (!model_) throw std::runtime_error(variant_.name + ": act() before train() or load()");
   torch::NoGradGuard no_grad;
   const bool rgb = model_->config.string("observation") == "rgb";
-  if (rgb && (observation.rgb.width != model_->image_size || observation.rgb.height != model_->image_size)) {
-    throw std::invalid_argument(variant_.name + " was trained on " + std::to_string(model_->image_size) + "x" +
-                                std::to_string(model_->image_size) + " frames, the observation has " +
-                                std::to_string(observation.rgb.width) + "x" + std::to_string(observation.rgb.height));
-  }
   const bool wrist = observes_wrist_camera();
-  if (wrist && (observation.wrist_rgb.width != model_->image_size || observation.wrist_rgb.height != model_->image_size)) {
-    throw std::invalid_argument(variant_.name + " was trained on " + std::to_string(model_->image_size) +
-                                "-pixel wrist camera frames, the observation has " +
-                                std::to_string(observation.wrist_rgb.width) + "x" +
-                                std::to_string(observation.wrist_rgb.height));
-  }
+  if (rgb) check_frame_sizes(variant_.name, observation, model_->image_size, wrist);
   const PlannerOutput plan = model_->planner->plan(observation_tensors({&observation}, rgb, wrist));
   const auto noise = model_->config.real("inference.noise_scale") *
                      torch::randn({1, model_->executor_rows(), kContinuousWaypointDims}, model_->noise, torch::kFloat32);
@@ -400,8 +403,6 @@ std::vector<float> GamPolicy::embedding() const { return model_ ? model_->h_inte
 
 int GamPolicy::observed_image_size() const { return model_ ? static_cast<int>(model_->image_size) : 0; }
 
-bool GamPolicy::observes_wrist_camera() const {
-  return model_ && model_->config.string("observation") == "rgb" && model_->config.boolean("encoder.wrist_camera");
-}
+bool GamPolicy::observes_wrist_camera() const { return model_ && reads_wrist_camera(model_->config); }
 
 }  // namespace gambench::policy_core

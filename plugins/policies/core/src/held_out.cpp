@@ -1,8 +1,8 @@
 #include "policy_core/held_out.hpp"
 
 #include <Eigen/Geometry>
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace gambench::policy_core {

@@ -10,6 +10,11 @@ namespace {
 constexpr int64_t kMaxObjects = 8;
 enum TokenKind : int64_t { kProprioToken = 0, kObjectToken = 1, kImageToken = 2, kWordToken = 3, kWristToken = 4 };
 
+// (N, H, W, 3) uint8 frames as (N, 3, H, W) floats in [-0.5, 0.5].
+torch::Tensor centred_pixels(const torch::Tensor& frames) {
+  return frames.permute({0, 3, 1, 2}).to(torch::kFloat32) / 255.0 - 0.5;
+}
+
 // 1 for every feature, or only for the gripper-frame ones.
 template <std::size_t N>
 torch::Tensor feature_mask(int64_t dims, const std::array<int64_t, N>& gripper_frame_features, bool gripper_frame) {
@@ -79,14 +84,12 @@ torch::Tensor ObservationEncoderImpl::forward(const ObservationTensors& observat
                        .unsqueeze(1));
   if (rgb) {
     if (!observations.images.defined()) throw std::invalid_argument("rgb policy given an observation without a frame");
-    const auto pixels = observations.images.permute({0, 3, 1, 2}).to(torch::kFloat32) / 255.0 - 0.5;
-    tokens.push_back(image->forward(pixels) + kinds->weight[kImageToken]);
+    tokens.push_back(image->forward(centred_pixels(observations.images)) + kinds->weight[kImageToken]);
     if (wrist_image) {
       if (!observations.wrist_images.defined()) {
         throw std::invalid_argument("policy trained with the wrist camera given an observation without its frame");
       }
-      const auto wrist = observations.wrist_images.permute({0, 3, 1, 2}).to(torch::kFloat32) / 255.0 - 0.5;
-      tokens.push_back(wrist_image->forward(wrist) + kinds->weight[kWristToken]);
+      tokens.push_back(wrist_image->forward(centred_pixels(observations.wrist_images)) + kinds->weight[kWristToken]);
     }
   } else {
     const int64_t objects = observations.objects.size(1);

@@ -36,24 +36,31 @@ namespace {
 SampleSet samples_of(const Dataset& data, const Config& config, bool start_at_observed_pose, bool augmented,
                      std::uint64_t seed) {
   const bool rgb = config.string("observation") == "rgb";
+  const bool wrist = reads_wrist_camera(config);
+  if (wrist) {
+    for (const Demo& demo : data.demos) {
+      for (const Observation& o : demo.observations) {
+        if (o.wrist_rgb.empty()) {
+          throw ConfigError("encoder.wrist_camera",
+                            "encoder.wrist_camera needs the gripper camera's frame in every demo (eye_in_hand_rgb; "
+                            "collect with wrist_camera=true); a " + demo.task + " demo has none");
+        }
+      }
+    }
+  }
   std::mt19937_64 rng(seed);
   try {
     return build_samples(data,
                          {.horizon = static_cast<int>(config.integer("horizon")),
                           .jitter_delta = augmented ? config.real("train.speed_jitter") : 0.0,
                           .with_images = rgb,
-                          .with_wrist_images = rgb && config.boolean("encoder.wrist_camera"),
+                          .with_wrist_images = wrist,
                           .start_at_observed_pose = start_at_observed_pose,
                           .perturbed_copies = augmented ? static_cast<int>(config.integer("train.perturbed_copies")) : 0,
                           .perturb_position = config.real("train.perturb_position"),
                           .perturb_yaw = config.real("train.perturb_yaw")},
                          rng);
   } catch (const std::invalid_argument& e) {
-    if (rgb && config.boolean("encoder.wrist_camera") && std::string(e.what()).find("wrist camera") != std::string::npos) {
-      throw ConfigError("encoder.wrist_camera",
-                        std::string("encoder.wrist_camera needs the gripper camera's frame in every demo "
-                                    "(eye_in_hand_rgb; collect with wrist_camera=true): ") + e.what());
-    }
     if (rgb) throw ConfigError("observation", std::string("rgb observations need frames in every demo: ") + e.what());
     throw;
   }
@@ -130,6 +137,10 @@ void check_common_keys(const Config& config) {
     if (config.string("encoder.image_norm") != "none") refuse("encoder.image_norm", config.string("encoder.image_norm"));
     if (config.boolean("encoder.wrist_camera")) refuse("encoder.wrist_camera", "true");
   }
+}
+
+bool reads_wrist_camera(const Config& config) {
+  return config.string("observation") == "rgb" && config.boolean("encoder.wrist_camera");
 }
 
 ImageEncoderOptions image_encoder_options(const Config& config) {

@@ -23,6 +23,9 @@ void add_common_keys(ConfigSchema& schema, int64_t default_steps, int64_t defaul
 // Rules across keys (execute_steps <= horizon); throws ConfigError naming the key.
 void check_common_keys(const Config& config);
 
+// observation=rgb with encoder.wrist_camera: the policy also reads Observation::wrist_rgb.
+bool reads_wrist_camera(const Config& config);
+
 // encoder.image_pooling, encoder.image_norm and encoder.keypoints as the CNN's options.
 ImageEncoderOptions image_encoder_options(const Config& config);
 
