@@ -1,10 +1,11 @@
 // Training throughput (samples/s) and inference latency per chunk (batch 1) of the
 // `gam` and `regression` plugins, state and rgb observations, on 3 real stack_block
-// demos with 96x96 frames; closed-loop evaluation episodes per second and where an
+// demos with 96x96 (or 64x64) frames from both cameras; closed-loop evaluation episodes per second and where an
 // episode's time goes. Run: bench_policy --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <map>
 #include <string_view>
 
 #include "core/config_loader.hpp"
@@ -19,15 +20,22 @@ constexpr std::int64_t kBatch = 64;
 
 struct Fixture {
   host::PluginRegistry registry;
-  Dataset data;
-  Fixture() {
-    registry.scan({GAMBENCH_BUILD_PLUGIN_DIR});
-    auto task = host::make_task(registry, "stack_block", {"image_size=96"});
+  std::map<int, Dataset> data_by_image_size;
+
+  Fixture() { registry.scan({GAMBENCH_BUILD_PLUGIN_DIR}); }
+
+  // Expert demos with the scene and wrist frames at `image_size`, recorded once.
+  const Dataset& data(int image_size) {
+    auto found = data_by_image_size.find(image_size);
+    if (found != data_by_image_size.end()) return found->second;
+    auto task = host::make_task(registry, "stack_block", {"image_size=" + std::to_string(image_size), "wrist_camera=true"});
+    Dataset demos;
     for (std::uint64_t seed = 0; seed < 3; ++seed) {
       Demo demo;
       host::run_expert_episode(*task, task->random_episode(seed), seed, &demo);
-      data.demos.push_back(demo);
+      demos.demos.push_back(demo);
     }
+    return data_by_image_size.emplace(image_size, std::move(demos)).first->second;
   }
 };
 
@@ -36,23 +44,26 @@ Fixture& fixture() {
   return f;
 }
 
+constexpr int kImageSize = 96;
+
 struct Silent final : Progress {
   void report(const ProgressUpdate&) override {}
   bool stop_requested() const override { return false; }
 };
 
+// `overrides` come last, so they may also change the thread count.
 std::shared_ptr<Policy> trained(const std::string& policy, const std::string& observation, double* seconds,
-                                const std::vector<std::string>& encoder = {}) {
+                                int image_size = kImageSize, const std::vector<std::string>& overrides = {}) {
   Fixture& f = fixture();
   const host::PluginRecord* record = f.registry.find(PluginKind::policy, policy);
-  std::vector<std::string> overrides{"observation=" + observation, "train.steps=" + std::to_string(kTrainSteps),
+  std::vector<std::string> settings{"observation=" + observation, "train.steps=" + std::to_string(kTrainSteps),
                                      "train.batch_size=" + std::to_string(kBatch), "train.threads=1"};
-  if (record->schema.find("tokenizer.steps") != nullptr) overrides.push_back("tokenizer.steps=5");
-  overrides.insert(overrides.end(), encoder.begin(), encoder.end());
-  const Config config = host::build_config(record->schema, {}, overrides, "bench", policy);
+  if (record->schema.find("tokenizer.steps") != nullptr) settings.push_back("tokenizer.steps=5");
+  settings.insert(settings.end(), overrides.begin(), overrides.end());
+  const Config config = host::build_config(record->schema, {}, settings, "bench", policy);
   auto p = std::move(f.registry.create_policy(policy)).value();
   Silent progress;
-  const TrainSummary summary = p->train(f.data, config, progress);
+  const TrainSummary summary = p->train(f.data(image_size), config, progress);
   for (const auto& m : summary.metrics) {
     if (m.name == "train_seconds" && seconds != nullptr) *seconds = m.value;
   }
@@ -61,10 +72,10 @@ std::shared_ptr<Policy> trained(const std::string& policy, const std::string& ob
 
 // Stage-2 optimiser steps of kBatch samples (the tokenizer stage is excluded).
 void BM_TrainSamplesPerSecond(benchmark::State& state, const std::string& policy, const std::string& observation,
-                              const std::vector<std::string>& encoder = {}) {
+                              int image_size = kImageSize, const std::vector<std::string>& overrides = {}) {
   for (auto _ : state) {
     double seconds = 0;
-    trained(policy, observation, &seconds, encoder);
+    trained(policy, observation, &seconds, image_size, overrides);
     state.SetIterationTime(seconds);
   }
   state.counters["samples_per_s"] =
@@ -73,7 +84,7 @@ void BM_TrainSamplesPerSecond(benchmark::State& state, const std::string& policy
 
 void BM_ActLatency(benchmark::State& state, const std::string& policy, const std::string& observation) {
   auto p = trained(policy, observation, nullptr);
-  const Observation& observation_in = fixture().data.demos[0].observations[3];
+  const Observation& observation_in = fixture().data(kImageSize).demos[0].observations[3];
   p->reset({"stack_block", observation_in.instruction, 0, 5.0, 60});
   for (auto _ : state) benchmark::DoNotOptimize(p->act(observation_in));
   state.counters["chunks_per_s"] = benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate);
@@ -125,9 +136,26 @@ BENCHMARK_CAPTURE(BM_EvaluationEpisodes, gam_state, "gam")->Iterations(24)->Unit
 BENCHMARK_CAPTURE(BM_EvaluationEpisodes, regression_state, "regression")->Iterations(24)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_TrainSamplesPerSecond, gam_state, "gam", "state")->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_TrainSamplesPerSecond, gam_rgb, "gam", "rgb")->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
-// The image encoder of the rgb pilot's candidate default.
-BENCHMARK_CAPTURE(BM_TrainSamplesPerSecond, gam_rgb_keypoints_groupnorm, "gam", "rgb",
-                  std::vector<std::string>{"encoder.image_pooling=keypoints", "encoder.image_norm=group"})
+// The image encoder of the rgb pilot's candidate default, then the levers on its cost:
+// the wrist camera's second CNN, smaller frames, a narrower CNN, two threads.
+const std::vector<std::string> kKeypointEncoder{"encoder.image_pooling=keypoints", "encoder.image_norm=group"};
+std::vector<std::string> with(std::vector<std::string> base, const std::vector<std::string>& more) {
+  base.insert(base.end(), more.begin(), more.end());
+  return base;
+}
+BENCHMARK_CAPTURE(BM_TrainSamplesPerSecond, gam_rgb_keypoints_groupnorm, "gam", "rgb", kImageSize, kKeypointEncoder)
+    ->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_TrainSamplesPerSecond, gam_rgb_keypoints_groupnorm_wrist, "gam", "rgb", kImageSize,
+                  with(kKeypointEncoder, {"encoder.wrist_camera=true"}))
+    ->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_TrainSamplesPerSecond, gam_rgb_keypoints_groupnorm_wrist_64px, "gam", "rgb", 64,
+                  with(kKeypointEncoder, {"encoder.wrist_camera=true"}))
+    ->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_TrainSamplesPerSecond, gam_rgb_keypoints_groupnorm_wrist_64px_16channels, "gam", "rgb", 64,
+                  with(kKeypointEncoder, {"encoder.wrist_camera=true", "encoder.image_channels=16"}))
+    ->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_TrainSamplesPerSecond, gam_rgb_keypoints_groupnorm_wrist_64px_2threads, "gam", "rgb", 64,
+                  with(kKeypointEncoder, {"encoder.wrist_camera=true", "train.threads=2"}))
     ->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_TrainSamplesPerSecond, regression_state, "regression", "state")->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_TrainSamplesPerSecond, regression_rgb, "regression", "rgb")->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);

@@ -387,10 +387,11 @@ TEST_F(GamPolicies, ImageShiftChangesWhatRgbPoliciesLearnAndIsRefusedWithoutFram
   }
 }
 
-TEST_F(GamPolicies, KeypointAndGroupNormEncodersTrainSaveAndLoadForEveryRgbPolicy) {
+TEST_F(GamPolicies, KeypointGroupNormAndNarrowEncodersTrainSaveAndLoadForEveryRgbPolicy) {
   for (const std::string name : {"gam", "regression"}) {
     const auto grid = trained(name, {"observation=rgb"});
-    for (const std::string encoder : {"encoder.image_pooling=keypoints", "encoder.image_norm=group"}) {
+    for (const std::string encoder :
+         {"encoder.image_pooling=keypoints", "encoder.image_norm=group", "encoder.image_channels=16"}) {
       const auto policy = trained(name, {"observation=rgb", encoder, "encoder.keypoints=8"});
       EXPECT_NE(act(*grid, 0)[0].position, act(*policy, 0)[0].position) << name << " " << encoder;
       expect_same(act(*policy, 0), act(*saved_and_loaded(*policy, name, "encoder-" + name), 0));
@@ -405,6 +406,30 @@ TEST_F(GamPolicies, KeypointAndGroupNormEncodersTrainSaveAndLoadForEveryRgbPolic
       EXPECT_EQ(std::string(e.what()), "encoder.image_pooling (keypoints) concerns frames, and observation=state has "
                                        "none; set observation=rgb or leave encoder.image_pooling at its default")
           << name;
+    }
+  }
+}
+
+TEST_F(GamPolicies, CnnWidthIsRefusedWithoutFramesAndWhenGroupNormCannotSplitIt) {
+  for (const std::string name : {"gam", "regression"}) {
+    const std::vector<std::pair<std::vector<std::string>, std::string>> cases{
+        {{"encoder.image_channels=16"},
+         "encoder.image_channels (16) concerns frames, and observation=state has none; set observation=rgb or leave "
+         "encoder.image_channels at its default"},
+        {{"observation=rgb", "encoder.image_norm=group", "encoder.image_channels=12"},
+         "encoder.image_channels (12) must be a multiple of 8 with encoder.image_norm=group (8 groups)"}};
+    for (const auto& [overrides, message] : cases) {
+      std::vector<std::string> settings{"train.steps=2"};
+      settings.insert(settings.end(), overrides.begin(), overrides.end());
+      auto policy = std::move(registry_.create_policy(name)).value();
+      Silent progress;
+      try {
+        policy->train(data_, config(name, settings), progress);
+        ADD_FAILURE() << name << ": expected a ConfigError for " << message;
+      } catch (const ConfigError& e) {
+        EXPECT_EQ(e.key(), "encoder.image_channels") << name;
+        EXPECT_EQ(std::string(e.what()), message) << name;
+      }
     }
   }
 }

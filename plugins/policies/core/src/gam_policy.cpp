@@ -212,6 +212,9 @@ TrainSummary GamPolicy::train(const Dataset& data, const Config& config, Progres
     const auto x1 = flow_all.index_select(0, index);
     const ObservationTensors observations =
         with_shifted_frames(samples.observations.rows(index), image_shift, generator);
+    // One encoding serves both planner passes: the CNN is most of an rgb step.
+    clock.start("planner");
+    const auto context = model->planner->encoder->forward(observations);
     auto given_codes = codes;
     if (planned_code_rate > 0) {
       // Only the sampled rows need the planner's own codes (rows are independent: no
@@ -220,14 +223,16 @@ TrainSummary GamPolicy::train(const Dataset& data, const Config& config, Progres
       if (rows.numel() > 0) {
         clock.start("planner_no_grad");
         torch::NoGradGuard no_grad;
-        const auto planned = model->planner->forward(observations.rows(rows), codes.index_select(0, rows)).logits.argmax(2);
+        const auto planned =
+            model->planner->forward_from_context(context.detach().index_select(0, rows), codes.index_select(0, rows))
+                .logits.argmax(2);
         given_codes = codes.index_copy(0, rows, planned);
       }
     }
     // The cross-entropy always targets the tokenizer's codes; the prefix it is
     // conditioned on, and h_intent, come from the mixed codes.
     clock.start("planner");
-    const PlannerOutput plan = model->planner->forward(observations, given_codes);
+    const PlannerOutput plan = model->planner->forward_from_context(context, given_codes);
     auto loss = torch::zeros({});
     if (plan_loss) {
       const auto cls = torch::nn::functional::cross_entropy(plan.logits.reshape({-1, k}), codes.reshape({-1}));

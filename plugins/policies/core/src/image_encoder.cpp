@@ -27,18 +27,20 @@ torch::Tensor spatial_soft_argmax(const torch::Tensor& features, const torch::Te
 }
 
 ImageEncoderImpl::ImageEncoderImpl(int64_t width, const ImageEncoderOptions& o) : options(o) {
+  TORCH_CHECK(!o.group_norm || o.channels % kNormGroups == 0, "GroupNorm needs channels in multiples of ", kNormGroups);
+  const int64_t c = o.channels;
   cnn = torch::nn::Sequential();
-  add_convolution(cnn, 3, 32, 5, o.group_norm);
-  add_convolution(cnn, 32, 64, 3, o.group_norm);
-  add_convolution(cnn, 64, 64, 3, o.group_norm);
+  add_convolution(cnn, 3, c, 5, o.group_norm);
+  add_convolution(cnn, c, 2 * c, 3, o.group_norm);
+  add_convolution(cnn, 2 * c, 2 * c, 3, o.group_norm);
   if (o.pooling == ImagePooling::grid) {
-    add_convolution(cnn, 64, 128, 3, o.group_norm);
+    add_convolution(cnn, 2 * c, 4 * c, 3, o.group_norm);
     cnn->push_back(torch::nn::AdaptiveAvgPool2d(torch::nn::AdaptiveAvgPool2dOptions(kImageGrid)));
-    projection = register_module("projection", torch::nn::Linear(128, width));
+    projection = register_module("projection", torch::nn::Linear(4 * c, width));
   } else {
     // Keypoints are read off the stride-8 maps (12x12 for a 96-pixel frame): finer
     // positions than the grid's last, stride-16 layer.
-    keypoint_maps = register_module("keypoint_maps", torch::nn::Conv2d(torch::nn::Conv2dOptions(64, o.keypoints, 1)));
+    keypoint_maps = register_module("keypoint_maps", torch::nn::Conv2d(torch::nn::Conv2dOptions(2 * c, o.keypoints, 1)));
     projection = register_module("projection", torch::nn::Linear(2, width));
     log_temperature = register_parameter("log_temperature", torch::zeros({1}));
   }

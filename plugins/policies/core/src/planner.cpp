@@ -49,7 +49,11 @@ PlannerOutput PlannerImpl::heads(const torch::Tensor& states) {
 }
 
 PlannerOutput PlannerImpl::forward(const ObservationTensors& observations, const torch::Tensor& codes) {
-  return heads(schema_states(encoder->forward(observations), codes));
+  return forward_from_context(encoder->forward(observations), codes);
+}
+
+PlannerOutput PlannerImpl::forward_from_context(const torch::Tensor& context, const torch::Tensor& codes) {
+  return heads(schema_states(context, codes));
 }
 
 PlannerOutput PlannerImpl::plan(const ObservationTensors& observations) {

@@ -108,6 +108,9 @@ void add_common_keys(ConfigSchema& schema, int64_t default_steps, int64_t defaul
                  "need eye_in_hand_rgb, and evaluation renders it)");
   schema.integer("encoder.keypoints", 32, 1.0, 256.0,
                  "image tokens with encoder.image_pooling=keypoints: one per learnt feature map (rgb only)");
+  schema.integer("encoder.image_channels", 32, 8.0, 256.0,
+                 "channels of the CNN's first convolution; the later ones have twice as many, the grid's last four "
+                 "times (rgb only; a multiple of 8 with encoder.image_norm=group)");
   schema.real("train.ema_decay", 0.999, 0.0, 0.99999,
               "decay of the exponential moving average of the weights the checkpoint keeps (0: the last step's)");
   schema.integer("train.threads", 2, 1.0, 256.0, "CPU threads for libtorch (training and inference)");
@@ -136,6 +139,13 @@ void check_common_keys(const Config& config) {
     if (config.string("encoder.image_pooling") != "grid") refuse("encoder.image_pooling", config.string("encoder.image_pooling"));
     if (config.string("encoder.image_norm") != "none") refuse("encoder.image_norm", config.string("encoder.image_norm"));
     if (config.boolean("encoder.wrist_camera")) refuse("encoder.wrist_camera", "true");
+    if (config.integer("encoder.image_channels") != 32) {
+      refuse("encoder.image_channels", std::to_string(config.integer("encoder.image_channels")));
+    }
+  } else if (config.string("encoder.image_norm") == "group" && config.integer("encoder.image_channels") % 8 != 0) {
+    throw ConfigError("encoder.image_channels", "encoder.image_channels (" +
+                                                    std::to_string(config.integer("encoder.image_channels")) +
+                                                    ") must be a multiple of 8 with encoder.image_norm=group (8 groups)");
   }
 }
 
@@ -147,6 +157,7 @@ ImageEncoderOptions image_encoder_options(const Config& config) {
   return {.pooling = config.string("encoder.image_pooling") == "keypoints" ? ImagePooling::keypoints : ImagePooling::grid,
           .group_norm = config.string("encoder.image_norm") == "group",
           .keypoints = config.integer("encoder.keypoints"),
+          .channels = config.integer("encoder.image_channels"),
           .wrist_camera = config.boolean("encoder.wrist_camera")};
 }
 

@@ -51,6 +51,26 @@ TEST(ImageEncoder, GridGivesSixteenTokensAndKeypointsOnePerKeypoint) {
   EXPECT_EQ(keypoints->forward(pixels).sizes(), (std::vector<int64_t>{3, 5, 24}));
 }
 
+TEST(ImageEncoder, ChannelsSetTheWidthOfEveryConvolutionAndNotTheTokens) {
+  torch::manual_seed(2);
+  const auto pixels = torch::rand({2, 3, 32, 32}) - 0.5;
+  for (const ImagePooling pooling : {ImagePooling::grid, ImagePooling::keypoints}) {
+    ImageEncoder narrow(24, ImageEncoderOptions{.pooling = pooling, .group_norm = true, .keypoints = 6, .channels = 8});
+    ImageEncoder wide(24, ImageEncoderOptions{.pooling = pooling, .group_norm = true, .keypoints = 6, .channels = 16});
+    EXPECT_EQ(narrow->forward(pixels).sizes(), wide->forward(pixels).sizes());
+    std::vector<int64_t> narrow_out, wide_out;
+    for (const auto& p : narrow->cnn->parameters()) {
+      if (p.dim() == 4) narrow_out.push_back(p.size(0));
+    }
+    for (const auto& p : wide->cnn->parameters()) {
+      if (p.dim() == 4) wide_out.push_back(p.size(0));
+    }
+    ASSERT_EQ(narrow_out.size(), wide_out.size());
+    EXPECT_EQ(narrow_out.front(), 8);
+    for (std::size_t i = 0; i < narrow_out.size(); ++i) EXPECT_EQ(2 * narrow_out[i], wide_out[i]);
+  }
+}
+
 TEST(ImageEncoder, WithGroupNormAFramesTokensDoNotDependOnTheRestOfTheBatch) {
   torch::manual_seed(1);
   const auto pixels = torch::rand({4, 3, 32, 32}) - 0.5;

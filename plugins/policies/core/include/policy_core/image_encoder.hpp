@@ -16,6 +16,7 @@ struct ImageEncoderOptions {
   ImagePooling pooling = ImagePooling::grid;
   bool group_norm = false;
   int64_t keypoints = 32;  // with ImagePooling::keypoints: tokens, one per keypoint
+  int64_t channels = 32;   // the first convolution's; the next ones have twice as many
   bool wrist_camera = false;  // also the gripper camera's frame, through a CNN of its own
 };
 

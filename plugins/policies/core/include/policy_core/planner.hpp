@@ -34,6 +34,9 @@ struct PlannerImpl : torch::nn::Module {
 
   // Teacher forcing: `codes` (B, levels) are the tokenizer's labels.
   PlannerOutput forward(const ObservationTensors& observations, const torch::Tensor& codes);
+  // The same, from the encoder's tokens of the observations (encoder->forward), so a
+  // training step that also needs a no-grad pass encodes its frames once.
+  PlannerOutput forward_from_context(const torch::Tensor& context, const torch::Tensor& codes);
   // Greedy decoding of the codes, then the heads on the decoded schema.
   PlannerOutput plan(const ObservationTensors& observations);
 
