@@ -157,6 +157,9 @@ BENCHMARK_CAPTURE(BM_TrainSamplesPerSecond, gam_rgb_keypoints_groupnorm_wrist_64
 BENCHMARK_CAPTURE(BM_TrainSamplesPerSecond, gam_rgb_keypoints_groupnorm_wrist_64px_2threads, "gam", "rgb", 64,
                   with(kKeypointEncoder, {"encoder.wrist_camera=true", "train.threads=2"}))
     ->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_TrainSamplesPerSecond, gam_rgb_keypoints_groupnorm_wrist_64px_16channels_2threads, "gam", "rgb",
+                  64, with(kKeypointEncoder, {"encoder.wrist_camera=true", "encoder.image_channels=16", "train.threads=2"}))
+    ->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_TrainSamplesPerSecond, regression_state, "regression", "state")->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_TrainSamplesPerSecond, regression_rgb, "regression", "rgb")->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ActLatency, gam_state, "gam", "state")->Unit(benchmark::kMillisecond);
