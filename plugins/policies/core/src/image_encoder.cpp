@@ -4,11 +4,10 @@ namespace gambench::policy_core {
 namespace {
 
 constexpr int64_t kImageGrid = 4;  // grid pooling: kImageGrid^2 tokens
-constexpr int64_t kNormGroups = 8;
 
 void add_convolution(torch::nn::Sequential& cnn, int64_t in, int64_t out, int64_t kernel, bool group_norm) {
   cnn->push_back(torch::nn::Conv2d(torch::nn::Conv2dOptions(in, out, kernel).stride(2).padding(kernel / 2)));
-  if (group_norm) cnn->push_back(torch::nn::GroupNorm(torch::nn::GroupNormOptions(kNormGroups, out)));
+  if (group_norm) cnn->push_back(torch::nn::GroupNorm(torch::nn::GroupNormOptions(kImageNormGroups, out)));
   cnn->push_back(torch::nn::ReLU());
 }
 
@@ -27,7 +26,7 @@ torch::Tensor spatial_soft_argmax(const torch::Tensor& features, const torch::Te
 }
 
 ImageEncoderImpl::ImageEncoderImpl(int64_t width, const ImageEncoderOptions& o) : options(o) {
-  TORCH_CHECK(!o.group_norm || o.channels % kNormGroups == 0, "GroupNorm needs channels in multiples of ", kNormGroups);
+  TORCH_CHECK(!o.group_norm || o.channels % kImageNormGroups == 0, "GroupNorm needs channels in multiples of ", kImageNormGroups);
   const int64_t c = o.channels;
   cnn = torch::nn::Sequential();
   add_convolution(cnn, 3, c, 5, o.group_norm);

@@ -108,7 +108,7 @@ void add_common_keys(ConfigSchema& schema, int64_t default_steps, int64_t defaul
                  "need eye_in_hand_rgb, and evaluation renders it)");
   schema.integer("encoder.keypoints", 32, 1.0, 256.0,
                  "image tokens with encoder.image_pooling=keypoints: one per learnt feature map (rgb only)");
-  schema.integer("encoder.image_channels", 32, 8.0, 256.0,
+  schema.integer("encoder.image_channels", ImageEncoderOptions{}.channels, 8.0, 256.0,
                  "channels of the CNN's first convolution; the later ones have twice as many, the grid's last four "
                  "times (rgb only; a multiple of 8 with encoder.image_norm=group)");
   schema.real("train.ema_decay", 0.999, 0.0, 0.99999,
@@ -139,13 +139,15 @@ void check_common_keys(const Config& config) {
     if (config.string("encoder.image_pooling") != "grid") refuse("encoder.image_pooling", config.string("encoder.image_pooling"));
     if (config.string("encoder.image_norm") != "none") refuse("encoder.image_norm", config.string("encoder.image_norm"));
     if (config.boolean("encoder.wrist_camera")) refuse("encoder.wrist_camera", "true");
-    if (config.integer("encoder.image_channels") != 32) {
+    if (config.integer("encoder.image_channels") != ImageEncoderOptions{}.channels) {
       refuse("encoder.image_channels", std::to_string(config.integer("encoder.image_channels")));
     }
-  } else if (config.string("encoder.image_norm") == "group" && config.integer("encoder.image_channels") % 8 != 0) {
-    throw ConfigError("encoder.image_channels", "encoder.image_channels (" +
-                                                    std::to_string(config.integer("encoder.image_channels")) +
-                                                    ") must be a multiple of 8 with encoder.image_norm=group (8 groups)");
+  } else if (config.string("encoder.image_norm") == "group" &&
+             config.integer("encoder.image_channels") % kImageNormGroups != 0) {
+    const std::string groups = std::to_string(kImageNormGroups);
+    throw ConfigError("encoder.image_channels",
+                      "encoder.image_channels (" + std::to_string(config.integer("encoder.image_channels")) +
+                          ") must be a multiple of " + groups + " with encoder.image_norm=group (" + groups + " groups)");
   }
 }
 

@@ -12,6 +12,9 @@ namespace gambench::policy_core {
 
 enum class ImagePooling { grid, keypoints };
 
+// GroupNorm's groups: with encoder.image_norm=group the channels are a multiple of it.
+constexpr int64_t kImageNormGroups = 8;
+
 struct ImageEncoderOptions {
   ImagePooling pooling = ImagePooling::grid;
   bool group_norm = false;
