@@ -25,6 +25,7 @@ add_executable(policy_core_unit_tests
   policies/core/alp_test.cpp
   policies/core/anchor_test.cpp
   policies/core/chunk_frame_test.cpp
+  policies/core/episode_observations_test.cpp
   policies/core/gam_models_test.cpp
   policies/core/held_out_test.cpp
   policies/core/image_encoder_test.cpp

@@ -11,6 +11,7 @@ add_library(gambench_policy_core STATIC
   src/anchor.cpp
   src/checkpoint.cpp
   src/chunk_frame.cpp
+  src/episode_observations.cpp
   src/executor.cpp
   src/gam_policy.cpp
   src/held_out.cpp

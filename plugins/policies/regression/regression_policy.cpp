@@ -64,6 +64,7 @@ class RegressionPolicy final : public Policy {
     control_hz_ = demonstration_rate(split.train);
     image_size_ = rgb ? static_cast<int>(samples.observations.images.size(1)) : 0;
     model_ = ChunkRegressor(config, rgb);
+    observed_ = episode_observations(config);
     model_->encoder->fit_normalization(samples.observations);
     const auto continuous = to_continuous_waypoints(samples.chunks.to(torch::kFloat64)).to(torch::kFloat32);
     chunks_ = Normalizer::fit(continuous, 2, kOutputStdFloor);
@@ -134,6 +135,7 @@ class RegressionPolicy final : public Policy {
     }
     control_hz_ = checkpoint_rate(metrics_, directory);
     model_ = ChunkRegressor(config_, config_.string("observation") == "rgb");
+    observed_ = episode_observations(config_);
     torch::serialize::InputArchive archive, weights;
     archive.load_from((std::filesystem::path(directory) / "weights.pt").string());
     archive.read("model", weights);
@@ -147,13 +149,13 @@ class RegressionPolicy final : public Policy {
   void reset(const EpisodeInfo& episode) override {
     if (!model_) throw std::runtime_error("regression: reset() before train() or load()");
     check_episode_rate("regression", control_hz_, episode);
+    observed_.reset();
   }
 
   ActionChunk act(const Observation& observation) override {
     if (!model_) throw std::runtime_error("regression: act() before train() or load()");
     torch::NoGradGuard no_grad;
-    const bool rgb = image_size_ > 0;
-    const auto normalised = model_->forward(observation_tensors({&observation}, rgb, observes_wrist_camera()));
+    const auto normalised = model_->forward(observed_.next(observation));
     const auto continuous = chunks_.invert(normalised.view({config_.integer("horizon"), kContinuousWaypointDims}));
     auto chunk = from_continuous_waypoints(continuous.to(torch::kFloat64).unsqueeze(0));
     if (frame_options(config_).anchored()) chunk = chunks_from_pose_frame(chunk, observed_pose(observation));
@@ -176,6 +178,7 @@ class RegressionPolicy final : public Policy {
   Normalizer chunks_;
   std::vector<NamedValue> metrics_;
   std::vector<float> embedding_;
+  EpisodeObservations observed_;
 };
 
 }  // namespace

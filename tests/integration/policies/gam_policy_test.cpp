@@ -468,6 +468,42 @@ TEST_F(GamPolicies, WristCameraPoliciesTrainOnBothFramesAndAskForTheWristOne) {
   }
 }
 
+TEST_F(GamPolicies, TwoFrameHistoryReadsThePreviousCallsFramesAndIsRefusedWithoutFrames) {
+  const Observation& earlier = data_.demos[0].observations[4];
+  const Observation& now = data_.demos[0].observations[8];
+  // Zero flow noise: an act() then depends on what it sees, not on the draws before it.
+  auto after = [&](Policy& policy, const Observation* first) {
+    policy.reset({"stack_block", "", 0, data_.demos[0].control_hz, 60});
+    if (first != nullptr) policy.act(*first);
+    return policy.act(now);
+  };
+  for (const std::string name : {"gam", "regression"}) {
+    std::vector<std::string> overrides{"observation=rgb", "encoder.image_pooling=keypoints", "encoder.keypoints=8"};
+    if (name == "gam") overrides.push_back("inference.noise_scale=0");
+    const auto one_frame = trained(name, overrides);
+    expect_same(after(*one_frame, &earlier), after(*one_frame, nullptr));
+    overrides.push_back("encoder.frame_history=2");
+    const auto two_frames = trained(name, overrides);
+    const ActionChunk seen_after_earlier = after(*two_frames, &earlier);
+    // At an episode's first call the current frame stands in for the previous one.
+    EXPECT_NE(seen_after_earlier[0].position, after(*two_frames, nullptr)[0].position) << name;
+    expect_same(seen_after_earlier, after(*two_frames, &earlier));
+    const auto loaded = saved_and_loaded(*two_frames, name, "history-" + name);
+    expect_same(seen_after_earlier, after(*loaded, &earlier));
+    auto policy = std::move(registry_.create_policy(name)).value();
+    Silent progress;
+    try {
+      policy->train(data_, config(name, {"train.steps=2", "encoder.frame_history=2"}), progress);
+      ADD_FAILURE() << name << ": expected a ConfigError";
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.key(), "encoder.frame_history") << name;
+      EXPECT_EQ(std::string(e.what()), "encoder.frame_history (2) concerns frames, and observation=state has none; "
+                                       "set observation=rgb or leave encoder.frame_history at its default")
+          << name;
+    }
+  }
+}
+
 TEST_F(GamPolicies, HeldOutDemosAreMeasuredOpenLoopAndLeaveTrainingAsItWas) {
   auto task = make_task(registry_, "stack_block", {"image_size=32"});
   Dataset with_held_out = data_;

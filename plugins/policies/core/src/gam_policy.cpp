@@ -27,6 +27,7 @@ struct GamPolicy::Model {
   double control_hz = 0;  // of the demonstrations
   at::Generator noise = at::detail::createCPUGenerator(0);
   std::vector<float> h_intent;
+  EpisodeObservations observed;
 
   bool saf;
   FrameOptions frame;
@@ -52,7 +53,7 @@ struct GamPolicy::Model {
   int64_t executor_rows() const { return chunk_length() + (zpose_in_flow() ? 1 : 0); }
 
   Model(const Config& c, bool rgb, bool use_saf)
-      : config(c), saf(use_saf), frame(frame_options(c)) {
+      : config(c), observed(episode_observations(c)), saf(use_saf), frame(frame_options(c)) {
     const int64_t width = c.integer("model.width");
     tokenizer = RvqVae(TokenizerOptions{.horizon = chunk_length(),
                                         .waypoint_dims = kContinuousWaypointDims,
@@ -367,6 +368,7 @@ void GamPolicy::reset(const EpisodeInfo& episode) {
   // The flow's noise comes from the episode seed alone: the same episode gives the same actions.
   model_->noise = at::detail::createCPUGenerator(episode.seed * 0x9E3779B97F4A7C15ull + 0x5EEDull);
   model_->h_intent.clear();
+  model_->observed.reset();
 }
 
 ActionChunk GamPolicy::act(const Observation& observation) {
@@ -375,7 +377,7 @@ ActionChunk GamPolicy::act(const Observation& observation) {
   const bool rgb = model_->config.string("observation") == "rgb";
   const bool wrist = observes_wrist_camera();
   if (rgb) check_frame_sizes(variant_.name, observation, model_->image_size, wrist);
-  const PlannerOutput plan = model_->planner->plan(observation_tensors({&observation}, rgb, wrist));
+  const PlannerOutput plan = model_->planner->plan(model_->observed.next(observation));
   const auto noise = model_->config.real("inference.noise_scale") *
                      torch::randn({1, model_->executor_rows(), kContinuousWaypointDims}, model_->noise, torch::kFloat32);
   const auto x1 = model_->executor->sample(noise, plan.h_intent, model_->config.integer("inference.flow_steps"));

@@ -27,7 +27,8 @@ torch::Tensor spatial_soft_argmax(const torch::Tensor& features, const torch::Te
 
 ImageEncoderImpl::ImageEncoderImpl(int64_t width, const ImageEncoderOptions& o) : options(o) {
   TORCH_CHECK(!o.group_norm || o.channels % kImageNormGroups == 0, "GroupNorm needs channels in multiples of ", kImageNormGroups);
-  const int64_t c = o.channels;
+  TORCH_CHECK(o.frame_history == 1 || o.frame_history == 2, "frame history is 1 or 2 frames, not ", o.frame_history);
+  const int64_t c = o.channels, frames = o.frame_history;
   cnn = torch::nn::Sequential();
   add_convolution(cnn, 3, c, 5, o.group_norm);
   add_convolution(cnn, c, 2 * c, 3, o.group_norm);
@@ -35,12 +36,12 @@ ImageEncoderImpl::ImageEncoderImpl(int64_t width, const ImageEncoderOptions& o) 
   if (o.pooling == ImagePooling::grid) {
     add_convolution(cnn, 2 * c, 4 * c, 3, o.group_norm);
     cnn->push_back(torch::nn::AdaptiveAvgPool2d(torch::nn::AdaptiveAvgPool2dOptions(kImageGrid)));
-    projection = register_module("projection", torch::nn::Linear(4 * c, width));
+    projection = register_module("projection", torch::nn::Linear(frames * 4 * c, width));
   } else {
     // Keypoints are read off the stride-8 maps (12x12 for a 96-pixel frame): finer
     // positions than the grid's last, stride-16 layer.
     keypoint_maps = register_module("keypoint_maps", torch::nn::Conv2d(torch::nn::Conv2dOptions(2 * c, o.keypoints, 1)));
-    projection = register_module("projection", torch::nn::Linear(2, width));
+    projection = register_module("projection", torch::nn::Linear(frames * 2, width));
     log_temperature = register_parameter("log_temperature", torch::zeros({1}));
   }
   register_module("cnn", cnn);
@@ -51,13 +52,20 @@ int64_t ImageEncoderImpl::tokens() const {
   return options.pooling == ImagePooling::grid ? kImageGrid * kImageGrid : options.keypoints;
 }
 
-torch::Tensor ImageEncoderImpl::forward(const torch::Tensor& pixels) {
-  const auto features = cnn->forward(pixels);
-  if (options.pooling == ImagePooling::grid) {
-    return projection->forward(features.flatten(2).transpose(1, 2)) + positions;  // (B, 16, width)
+torch::Tensor ImageEncoderImpl::forward(const torch::Tensor& pixels, const torch::Tensor& previous) {
+  const bool two_frames = options.frame_history == 2;
+  TORCH_CHECK(previous.defined() == two_frames, "an encoder of ", options.frame_history, " frame(s) given ",
+              previous.defined() ? 2 : 1);
+  // One CNN pass over both frames: GroupNorm works per sample, so stacking them changes nothing.
+  const auto features = cnn->forward(two_frames ? torch::cat({pixels, previous}, 0) : pixels);
+  auto per_token = options.pooling == ImagePooling::grid
+                       ? features.flatten(2).transpose(1, 2)                                     // (F*B, 16, 4c)
+                       : spatial_soft_argmax(keypoint_maps->forward(features), log_temperature.exp());  // (F*B, K, 2)
+  if (two_frames) {
+    const int64_t batch = pixels.size(0);
+    per_token = torch::cat({per_token.narrow(0, 0, batch), per_token.narrow(0, batch, batch)}, 2);
   }
-  const auto points = spatial_soft_argmax(keypoint_maps->forward(features), log_temperature.exp());
-  return projection->forward(points) + positions;  // (B, K, width)
+  return projection->forward(per_token) + positions;  // (B, tokens(), width)
 }
 
 }  // namespace gambench::policy_core

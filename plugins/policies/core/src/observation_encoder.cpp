@@ -10,9 +10,20 @@ namespace {
 constexpr int64_t kMaxObjects = 8;
 enum TokenKind : int64_t { kProprioToken = 0, kObjectToken = 1, kImageToken = 2, kWordToken = 3, kWristToken = 4 };
 
-// (N, H, W, 3) uint8 frames as (N, 3, H, W) floats in [-0.5, 0.5].
+// (N, H, W, 3) uint8 frames as (N, 3, H, W) floats in [-0.5, 0.5]; undefined stays undefined.
 torch::Tensor centred_pixels(const torch::Tensor& frames) {
+  if (!frames.defined()) return {};
   return frames.permute({0, 3, 1, 2}).to(torch::kFloat32) / 255.0 - 0.5;
+}
+
+// The tokens of one camera, checking the frames the encoder was built for are there.
+torch::Tensor camera_tokens(ImageEncoder& encoder, const torch::Tensor& frames, const torch::Tensor& previous,
+                            const std::string& camera) {
+  if (encoder->options.frame_history == 2 && !previous.defined()) {
+    throw std::invalid_argument("policy trained on two frames per camera given no previous " + camera + " frame");
+  }
+  return encoder->forward(centred_pixels(frames), encoder->options.frame_history == 2 ? centred_pixels(previous)
+                                                                                      : torch::Tensor());
 }
 
 // 1 for every feature, or only for the gripper-frame ones.
@@ -84,12 +95,15 @@ torch::Tensor ObservationEncoderImpl::forward(const ObservationTensors& observat
                        .unsqueeze(1));
   if (rgb) {
     if (!observations.images.defined()) throw std::invalid_argument("rgb policy given an observation without a frame");
-    tokens.push_back(image->forward(centred_pixels(observations.images)) + kinds->weight[kImageToken]);
+    tokens.push_back(camera_tokens(image, observations.images, observations.previous_images, "scene camera") +
+                     kinds->weight[kImageToken]);
     if (wrist_image) {
       if (!observations.wrist_images.defined()) {
         throw std::invalid_argument("policy trained with the wrist camera given an observation without its frame");
       }
-      tokens.push_back(wrist_image->forward(centred_pixels(observations.wrist_images)) + kinds->weight[kWristToken]);
+      tokens.push_back(camera_tokens(wrist_image, observations.wrist_images, observations.previous_wrist_images,
+                                     "wrist camera") +
+                       kinds->weight[kWristToken]);
     }
   } else {
     const int64_t objects = observations.objects.size(1);

@@ -38,17 +38,18 @@ std::vector<int64_t> instruction_tokens(const std::string& instruction) {
 
 ObservationTensors ObservationTensors::rows(const torch::Tensor& index) const {
   ObservationTensors out{proprio.index_select(0, index), objects.index_select(0, index),
-                         instruction.index_select(0, index), {}, {}};
+                         instruction.index_select(0, index), {}, {}, {}, {}};
   if (images.defined()) out.images = images.index_select(0, index);
   if (wrist_images.defined()) out.wrist_images = wrist_images.index_select(0, index);
+  if (previous_images.defined()) out.previous_images = previous_images.index_select(0, index);
+  if (previous_wrist_images.defined()) out.previous_wrist_images = previous_wrist_images.index_select(0, index);
   return out;
 }
 
 namespace {
 
-torch::Tensor shifted(const torch::Tensor& images, int64_t max_shift, at::Generator& generator) {
+torch::Tensor shifted(const torch::Tensor& images, const torch::Tensor& offsets) {
   const int64_t n = images.size(0), height = images.size(1), width = images.size(2);
-  const auto offsets = torch::randint(-max_shift, max_shift + 1, {n, 2}, generator, torch::kLong);
   const auto accessor = offsets.accessor<int64_t, 2>();
   const auto rows = torch::arange(height, torch::kLong), columns = torch::arange(width, torch::kLong);
   std::vector<torch::Tensor> frames;
@@ -60,6 +61,14 @@ torch::Tensor shifted(const torch::Tensor& images, int64_t max_shift, at::Genera
                          .index_select(1, (columns + accessor[i][1]).clamp(0, width - 1)));
   }
   return torch::stack(frames);
+}
+
+// One camera's frames, and its previous frames where there are any, moved by the same
+// offsets: one (dy, dx) per sample.
+void shift_camera(torch::Tensor& images, torch::Tensor& previous, int64_t max_shift, at::Generator& generator) {
+  const auto offsets = torch::randint(-max_shift, max_shift + 1, {images.size(0), 2}, generator, torch::kLong);
+  images = shifted(images, offsets);
+  if (previous.defined()) previous = shifted(previous, offsets);
 }
 
 // The frames of one camera as (N, H, W, 3) uint8.
@@ -87,8 +96,8 @@ ObservationTensors with_shifted_frames(const ObservationTensors& observations, i
                                        at::Generator& generator) {
   if (max_shift == 0 || !observations.images.defined()) return observations;
   ObservationTensors out = observations;
-  out.images = shifted(observations.images, max_shift, generator);
-  if (observations.wrist_images.defined()) out.wrist_images = shifted(observations.wrist_images, max_shift, generator);
+  shift_camera(out.images, out.previous_images, max_shift, generator);
+  if (out.wrist_images.defined()) shift_camera(out.wrist_images, out.previous_wrist_images, max_shift, generator);
   return out;
 }
 
@@ -172,7 +181,8 @@ SampleSet build_samples(const Dataset& data, const SampleOptions& options, std::
   if (options.perturbed_copies < 0 || options.perturb_position < 0 || options.perturb_yaw < 0) {
     throw std::invalid_argument("perturbed copies and their ranges must not be negative");
   }
-  std::vector<const Observation*> observations;
+  if (options.previous_frame_offset < 0) throw std::invalid_argument("the previous frame's offset must not be negative");
+  std::vector<const Observation*> observations, previous;  // previous: whose frames precede each sample's
   std::deque<Observation> perturbed;  // stable addresses for `observations`
   std::vector<float> values;
   const auto push_waypoint = [&](Vec3 position, Vec3 rotation, double gripper, const PoseShift& shift) {
@@ -183,8 +193,10 @@ SampleSet build_samples(const Dataset& data, const SampleOptions& options, std::
   };
   std::uniform_real_distribution<double> beta(-options.jitter_delta, options.jitter_delta);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const auto back = static_cast<std::size_t>(options.previous_frame_offset);
   const auto push_sample = [&](const Demo& demo, std::size_t t, const Observation& observation, const PoseShift& shift) {
     observations.push_back(&observation);
+    previous.push_back(&demo.observations[t >= back ? t - back : 0]);
     if (options.start_at_observed_pose) {
       const Pose& ee = observation.proprio.end_effector;
       push_waypoint(ee.position, ee.rotation, observation.proprio.gripper, {});
@@ -219,6 +231,12 @@ SampleSet build_samples(const Dataset& data, const SampleOptions& options, std::
   SampleSet out;
   try {
     out.observations = observation_tensors(observations, options.with_images, options.with_wrist_images);
+    if (back > 0 && options.with_images) {
+      out.observations.previous_images = frames_of(previous, &Observation::rgb, "rgb frame");
+      if (options.with_wrist_images) {
+        out.observations.previous_wrist_images = frames_of(previous, &Observation::wrist_rgb, "wrist camera frame");
+      }
+    }
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(std::string("demonstrations: ") + e.what());
   }

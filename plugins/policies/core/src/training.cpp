@@ -58,7 +58,11 @@ SampleSet samples_of(const Dataset& data, const Config& config, bool start_at_ob
                           .start_at_observed_pose = start_at_observed_pose,
                           .perturbed_copies = augmented ? static_cast<int>(config.integer("train.perturbed_copies")) : 0,
                           .perturb_position = config.real("train.perturb_position"),
-                          .perturb_yaw = config.real("train.perturb_yaw")},
+                          .perturb_yaw = config.real("train.perturb_yaw"),
+                          // The previous act() call of a policy was execute_steps control steps ago.
+                          .previous_frame_offset = rgb && config.integer("encoder.frame_history") == 2
+                                                       ? static_cast<int>(config.integer("execute_steps"))
+                                                       : 0},
                          rng);
   } catch (const std::invalid_argument& e) {
     if (rgb) throw ConfigError("observation", std::string("rgb observations need frames in every demo: ") + e.what());
@@ -111,6 +115,9 @@ void add_common_keys(ConfigSchema& schema, int64_t default_steps, int64_t defaul
   schema.integer("encoder.image_channels", ImageEncoderOptions{}.channels, 8.0, 256.0,
                  "channels of the CNN's first convolution; the later ones have twice as many, the grid's last four "
                  "times (rgb only; a multiple of 8 with encoder.image_norm=group)");
+  schema.integer("encoder.frame_history", 1, 1.0, 2.0,
+                 "frames per camera the encoder sees: the current one, or also the one of the policy's previous call, "
+                 "execute_steps control steps earlier (the first frame at an episode's start) (rgb only)");
   schema.real("train.ema_decay", 0.999, 0.0, 0.99999,
               "decay of the exponential moving average of the weights the checkpoint keeps (0: the last step's)");
   schema.integer("train.threads", 2, 1.0, 256.0, "CPU threads for libtorch (training and inference)");
@@ -142,6 +149,9 @@ void check_common_keys(const Config& config) {
     if (config.integer("encoder.image_channels") != ImageEncoderOptions{}.channels) {
       refuse("encoder.image_channels", std::to_string(config.integer("encoder.image_channels")));
     }
+    if (config.integer("encoder.frame_history") != 1) {
+      refuse("encoder.frame_history", std::to_string(config.integer("encoder.frame_history")));
+    }
   } else if (config.string("encoder.image_norm") == "group" &&
              config.integer("encoder.image_channels") % kImageNormGroups != 0) {
     const std::string groups = std::to_string(kImageNormGroups);
@@ -160,7 +170,13 @@ ImageEncoderOptions image_encoder_options(const Config& config) {
           .group_norm = config.string("encoder.image_norm") == "group",
           .keypoints = config.integer("encoder.keypoints"),
           .channels = config.integer("encoder.image_channels"),
-          .wrist_camera = config.boolean("encoder.wrist_camera")};
+          .wrist_camera = config.boolean("encoder.wrist_camera"),
+          .frame_history = config.integer("encoder.frame_history")};
+}
+
+EpisodeObservations episode_observations(const Config& config) {
+  const bool rgb = config.string("observation") == "rgb";
+  return {rgb, reads_wrist_camera(config), rgb && config.integer("encoder.frame_history") == 2};
 }
 
 double learning_rate_factor(int64_t step, int64_t steps, int64_t warmup, double floor) {

@@ -332,6 +332,60 @@ TEST(Samples, ShiftedFramesMoveWithinTheLimitRepeatTheBorderAndLeaveTheRest) {
   EXPECT_TRUE(torch::equal(with_shifted_frames(o, 2, again).images, shifted.images));
 }
 
+TEST(Samples, APreviousFrameMovesWithItsCurrentFrameAndTheDrawsStayTheSame) {
+  ObservationTensors o = observations_with_numbered_pixels(16);
+  const ObservationTensors one_frame = o;
+  o.previous_images = o.images.clone();
+  o.wrist_images = o.images.flip({1});
+  o.previous_wrist_images = o.wrist_images.clone();
+  auto generator = at::detail::createCPUGenerator(5), alone = at::detail::createCPUGenerator(5);
+  const ObservationTensors shifted = with_shifted_frames(o, 2, generator);
+  EXPECT_TRUE(torch::equal(shifted.previous_images, shifted.images));
+  EXPECT_TRUE(torch::equal(shifted.previous_wrist_images, shifted.wrist_images));
+  // The scene camera's offsets are those drawn without previous frames, the wrist
+  // camera's come after them.
+  EXPECT_TRUE(torch::equal(shifted.images, with_shifted_frames(one_frame, 2, alone).images));
+  EXPECT_FALSE(torch::equal(shifted.wrist_images, o.wrist_images));
+}
+
+// A demo of `steps` steps whose frames are filled with their step number.
+Dataset numbered_frames_demo(int steps) {
+  Demo demo;
+  demo.task = "put_spoon";
+  for (int i = 0; i < steps; ++i) {
+    Observation o;
+    o.proprio.end_effector = {{0.01 * i, 0.0, 0.2}, {0.0, 0.5, 0.0}};
+    o.objects = {{"spoon", {{0.3, 0.2, 0.05}, {0.0, 0.0, 0.0}}}};
+    o.instruction = "put the spoon on the towel";
+    o.rgb = {4, 4, std::vector<std::uint8_t>(4 * 4 * 3, static_cast<std::uint8_t>(i))};
+    o.wrist_rgb = {4, 4, std::vector<std::uint8_t>(4 * 4 * 3, static_cast<std::uint8_t>(100 + i))};
+    demo.observations.push_back(o);
+    demo.actions.push_back({{0.01 * (i + 1), 0.0, 0.2}, {0.0, 0.5, 0.0}, 1.0});
+  }
+  return {"key", {demo}};
+}
+
+TEST(Samples, PreviousFramesAreThoseOfTheStepOneReplanningEarlierAndOfStepZeroBeforeIt) {
+  std::mt19937_64 rng(1);
+  const SampleSet samples = build_samples(
+      numbered_frames_demo(7), {.horizon = 2, .with_images = true, .with_wrist_images = true, .previous_frame_offset = 3},
+      rng);
+  ASSERT_TRUE(samples.observations.previous_images.defined());
+  ASSERT_EQ(samples.observations.previous_images.sizes(), samples.observations.images.sizes());
+  for (int t = 0; t < 7; ++t) {
+    const int earlier = std::max(t - 3, 0);
+    EXPECT_EQ(samples.observations.images[t].flatten()[0].item<int>(), t);
+    EXPECT_EQ(samples.observations.previous_images[t].flatten()[0].item<int>(), earlier) << "step " << t;
+    EXPECT_EQ(samples.observations.previous_wrist_images[t].flatten()[0].item<int>(), 100 + earlier) << "step " << t;
+  }
+  const auto rows = samples.observations.rows(torch::tensor({5, 1}, torch::kLong));
+  EXPECT_EQ(rows.previous_images[0].flatten()[0].item<int>(), 2);
+  EXPECT_EQ(rows.previous_images[1].flatten()[0].item<int>(), 0);
+  const SampleSet one_frame = build_samples(numbered_frames_demo(7), {.horizon = 2, .with_images = true}, rng);
+  EXPECT_FALSE(one_frame.observations.previous_images.defined());
+  EXPECT_FALSE(one_frame.observations.previous_wrist_images.defined());
+}
+
 TEST(Samples, ZeroShiftKeepsTheFramesAndDrawsNothing) {
   const ObservationTensors o = observations_with_numbered_pixels(4);
   auto used = at::detail::createCPUGenerator(9), fresh = at::detail::createCPUGenerator(9);

@@ -82,5 +82,25 @@ TEST(ImageEncoder, WithGroupNormAFramesTokensDoNotDependOnTheRestOfTheBatch) {
   }
 }
 
+TEST(ImageEncoder, TwoFramesKeepTheTokensOfOneAndEachTokenReadsBoth) {
+  torch::manual_seed(3);
+  const auto pixels = torch::rand({2, 3, 32, 32}) - 0.5, earlier = torch::rand({2, 3, 32, 32}) - 0.5;
+  for (const ImagePooling pooling : {ImagePooling::grid, ImagePooling::keypoints}) {
+    ImageEncoder one(24, ImageEncoderOptions{.pooling = pooling, .group_norm = true, .keypoints = 6, .channels = 8});
+    ImageEncoder two(24, ImageEncoderOptions{
+                             .pooling = pooling, .group_norm = true, .keypoints = 6, .channels = 8, .frame_history = 2});
+    const auto tokens = two->forward(pixels, earlier);
+    EXPECT_EQ(tokens.sizes(), one->forward(pixels).sizes());
+    // The previous frame changes the tokens, and a sample's tokens read only its own frames.
+    EXPECT_FALSE(torch::allclose(tokens, two->forward(pixels, pixels)));
+    EXPECT_TRUE(torch::allclose(tokens.narrow(0, 1, 1), two->forward(pixels.narrow(0, 1, 1), earlier.narrow(0, 1, 1)),
+                                1e-5, 1e-6));
+    // Swapping the frames is not the same picture: the two halves of a token are told apart.
+    EXPECT_FALSE(torch::allclose(tokens, two->forward(earlier, pixels)));
+    EXPECT_THROW(two->forward(pixels), c10::Error);
+    EXPECT_THROW(one->forward(pixels, earlier), c10::Error);
+  }
+}
+
 }  // namespace
 }  // namespace gambench::policy_core

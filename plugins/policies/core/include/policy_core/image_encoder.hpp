@@ -3,7 +3,10 @@
 // region looks like), or spatial-softmax keypoints (where each learned feature is: the
 // expected image position of a softmax over one feature map), which keeps the object
 // positions a manipulation policy needs. GroupNorm between the convolutions is an
-// option; it does not depend on the batch, so training and inference agree.
+// option; it does not depend on the batch, so training and inference agree. With a
+// history of two frames, both go through the same CNN and each token carries the
+// feature (or keypoint) of both side by side: where a thing is and where it was, at the
+// token count of one frame.
 #pragma once
 
 #include <torch/torch.h>
@@ -21,6 +24,7 @@ struct ImageEncoderOptions {
   int64_t keypoints = 32;  // with ImagePooling::keypoints: tokens, one per keypoint
   int64_t channels = 32;   // the first convolution's; the next ones have twice as many
   bool wrist_camera = false;  // also the gripper camera's frame, through a CNN of its own
+  int64_t frame_history = 1;  // frames per camera: the current one, or also the previous one (2)
 };
 
 // features (B, K, H, W) -> (B, K, 2): each map's expected (x, y) under a softmax over
@@ -31,7 +35,9 @@ torch::Tensor spatial_soft_argmax(const torch::Tensor& features, const torch::Te
 struct ImageEncoderImpl : torch::nn::Module {
   ImageEncoderImpl(int64_t width, const ImageEncoderOptions& options);
   // pixels (B, 3, H, W) in [-0.5, 0.5] -> (B, tokens(), width), before kind embeddings.
-  torch::Tensor forward(const torch::Tensor& pixels);
+  // `previous` holds the earlier frames, of the same shape, exactly when
+  // options.frame_history is 2.
+  torch::Tensor forward(const torch::Tensor& pixels, const torch::Tensor& previous = {});
   int64_t tokens() const;
 
   ImageEncoderOptions options;

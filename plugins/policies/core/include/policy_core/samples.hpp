@@ -43,6 +43,9 @@ struct ObservationTensors {
   torch::Tensor instruction;  // (N, 12) int64
   torch::Tensor images;       // (N, H, W, 3) uint8; undefined in state mode
   torch::Tensor wrist_images; // (N, H, W, 3) uint8 of the gripper camera; undefined without it
+  // With a history of two frames: each camera's frames of the policy's previous call,
+  // shaped as the current ones; undefined otherwise.
+  torch::Tensor previous_images, previous_wrist_images;
 
   int64_t size() const { return proprio.size(0); }
   ObservationTensors rows(const torch::Tensor& index) const;
@@ -51,8 +54,9 @@ struct ObservationTensors {
 // Every frame moved by its own whole-pixel offset of up to `max_shift` in x and in y,
 // the border repeated into the gap (the random-shift augmentation of image policies
 // trained on few demos); the wrist camera's frames get offsets of their own, drawn
-// after the scene camera's. Only the frames change; offsets come from `generator`, and
-// none is drawn when max_shift is 0 or there are no frames.
+// after the scene camera's. A previous frame moves with its current one: the camera is
+// the same, only time differs. Only the frames change; offsets come from `generator`,
+// and none is drawn when max_shift is 0 or there are no frames.
 ObservationTensors with_shifted_frames(const ObservationTensors& observations, int64_t max_shift,
                                        at::Generator& generator);
 
@@ -86,6 +90,10 @@ struct SampleOptions {
   int perturbed_copies = 0;
   double perturb_position = 0;
   double perturb_yaw = 0;
+  // > 0 (with frames): each sample also carries the frames of the step this many steps
+  // earlier in its demo, or of step 0 near the start; what a policy that replans every
+  // that many steps saw at its previous call, and at an episode's first call.
+  int previous_frame_offset = 0;
 };
 
 inline constexpr int kPerturbationBlendSteps = 5;

@@ -10,6 +10,7 @@
 #include <torch/torch.h>
 
 #include "policy_core/checkpoint.hpp"
+#include "policy_core/episode_observations.hpp"
 #include "policy_core/image_encoder.hpp"
 #include "policy_core/samples.hpp"
 
@@ -26,8 +27,12 @@ void check_common_keys(const Config& config);
 // observation=rgb with encoder.wrist_camera: the policy also reads Observation::wrist_rgb.
 bool reads_wrist_camera(const Config& config);
 
-// encoder.image_pooling, encoder.image_norm and encoder.keypoints as the CNN's options.
+// encoder.image_pooling, image_norm, keypoints, image_channels, wrist_camera and
+// frame_history as the CNN's options.
 ImageEncoderOptions image_encoder_options(const Config& config);
+
+// What act() reads for the config's observation mode, cameras and frame history.
+EpisodeObservations episode_observations(const Config& config);
 
 // The start of every policy's train(): the rules across keys checked, torch's thread
 // count and global seed set from the config. Returns train.seed.
