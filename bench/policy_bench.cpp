@@ -137,7 +137,8 @@ BENCHMARK_CAPTURE(BM_EvaluationEpisodes, regression_state, "regression")->Iterat
 BENCHMARK_CAPTURE(BM_TrainSamplesPerSecond, gam_state, "gam", "state")->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_TrainSamplesPerSecond, gam_rgb, "gam", "rgb")->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
 // The image encoder of the rgb pilot's candidate default, then the levers on its cost:
-// the wrist camera's second CNN, smaller frames, a narrower CNN, two threads.
+// the wrist camera's second CNN, smaller frames, a narrower CNN, a second frame per
+// camera, two threads.
 const std::vector<std::string> kKeypointEncoder{"encoder.image_pooling=keypoints", "encoder.image_norm=group"};
 std::vector<std::string> with(std::vector<std::string> base, const std::vector<std::string>& more) {
   base.insert(base.end(), more.begin(), more.end());
@@ -153,6 +154,10 @@ BENCHMARK_CAPTURE(BM_TrainSamplesPerSecond, gam_rgb_keypoints_groupnorm_wrist_64
     ->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_TrainSamplesPerSecond, gam_rgb_keypoints_groupnorm_wrist_64px_16channels, "gam", "rgb", 64,
                   with(kKeypointEncoder, {"encoder.wrist_camera=true", "encoder.image_channels=16"}))
+    ->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_TrainSamplesPerSecond, gam_rgb_keypoints_groupnorm_wrist_64px_16channels_2frames, "gam", "rgb", 64,
+                  with(kKeypointEncoder,
+                       {"encoder.wrist_camera=true", "encoder.image_channels=16", "encoder.frame_history=2"}))
     ->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_TrainSamplesPerSecond, gam_rgb_keypoints_groupnorm_wrist_64px_2threads, "gam", "rgb", 64,
                   with(kKeypointEncoder, {"encoder.wrist_camera=true", "train.threads=2"}))
