@@ -155,6 +155,7 @@ class RegressionPolicy final : public Policy {
   ActionChunk act(const Observation& observation) override {
     if (!model_) throw std::runtime_error("regression: act() before train() or load()");
     torch::NoGradGuard no_grad;
+    if (image_size_ > 0) check_frame_sizes("regression", observation, image_size_, observes_wrist_camera());
     const auto normalised = model_->forward(observed_.next(observation));
     const auto continuous = chunks_.invert(normalised.view({config_.integer("horizon"), kContinuousWaypointDims}));
     auto chunk = from_continuous_waypoints(continuous.to(torch::kFloat64).unsqueeze(0));

@@ -368,6 +368,21 @@ TEST_F(GamPolicies, RgbPoliciesTrainOnFramesAndAskForThem) {
   }
 }
 
+TEST_F(GamPolicies, FramesOfAnotherSizeThanTheTrainingFramesAreRefusedNamingBothSizes) {
+  for (const std::string name : {"gam", "regression"}) {
+    const auto policy = trained(name, {"observation=rgb"});
+    Observation smaller = data_.demos[0].observations[1];
+    smaller.rgb = {16, 16, std::vector<std::uint8_t>(16 * 16 * 3, 0)};
+    policy->reset({"stack_block", "", 0, data_.demos[0].control_hz, 60});
+    try {
+      policy->act(smaller);
+      ADD_FAILURE() << name << ": a 16x16 frame was taken";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_EQ(std::string(e.what()), name + " was trained on 32x32 scene camera frames, the observation has 16x16");
+    }
+  }
+}
+
 TEST_F(GamPolicies, ImageShiftChangesWhatRgbPoliciesLearnAndIsRefusedWithoutFrames) {
   const auto plain = trained("gam", {"observation=rgb"});
   const auto shifted = trained("gam", {"observation=rgb", "train.image_shift=3"});

@@ -90,19 +90,6 @@ Shapes shapes_of(const torch::Tensor& chunks, bool use_saf, const SafOptions& op
           frame_to_zpose(result.frame).to(torch::kFloat32)};
 }
 
-// Frames of another size than the training frames would be encoded without complaint
-// by the pooling layers, and mean nothing to the weights.
-void check_frame_sizes(const std::string& policy, const Observation& observation, int64_t image_size, bool wrist) {
-  auto check = [&](const Image& image, const char* camera) {
-    if (image.width == image_size && image.height == image_size) return;
-    throw std::invalid_argument(policy + " was trained on " + std::to_string(image_size) + "x" +
-                                std::to_string(image_size) + " " + camera + " frames, the observation has " +
-                                std::to_string(image.width) + "x" + std::to_string(image.height));
-  };
-  check(observation.rgb, "scene camera");
-  if (wrist) check(observation.wrist_rgb, "wrist camera");
-}
-
 }  // namespace
 
 GamPolicy::GamPolicy(GamVariant variant) : variant_(std::move(variant)) {}

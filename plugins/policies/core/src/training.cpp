@@ -174,6 +174,17 @@ ImageEncoderOptions image_encoder_options(const Config& config) {
           .frame_history = config.integer("encoder.frame_history")};
 }
 
+void check_frame_sizes(const std::string& policy, const Observation& observation, int64_t image_size, bool wrist) {
+  auto check = [&](const Image& image, const char* camera) {
+    if (image.width == image_size && image.height == image_size) return;
+    throw std::invalid_argument(policy + " was trained on " + std::to_string(image_size) + "x" +
+                                std::to_string(image_size) + " " + camera + " frames, the observation has " +
+                                std::to_string(image.width) + "x" + std::to_string(image.height));
+  };
+  check(observation.rgb, "scene camera");
+  if (wrist) check(observation.wrist_rgb, "wrist camera");
+}
+
 EpisodeObservations episode_observations(const Config& config) {
   const bool rgb = config.string("observation") == "rgb";
   return {rgb, reads_wrist_camera(config), rgb && config.integer("encoder.frame_history") == 2};

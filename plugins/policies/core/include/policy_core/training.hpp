@@ -31,6 +31,11 @@ bool reads_wrist_camera(const Config& config);
 // frame_history as the CNN's options.
 ImageEncoderOptions image_encoder_options(const Config& config);
 
+// Frames of another size than the training frames would be encoded without complaint
+// by the pooling layers, and mean nothing to the weights: refused naming the policy,
+// the camera and both sizes.
+void check_frame_sizes(const std::string& policy, const Observation& observation, int64_t image_size, bool wrist);
+
 // What act() reads for the config's observation mode, cameras and frame history.
 EpisodeObservations episode_observations(const Config& config);
 
