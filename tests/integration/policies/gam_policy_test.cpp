@@ -89,6 +89,19 @@ class GamPolicies : public ::testing::Test {
     policy.reset({"stack_block", data_.demos[0].instruction, episode_seed, data_.demos[0].control_hz, 60});
     return policy.act(data_.demos[0].observations[2]);
   }
+  // Training `policy` with `settings` throws a ConfigError naming `key`, with `message`.
+  static void expect_refused(const std::string& policy, const std::vector<std::string>& settings,
+                             const std::string& key, const std::string& message) {
+    auto p = std::move(registry_.create_policy(policy)).value();
+    Silent progress;
+    try {
+      p->train(data_, config(policy, settings), progress);
+      ADD_FAILURE() << policy << ": expected a ConfigError for " << message;
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.key(), key) << policy;
+      EXPECT_EQ(std::string(e.what()), message) << policy;
+    }
+  }
   static PluginRegistry registry_;
   static Dataset data_;
 };
@@ -388,17 +401,9 @@ TEST_F(GamPolicies, ImageShiftChangesWhatRgbPoliciesLearnAndIsRefusedWithoutFram
   const auto shifted = trained("gam", {"observation=rgb", "train.image_shift=3"});
   EXPECT_NE(act(*plain, 0)[0].position, act(*shifted, 0)[0].position);
   for (const char* name : {"gam", "regression"}) {
-    auto policy = std::move(registry_.create_policy(name)).value();
-    Silent progress;
-    try {
-      policy->train(data_, config(name, {"train.steps=2", "train.image_shift=2"}), progress);
-      ADD_FAILURE() << name << ": expected a ConfigError";
-    } catch (const ConfigError& e) {
-      EXPECT_EQ(e.key(), "train.image_shift") << name;
-      EXPECT_EQ(std::string(e.what()), "train.image_shift (2) concerns frames, and observation=state has none; set "
-                                       "observation=rgb or leave train.image_shift at its default")
-          << name;
-    }
+    expect_refused(name, {"train.steps=2", "train.image_shift=2"}, "train.image_shift",
+                   "train.image_shift (2) concerns frames, and observation=state has none; set observation=rgb or "
+                   "leave train.image_shift at its default");
   }
 }
 
@@ -411,17 +416,9 @@ TEST_F(GamPolicies, KeypointGroupNormAndNarrowEncodersTrainSaveAndLoadForEveryRg
       EXPECT_NE(act(*grid, 0)[0].position, act(*policy, 0)[0].position) << name << " " << encoder;
       expect_same(act(*policy, 0), act(*saved_and_loaded(*policy, name, "encoder-" + name), 0));
     }
-    auto policy = std::move(registry_.create_policy(name)).value();
-    Silent progress;
-    try {
-      policy->train(data_, config(name, {"train.steps=2", "encoder.image_pooling=keypoints"}), progress);
-      ADD_FAILURE() << name << ": expected a ConfigError";
-    } catch (const ConfigError& e) {
-      EXPECT_EQ(e.key(), "encoder.image_pooling") << name;
-      EXPECT_EQ(std::string(e.what()), "encoder.image_pooling (keypoints) concerns frames, and observation=state has "
-                                       "none; set observation=rgb or leave encoder.image_pooling at its default")
-          << name;
-    }
+    expect_refused(name, {"train.steps=2", "encoder.image_pooling=keypoints"}, "encoder.image_pooling",
+                   "encoder.image_pooling (keypoints) concerns frames, and observation=state has none; set "
+                   "observation=rgb or leave encoder.image_pooling at its default");
   }
 }
 
@@ -436,15 +433,7 @@ TEST_F(GamPolicies, CnnWidthIsRefusedWithoutFramesAndWhenGroupNormCannotSplitIt)
     for (const auto& [overrides, message] : cases) {
       std::vector<std::string> settings{"train.steps=2"};
       settings.insert(settings.end(), overrides.begin(), overrides.end());
-      auto policy = std::move(registry_.create_policy(name)).value();
-      Silent progress;
-      try {
-        policy->train(data_, config(name, settings), progress);
-        ADD_FAILURE() << name << ": expected a ConfigError for " << message;
-      } catch (const ConfigError& e) {
-        EXPECT_EQ(e.key(), "encoder.image_channels") << name;
-        EXPECT_EQ(std::string(e.what()), message) << name;
-      }
+      expect_refused(name, settings, "encoder.image_channels", message);
     }
   }
 }
@@ -505,17 +494,9 @@ TEST_F(GamPolicies, TwoFrameHistoryReadsThePreviousCallsFramesAndIsRefusedWithou
     expect_same(seen_after_earlier, after(*two_frames, &earlier));
     const auto loaded = saved_and_loaded(*two_frames, name, "history-" + name);
     expect_same(seen_after_earlier, after(*loaded, &earlier));
-    auto policy = std::move(registry_.create_policy(name)).value();
-    Silent progress;
-    try {
-      policy->train(data_, config(name, {"train.steps=2", "encoder.frame_history=2"}), progress);
-      ADD_FAILURE() << name << ": expected a ConfigError";
-    } catch (const ConfigError& e) {
-      EXPECT_EQ(e.key(), "encoder.frame_history") << name;
-      EXPECT_EQ(std::string(e.what()), "encoder.frame_history (2) concerns frames, and observation=state has none; "
-                                       "set observation=rgb or leave encoder.frame_history at its default")
-          << name;
-    }
+    expect_refused(name, {"train.steps=2", "encoder.frame_history=2"}, "encoder.frame_history",
+                   "encoder.frame_history (2) concerns frames, and observation=state has none; set observation=rgb or "
+                   "leave encoder.frame_history at its default");
   }
 }
 
