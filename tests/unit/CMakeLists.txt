@@ -29,6 +29,7 @@ add_executable(policy_core_unit_tests
   policies/core/gam_models_test.cpp
   policies/core/held_out_test.cpp
   policies/core/image_encoder_test.cpp
+  policies/core/object_probe_test.cpp
   policies/core/training_test.cpp)
 target_link_libraries(policy_core_unit_tests PRIVATE gambench_policy_core GTest::gtest_main)
 gambench_reuse_torch_pch(policy_core_unit_tests)

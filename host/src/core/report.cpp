@@ -1,6 +1,8 @@
 #include "core/report.hpp"
 
 #include <algorithm>
+#include <array>
+#include <iterator>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -31,6 +33,23 @@ struct Counts {
 // The same episode in two rows: training seed, column, noise seed and grid index.
 using EpisodeKey = std::tuple<std::int64_t, std::size_t, std::uint64_t, std::uint64_t>;
 
+// Training metrics of a policy on its held-out demos (and on its training samples,
+// for comparison), shown per row as the mean over its cells; a length in metres is
+// shown in cm.
+struct HeldOutMetric {
+  const char* name;
+  const char* header;
+  double scale;
+  int decimals;
+};
+constexpr HeldOutMetric kHeldOutMetrics[] = {
+    {"heldout_position_error", "action position error, cm", 100.0, 1},
+    {"heldout_token_accuracy", "token accuracy", 1.0, 3},
+    {"token_accuracy_greedy", "token accuracy, training samples", 1.0, 3},
+    {"heldout_object_position_error", "object probe error, cm", 100.0, 1},
+};
+constexpr std::size_t kHeldOutMetricCount = std::size(kHeldOutMetrics);
+
 struct Row {
   std::string id, label;
   std::string reference;  // the row it is tested against; empty for none
@@ -38,7 +57,26 @@ struct Row {
   std::map<EpisodeKey, bool> success;
   double train_seconds = 0, eval_seconds = 0;
   int cells = 0;
+  // Per kHeldOutMetrics entry: the sum over the cells that report it, and how many do.
+  std::array<std::pair<double, int>, kHeldOutMetricCount> held_out{};
 };
+
+// The held-out metrics table; no rows where no cell reports any of them.
+TextTable held_out_table(const std::vector<Row>& rows) {
+  TextTable table;
+  table.header = {"Variant", "cells"};
+  for (const auto& metric : kHeldOutMetrics) table.header.push_back(metric.header);
+  for (const auto& row : rows) {
+    if (std::none_of(row.held_out.begin(), row.held_out.end(), [](const auto& m) { return m.second > 0; })) continue;
+    std::vector<std::string> line{row.label, std::to_string(row.cells)};
+    for (std::size_t i = 0; i < kHeldOutMetricCount; ++i) {
+      const auto& [sum, cells] = row.held_out[i];
+      line.push_back(cells ? format_fixed(kHeldOutMetrics[i].scale * sum / cells, kHeldOutMetrics[i].decimals) : "-");
+    }
+    table.rows.push_back(line);
+  }
+  return table;
+}
 
 // Success (or grasp) table: the best row of a column is bold only where its Wilson
 // interval lies wholly above the runner-up's.
@@ -185,7 +223,7 @@ ReportSummary write_report(const fs::path& results_dir, const std::string& comma
     const std::string reference = r.contains("reference") ? r.at("reference").get<std::string>()
                                   : id == default_reference ? ""
                                                             : default_reference;
-    rows.push_back({id, r.at("label"), reference, std::vector<Counts>(columns.size()), {}, 0, 0, 0});
+    rows.push_back({id, r.at("label"), reference, std::vector<Counts>(columns.size()), {}, 0, 0, 0, {}});
   }
   std::string episodes_text;
   std::vector<std::string> missing;
@@ -210,6 +248,12 @@ ReportSummary write_report(const fs::path& results_dir, const std::string& comma
     ++row.cells;
     row.train_seconds += data.at("train").value("train_wall_seconds", 0.0);
     row.eval_seconds += data.value("evaluation_seconds", 0.0);
+    const json metrics = data.at("train").value("metrics", json::object());
+    for (std::size_t i = 0; i < kHeldOutMetricCount; ++i) {
+      if (!metrics.contains(kHeldOutMetrics[i].name)) continue;
+      row.held_out[i].first += metrics.at(kHeldOutMetrics[i].name).get<double>();
+      ++row.held_out[i].second;
+    }
     cell_summaries.push_back({{"cell", name}, {"file", cell.at("file")}, {"train", data.at("train")},
                               {"evaluation_seconds", data.value("evaluation_seconds", 0.0)},
                               {"context", result.at("context")}});
@@ -308,6 +352,16 @@ ReportSummary write_report(const fs::path& results_dir, const std::string& comma
         "keys). Same episodes (training seed, grid index, noise seed) in both rows; in brackets the discordant "
         "pairs (solved by this row only / by the reference only).\n\n"
      << render_markdown(mcnemar) << "\n";
+  const TextTable held_out = held_out_table(rows);
+  if (!held_out.rows.empty()) {
+    md << "## Held-out demos\n\n"
+       << "Training metrics, the mean over a row's cells, on the demos held out of training: the policy run open "
+          "loop (its executed positions against the demo's), GAM's greedy schema codes against the tokenizer's "
+          "(beside the same on its training samples: a gap is memorising), and, for rows trained with "
+          "`loss.object_probe`, the distance between the objects' positions the probe reads off the frames and the "
+          "recorded ones. `-` where a row's policy reports none.\n\n"
+       << render_markdown(held_out) << "\n";
+  }
   md << "## Wall time\n\n" << render_markdown(timing) << "\n";
   if (!missing.empty()) {
     md << "**Missing cells** (not finished or failed; see the run's log):";

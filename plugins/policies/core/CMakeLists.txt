@@ -16,6 +16,7 @@ add_library(gambench_policy_core STATIC
   src/gam_policy.cpp
   src/held_out.cpp
   src/image_encoder.cpp
+  src/object_probe.cpp
   src/observation_encoder.cpp
   src/planner.cpp
   src/rotation.cpp

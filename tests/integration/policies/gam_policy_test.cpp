@@ -102,6 +102,16 @@ class GamPolicies : public ::testing::Test {
       EXPECT_EQ(std::string(e.what()), message) << policy;
     }
   }
+  // data_ and one more demo, marked held out.
+  static Dataset with_a_held_out_demo() {
+    auto task = make_task(registry_, "stack_block", {"image_size=32"});
+    Dataset with_held_out = data_;
+    Demo extra;
+    run_expert_episode(*task, task->random_episode(2), 2, &extra);
+    extra.held_out = true;
+    with_held_out.demos.push_back(extra);
+    return with_held_out;
+  }
   static PluginRegistry registry_;
   static Dataset data_;
 };
@@ -501,12 +511,7 @@ TEST_F(GamPolicies, TwoFrameHistoryReadsThePreviousCallsFramesAndIsRefusedWithou
 }
 
 TEST_F(GamPolicies, HeldOutDemosAreMeasuredOpenLoopAndLeaveTrainingAsItWas) {
-  auto task = make_task(registry_, "stack_block", {"image_size=32"});
-  Dataset with_held_out = data_;
-  Demo extra;
-  run_expert_episode(*task, task->random_episode(2), 2, &extra);
-  extra.held_out = true;
-  with_held_out.demos.push_back(extra);
+  const Dataset with_held_out = with_a_held_out_demo();
   for (const std::string name : {"gam", "regression"}) {
     const std::vector<std::string> overrides = name == "regression" ? kTinyRegression : kTiny;
     Silent progress;
@@ -527,6 +532,32 @@ TEST_F(GamPolicies, HeldOutDemosAreMeasuredOpenLoopAndLeaveTrainingAsItWas) {
     }
     // The held-out demo reaches neither the samples nor the weights.
     expect_same(act(*plain, 5), act(*measured, 5));
+  }
+}
+
+TEST_F(GamPolicies, TheObjectProbeTrainsFromFramesReportsItsHeldOutErrorAndItsCheckpointActsAsTrained) {
+  const Dataset with_held_out = with_a_held_out_demo();
+  for (const std::string name : {"gam", "regression"}) {
+    std::vector<std::string> overrides = name == "regression" ? kTinyRegression : kTiny;
+    overrides.insert(overrides.end(), {"observation=rgb", "encoder.image_pooling=keypoints", "encoder.keypoints=8"});
+    if (name == "gam") overrides.push_back("inference.noise_scale=0");
+    Silent progress;
+    auto plain = std::move(registry_.create_policy(name)).value();
+    const TrainSummary without = plain->train(with_held_out, config(name, overrides), progress);
+    for (const auto& m : without.metrics) EXPECT_EQ(m.name.find("object"), std::string::npos) << name << " " << m.name;
+    overrides.push_back("loss.object_probe=1");
+    auto probed = std::move(registry_.create_policy(name)).value();
+    const TrainSummary with = probed->train(with_held_out, config(name, overrides), progress);
+    EXPECT_GT(metric(with, "object_probe_mse"), 0.0) << name;
+    const double error = metric(with, "heldout_object_position_error");
+    EXPECT_GT(error, 0.0) << name;
+    EXPECT_LT(error, 1.0) << name << ": metres on a table";
+    // The probe shapes the encoder's weights, and is left out of the checkpoint.
+    EXPECT_NE(act(*plain, 0)[0].position, act(*probed, 0)[0].position) << name;
+    expect_same(act(*probed, 0), act(*saved_and_loaded(*probed, name, "probe-" + name), 0));
+    expect_refused(name, {"train.steps=2", "loss.object_probe=1"}, "loss.object_probe",
+                   "loss.object_probe (1) concerns frames, and observation=state has none; set observation=rgb or "
+                   "leave loss.object_probe at its default");
   }
 }
 

@@ -151,6 +151,31 @@ TEST_F(Report, ARowNamingItsOwnReferenceIsPairedWithThatRow) {
   EXPECT_TRUE(report.at("data").at("counts").at(0).at("mcnemar").is_null());
 }
 
+TEST_F(Report, HeldOutMetricsAreTheMeanOverARowsCellsInCentimetres) {
+  json e = experiment(false);
+  e["cells"].push_back({{"variant", "ref"}, {"training_seed", 1}, {"cell_key", "k3"}, {"file", "cells/ref1.json"}});
+  write("experiment.json", e);
+  json ref0 = cell("ref", 12, 24), ref1 = cell("ref", 12, 24);
+  ref0["data"]["train"]["metrics"] = {{"heldout_position_error", 0.030}, {"heldout_token_accuracy", 0.1},
+                                      {"heldout_object_position_error", 0.02}};
+  ref1["data"]["train"]["metrics"] = {{"heldout_position_error", 0.050}, {"heldout_token_accuracy", 0.2}};
+  write("cells/ref.json", ref0);
+  write("cells/ref1.json", ref1);
+  write("cells/weak.json", cell("weak", 10, 24));
+  const ReportSummary summary = write_report(dir_, "test");
+  EXPECT_NE(summary.markdown.find("## Held-out demos"), std::string::npos) << summary.markdown;
+  // 3 and 5 cm, 0.1 and 0.2; the probe's error is one cell's; the weak row has none.
+  EXPECT_NE(summary.markdown.find("| Reference | 2 | 4.0 | 0.150 | - | 2.0 |"), std::string::npos) << summary.markdown;
+  EXPECT_EQ(summary.markdown.find("| Weak | 1 | -"), std::string::npos) << summary.markdown;
+}
+
+TEST_F(Report, WithoutHeldOutMetricsThereIsNoHeldOutSection) {
+  write("experiment.json", experiment(false));
+  write("cells/ref.json", cell("ref", 12, 24));
+  write("cells/weak.json", cell("weak", 10, 24));
+  EXPECT_EQ(write_report(dir_, "test").markdown.find("Held-out"), std::string::npos);
+}
+
 TEST_F(Report, MissingExperimentFileIsNamed) {
   try {
     write_report(dir_, "test");

@@ -3,10 +3,11 @@
 #include <filesystem>
 
 #include "policy_core/alp.hpp"
-#include "policy_core/held_out.hpp"
 #include "policy_core/anchor.hpp"
 #include "policy_core/chunk_frame.hpp"
 #include "policy_core/executor.hpp"
+#include "policy_core/held_out.hpp"
+#include "policy_core/object_probe.hpp"
 #include "policy_core/planner.hpp"
 #include "policy_core/saf.hpp"
 #include "policy_core/samples.hpp"
@@ -171,8 +172,13 @@ TrainSummary GamPolicy::train(const Dataset& data, const Config& config, Progres
   // What the executor's flow generates: the shape, then z_pose where it is drawn there.
   const auto flow_all = model->zpose_in_flow() ? torch::cat({x1_all, z_pose_all.unsqueeze(1)}, 1) : x1_all;
 
-  // Stage 2: planner and executor, jointly.
-  torch::optim::AdamW optimizer({torch::optim::OptimizerParamGroup(model->planner->parameters()),
+  // Stage 2: planner and executor, jointly; the object probe learns with the planner.
+  ObservationEncoderImpl& encoder = *model->planner->encoder;
+  ObjectSupervision object_supervision(config.real("loss.object_probe"), encoder, config.integer("model.width"),
+                                       samples.observations.objects.size(1));
+  auto planner_parameters = model->planner->parameters();
+  for (const auto& parameter : object_supervision.parameters()) planner_parameters.push_back(parameter);
+  torch::optim::AdamW optimizer({torch::optim::OptimizerParamGroup(planner_parameters),
                                  torch::optim::OptimizerParamGroup(model->executor->parameters())},
                                 torch::optim::AdamWOptions(config.real("train.trunk_learning_rate"))
                                     .betas({0.9, 0.95})
@@ -202,7 +208,7 @@ TrainSummary GamPolicy::train(const Dataset& data, const Config& config, Progres
         with_shifted_frames(samples.observations.rows(index), image_shift, generator);
     // One encoding serves both planner passes: the CNN is most of an rgb step.
     clock.start("planner");
-    const auto context = model->planner->encoder->forward(observations);
+    const auto context = encoder.forward(observations);
     auto given_codes = codes;
     if (planned_code_rate > 0) {
       // Only the sampled rows need the planner's own codes (rows are independent: no
@@ -229,7 +235,7 @@ TrainSummary GamPolicy::train(const Dataset& data, const Config& config, Progres
     }
     auto reg = torch::mse_loss(plan.z_time, z_time_all.index_select(0, index));
     if (variant_.saf) reg = reg + torch::mse_loss(plan.z_pose, z_pose_all.index_select(0, index));
-    loss = loss + lambda_reg * reg;
+    loss = loss + lambda_reg * reg + object_supervision.loss(encoder, context, observations);
 
     clock.start("executor");
     const auto t = torch::rand({batch}, generator, torch::kFloat32);
@@ -292,11 +298,14 @@ TrainSummary GamPolicy::train(const Dataset& data, const Config& config, Progres
     model->metrics.push_back({"perplexity_level" + std::to_string(level + 1), tokens.perplexity[level]});
   }
   for (auto& stage : clock.seconds_by_stage()) model->metrics.push_back(std::move(stage));
-  if (!split.held_out.demos.empty()) {
+  if (split.held_out.demos.empty()) {
+    object_supervision.append_metrics(model->metrics, encoder, nullptr);
+  } else {
     SampleSet held = held_out_samples(split.held_out, config, model->frame.anchored());
     if (model->relative_to_pose()) held.chunks = chunks_relative_to_first_pose(held.chunks);
     const auto held_codes = model->tokenizer->codes(model->shape.apply(shapes_of(held.chunks, variant_.saf, model->saf_options()).shapes));
     model->metrics.push_back({"heldout_token_accuracy", token_accuracy_on(held.observations, held_codes)});
+    object_supervision.append_metrics(model->metrics, encoder, &held.observations);
   }
   model_ = std::move(model);
   append_held_out_metrics(model_->metrics, *this, split.held_out);

@@ -87,6 +87,11 @@ void ObservationEncoderImpl::check_loaded_layout(const std::string& checkpoint) 
   }
 }
 
+int64_t ObservationEncoderImpl::observation_tokens(int64_t objects) const {
+  if (!rgb) return 1 + objects;
+  return 1 + image->tokens() + (wrist_image ? wrist_image->tokens() : 0);
+}
+
 torch::Tensor ObservationEncoderImpl::forward(const ObservationTensors& observations) {
   const int64_t batch = observations.size();
   std::vector<torch::Tensor> tokens;

@@ -118,6 +118,10 @@ void add_common_keys(ConfigSchema& schema, int64_t default_steps, int64_t defaul
   schema.integer("encoder.frame_history", 1, 1.0, 2.0,
                  "frames per camera the encoder sees: the current one, or also the one of the policy's previous call, "
                  "execute_steps control steps earlier (the first frame at an episode's start) (rgb only)");
+  schema.real("loss.object_probe", 0.0, 0.0, 1000.0,
+              "weight of an auxiliary loss in training only: a small head regresses each object's position and yaw "
+              "from the proprio and image tokens, against the object states the demos record (privileged "
+              "simulator labels; the policy never sees them at inference) (rgb only; 0: none)");
   schema.real("train.ema_decay", 0.999, 0.0, 0.99999,
               "decay of the exponential moving average of the weights the checkpoint keeps (0: the last step's)");
   schema.integer("train.threads", 2, 1.0, 256.0, "CPU threads for libtorch (training and inference)");
@@ -151,6 +155,11 @@ void check_common_keys(const Config& config) {
     }
     if (config.integer("encoder.frame_history") != 1) {
       refuse("encoder.frame_history", std::to_string(config.integer("encoder.frame_history")));
+    }
+    if (config.real("loss.object_probe") != 0.0) {
+      std::ostringstream weight;
+      weight << config.real("loss.object_probe");
+      refuse("loss.object_probe", weight.str());
     }
   } else if (config.string("encoder.image_norm") == "group" &&
              config.integer("encoder.image_channels") % kImageNormGroups != 0) {

@@ -18,7 +18,8 @@ namespace gambench::policy_core {
 
 // horizon, execute_steps, observation, model.width, model.heads, model.trunk_layers,
 // train.{steps, batch_size, warmup, cosine_floor, weight_decay, speed_jitter,
-// threads, seed}, with the paper's defaults scaled to a CPU.
+// threads, seed}, the encoder's keys and loss.object_probe, with the paper's defaults
+// scaled to a CPU.
 void add_common_keys(ConfigSchema& schema, int64_t default_steps, int64_t default_batch);
 
 // Rules across keys (execute_steps <= horizon); throws ConfigError naming the key.
