@@ -165,6 +165,20 @@ BENCHMARK_CAPTURE(BM_TrainSamplesPerSecond, gam_rgb_keypoints_groupnorm_wrist_64
 BENCHMARK_CAPTURE(BM_TrainSamplesPerSecond, gam_rgb_keypoints_groupnorm_wrist_64px_16channels_2threads, "gam", "rgb",
                   64, with(kKeypointEncoder, {"encoder.wrist_camera=true", "encoder.image_channels=16", "train.threads=2"}))
     ->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
+// Beside the recipe above (64 px, 16 channels, wrist camera, one thread): the object
+// probe's cost, and two levers on the trunk's: 16 keypoints per camera (fewer image
+// tokens) and no second planner pass for scheduled sampling (the paper's teacher forcing).
+const std::vector<std::string> kRgbRecipe =
+    with(kKeypointEncoder, {"encoder.wrist_camera=true", "encoder.image_channels=16"});
+BENCHMARK_CAPTURE(BM_TrainSamplesPerSecond, gam_rgb_recipe_object_probe, "gam", "rgb", 64,
+                  with(kRgbRecipe, {"loss.object_probe=1"}))
+    ->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_TrainSamplesPerSecond, gam_rgb_recipe_16keypoints, "gam", "rgb", 64,
+                  with(kRgbRecipe, {"encoder.keypoints=16"}))
+    ->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_TrainSamplesPerSecond, gam_rgb_recipe_teacher_forced, "gam", "rgb", 64,
+                  with(kRgbRecipe, {"train.planned_code_rate=0"}))
+    ->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_TrainSamplesPerSecond, regression_state, "regression", "state")->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_TrainSamplesPerSecond, regression_rgb, "regression", "rgb")->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ActLatency, gam_state, "gam", "state")->Unit(benchmark::kMillisecond);

@@ -1,5 +1,6 @@
 #include "policy_core/object_probe.hpp"
 
+#include <gambench/config.hpp>
 #include <stdexcept>
 #include <string>
 
@@ -54,7 +55,12 @@ double object_probe_position_error(ObservationEncoderImpl& encoder, ObjectProbeI
 ObjectSupervision::ObjectSupervision(double weight, const ObservationEncoderImpl& encoder, int64_t width,
                                      int64_t objects)
     : weight_(weight) {
-  if (enabled()) probe_ = ObjectProbe(width, encoder.observation_tokens(), objects);
+  if (!enabled()) return;
+  if (objects == 0) {
+    throw ConfigError("loss.object_probe", "loss.object_probe regresses the objects' states the demos record, and "
+                                           "these demos record no objects; leave loss.object_probe at 0");
+  }
+  probe_ = ObjectProbe(width, encoder.observation_tokens(), objects);
 }
 
 std::vector<torch::Tensor> ObjectSupervision::parameters() const {

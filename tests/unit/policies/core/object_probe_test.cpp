@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <gambench/config.hpp>
 
 #include "policy_core/object_probe.hpp"
 
@@ -107,6 +108,18 @@ TEST(ObjectSupervision, AtWeightZeroBuildsNothingDrawsNothingAndAddsNothing) {
   std::vector<NamedValue> metrics;
   off.append_metrics(metrics, *encoder, &o);
   EXPECT_TRUE(metrics.empty());
+}
+
+TEST(ObjectSupervision, DemosWithoutObjectsAreRefusedNamingTheKey) {
+  ObservationEncoder encoder(kWidth, true, false, small_keypoint_cnn());
+  try {
+    ObjectSupervision(1.0, *encoder, kWidth, 0);
+    ADD_FAILURE() << "expected a ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "loss.object_probe");
+    EXPECT_EQ(std::string(e.what()), "loss.object_probe regresses the objects' states the demos record, and these "
+                                     "demos record no objects; leave loss.object_probe at 0");
+  }
 }
 
 }  // namespace

@@ -49,6 +49,7 @@ double object_probe_position_error(ObservationEncoderImpl& encoder, ObjectProbeI
 // without it.
 class ObjectSupervision {
  public:
+  // Throws ConfigError on loss.object_probe when on and `objects` is 0.
   ObjectSupervision(double weight, const ObservationEncoderImpl& encoder, int64_t width, int64_t objects);
   bool enabled() const { return weight_ > 0.0; }
   // For the optimiser (and the weight average): empty when off.
