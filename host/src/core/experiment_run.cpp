@@ -37,6 +37,10 @@ RunOutcome run_experiment(const PipelinePlan& plan, PipelineExecutor& executor, 
                  "results that name their code.\n";
   }
   RunOutcome outcome;
+  if (const std::size_t restored = restore_recorded_cells(plan); restored > 0) {
+    std::cerr << restored << " cells restored from recorded results under " << plan.results.parent_path().string()
+              << "\n";
+  }
   if (!request.from_cache) {
     const MissingWork missing = missing_work(plan);
     if (!missing.demos.empty()) {

@@ -1,9 +1,12 @@
 #include "core/pipeline_executor.hpp"
 
 #include <algorithm>
+#include <fstream>
 #include <iostream>
+#include <iterator>
 #include <unistd.h>
 
+#include <gambench/atomic_write.hpp>
 #include "core/file_lock.hpp"
 #include "core/job_pool.hpp"
 #include "core/result_tables.hpp"
@@ -33,6 +36,37 @@ MissingWork missing_work(const PipelinePlan& plan) {
     if (!fs::exists(cell.result)) work.cells.push_back(&cell);
   }
   return work;
+}
+
+std::size_t restore_recorded_cells(const PipelinePlan& plan) {
+  const fs::path results_root = plan.results.parent_path();
+  std::error_code ec;
+  if (!fs::is_directory(results_root, ec)) return 0;
+  std::vector<fs::path> recorded_folders;
+  for (const auto& entry : fs::directory_iterator(results_root, ec)) {
+    if (fs::is_directory(entry.path() / "cells")) recorded_folders.push_back(entry.path() / "cells");
+  }
+  std::sort(recorded_folders.begin(), recorded_folders.end());
+  std::size_t restored = 0;
+  for (const auto& cell : plan.cells) {
+    if (fs::exists(cell.result)) continue;
+    for (const auto& folder : recorded_folders) {
+      const fs::path recorded = folder / cell.result.filename();
+      if (!fs::is_regular_file(recorded)) continue;
+      std::ifstream in(recorded, std::ios::binary);
+      const std::string contents((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      const nlohmann::json parsed = nlohmann::json::parse(contents, nullptr, false);
+      if (!parsed.is_object()) {
+        std::cerr << "warning: recorded cell " << recorded.string() << " is not a JSON object; not restored\n";
+        continue;
+      }
+      fs::create_directories(cell.result.parent_path());
+      write_file_atomically(cell.result, contents);
+      ++restored;
+      break;
+    }
+  }
+  return restored;
 }
 
 std::vector<std::string> ChildInvocation::collect_argv(const PipelinePlan& plan, const DemoSet& demos) const {

@@ -20,6 +20,14 @@ struct MissingWork {
 };
 MissingWork missing_work(const PipelinePlan& plan);
 
+// Copies into the cache each cell result that the cache lacks but a recorded results
+// folder (any <results root>/<experiment>/cells/) holds under the same file name, and
+// returns how many. The name carries the cell's content key (plugin library bytes,
+// config, seeds, data, evaluation), so a match is the same computation: a fresh
+// clone resumes a committed table instead of retraining it. A file that is not a
+// JSON object is left where it is and named on stderr.
+std::size_t restore_recorded_cells(const PipelinePlan& plan);
+
 // The command lines of a run's children: the same executable, plugin folders,
 // experiment file and scale options, so every child plans the same experiment.
 struct ChildInvocation {

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -122,6 +123,34 @@ TEST_F(PipelinePlanning, MissingWorkComesFromTheCacheAndChildrenRepeatTheScale) 
   EXPECT_EQ(collect.at(3), "collect");
   EXPECT_EQ(collect.back(), p.demos[0].path.string());
   fs::remove_all(cache);
+}
+
+// A cell recorded under any results folder with the same content-keyed name fills the
+// cache; a cell of another key, or a file that is not JSON, does not.
+TEST_F(PipelinePlanning, RecordedCellsWithTheSameKeyAreRestoredIntoTheCache) {
+  const fs::path dir = fs::temp_directory_path() / ("gambench_restore_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const fs::path file = dir / "plan.toml";
+  fs::create_directories(dir);
+  std::ofstream(file) << experiment_text("", "[0]");
+  const PipelinePlan p =
+      plan_pipeline(load_experiment(file, registry_, false, {}), registry_, dir / "cache", dir / "results");
+  const fs::path other_experiment = dir / "results" / "another_table" / "cells";
+  fs::create_directories(other_experiment);
+  std::ofstream(other_experiment / p.cells[2].result.filename()) << R"({"episodes": []})";
+  std::ofstream(other_experiment / p.cells[3].result.filename()) << "{truncated";
+  std::ofstream(other_experiment / ("a-s0-0000000000000000.json")) << "{}";
+
+  EXPECT_EQ(restore_recorded_cells(p), 1u);
+  ASSERT_TRUE(fs::exists(p.cells[2].result));
+  std::ifstream restored(p.cells[2].result);
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(restored), {}), R"({"episodes": []})");
+  EXPECT_FALSE(fs::exists(p.cells[0].result));
+  EXPECT_FALSE(fs::exists(p.cells[3].result));
+  const MissingWork missing = missing_work(p);
+  EXPECT_EQ(missing.cells.size(), 3u);
+  EXPECT_EQ(restore_recorded_cells(p), 0u);
+  fs::remove_all(dir);
 }
 
 // A run's cells read the copy, so editing the file mid-run changes nothing planned.
