@@ -161,8 +161,14 @@ int list_cells(const GlobalOptions& global, const PipelineOptions& options) {
   host::PluginRegistry registry;
   const host::PipelinePlan plan = plan_of(global, options, registry);
   for (const auto& cell : plan.cells) {
-    std::cout << cell.variant << " " << cell.training_seed << " " << (fs::exists(cell.result) ? "finished" : "missing")
-              << "\n";
+    std::cout << cell.variant << " " << cell.training_seed << " ";
+    if (fs::exists(cell.result)) {
+      std::cout << "finished\n";
+    } else if (const auto recorded = host::recorded_copy(plan, cell)) {
+      std::cout << "recorded " << recorded->string() << "\n";
+    } else {
+      std::cout << "missing\n";
+    }
   }
   return kExitOk;
 }

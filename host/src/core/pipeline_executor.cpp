@@ -38,33 +38,34 @@ MissingWork missing_work(const PipelinePlan& plan) {
   return work;
 }
 
-std::size_t restore_recorded_cells(const PipelinePlan& plan) {
+std::optional<fs::path> recorded_copy(const PipelinePlan& plan, const CellPlan& cell) {
   const fs::path results_root = plan.results.parent_path();
   std::error_code ec;
-  if (!fs::is_directory(results_root, ec)) return 0;
-  std::vector<fs::path> recorded_folders;
+  if (!fs::is_directory(results_root, ec)) return std::nullopt;
+  std::vector<fs::path> copies;
   for (const auto& entry : fs::directory_iterator(results_root, ec)) {
-    if (fs::is_directory(entry.path() / "cells")) recorded_folders.push_back(entry.path() / "cells");
+    const fs::path copy = entry.path() / "cells" / cell.result.filename();
+    if (fs::is_regular_file(copy, ec)) copies.push_back(copy);
   }
-  std::sort(recorded_folders.begin(), recorded_folders.end());
+  if (copies.empty()) return std::nullopt;
+  return *std::min_element(copies.begin(), copies.end());
+}
+
+std::size_t restore_recorded_cells(const PipelinePlan& plan) {
   std::size_t restored = 0;
   for (const auto& cell : plan.cells) {
     if (fs::exists(cell.result)) continue;
-    for (const auto& folder : recorded_folders) {
-      const fs::path recorded = folder / cell.result.filename();
-      if (!fs::is_regular_file(recorded)) continue;
-      std::ifstream in(recorded, std::ios::binary);
-      const std::string contents((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-      const nlohmann::json parsed = nlohmann::json::parse(contents, nullptr, false);
-      if (!parsed.is_object()) {
-        std::cerr << "warning: recorded cell " << recorded.string() << " is not a JSON object; not restored\n";
-        continue;
-      }
-      fs::create_directories(cell.result.parent_path());
-      write_file_atomically(cell.result, contents);
-      ++restored;
-      break;
+    const std::optional<fs::path> recorded = recorded_copy(plan, cell);
+    if (!recorded) continue;
+    std::ifstream in(*recorded, std::ios::binary);
+    const std::string contents((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (!nlohmann::json::parse(contents, nullptr, false).is_object()) {
+      std::cerr << "warning: recorded cell " << recorded->string() << " is not a JSON object; not restored\n";
+      continue;
     }
+    fs::create_directories(cell.result.parent_path());
+    write_file_atomically(cell.result, contents);
+    ++restored;
   }
   return restored;
 }

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,9 +21,12 @@ struct MissingWork {
 };
 MissingWork missing_work(const PipelinePlan& plan);
 
-// Copies into the cache each cell result that the cache lacks but a recorded results
-// folder (any <results root>/<experiment>/cells/) holds under the same file name, and
-// returns how many. The name carries the cell's content key (plugin library bytes,
+// A recorded result of the cell: <results root>/<any experiment>/cells/ holding a file
+// of the cell's name (the first such folder by name), or nothing.
+std::optional<std::filesystem::path> recorded_copy(const PipelinePlan& plan, const CellPlan& cell);
+
+// Copies into the cache each cell result that the cache lacks but has a recorded copy,
+// and returns how many. The name carries the cell's content key (plugin library bytes,
 // config, seeds, data, evaluation), so a match is the same computation: a fresh
 // clone resumes a committed table instead of retraining it. A file that is not a
 // JSON object is left where it is and named on stderr.

@@ -141,6 +141,8 @@ TEST_F(PipelinePlanning, RecordedCellsWithTheSameKeyAreRestoredIntoTheCache) {
   std::ofstream(other_experiment / p.cells[3].result.filename()) << "{truncated";
   std::ofstream(other_experiment / ("a-s0-0000000000000000.json")) << "{}";
 
+  EXPECT_EQ(recorded_copy(p, p.cells[2]), other_experiment / p.cells[2].result.filename());
+  EXPECT_FALSE(recorded_copy(p, p.cells[0]).has_value());
   EXPECT_EQ(restore_recorded_cells(p), 1u);
   ASSERT_TRUE(fs::exists(p.cells[2].result));
   std::ifstream restored(p.cells[2].result);
