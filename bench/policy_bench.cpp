@@ -179,6 +179,10 @@ BENCHMARK_CAPTURE(BM_TrainSamplesPerSecond, gam_rgb_recipe_16keypoints, "gam", "
 BENCHMARK_CAPTURE(BM_TrainSamplesPerSecond, gam_rgb_recipe_teacher_forced, "gam", "rgb", 64,
                   with(kRgbRecipe, {"train.planned_code_rate=0"}))
     ->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
+// The object probe with 16 keypoints per camera, on the two threads a cell may use.
+BENCHMARK_CAPTURE(BM_TrainSamplesPerSecond, gam_rgb_recipe_object_probe_16keypoints_2threads, "gam", "rgb", 64,
+                  with(kRgbRecipe, {"loss.object_probe=1", "encoder.keypoints=16", "train.threads=2"}))
+    ->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_TrainSamplesPerSecond, regression_state, "regression", "state")->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_TrainSamplesPerSecond, regression_rgb, "regression", "rgb")->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ActLatency, gam_state, "gam", "state")->Unit(benchmark::kMillisecond);

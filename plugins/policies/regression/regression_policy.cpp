@@ -6,6 +6,7 @@
 // tilted pose. Chunks are in the frame frame.anchor names (the observed pose's, by
 // default, as for the GAM variants). It executes the first `execute_steps` of each chunk.
 #include <filesystem>
+#include <optional>
 #include <gambench/plugin.hpp>
 
 #include "policy_core/chunk_frame.hpp"
@@ -29,17 +30,18 @@ struct ChunkRegressorImpl : torch::nn::Module {
     query = register_parameter("query", 0.02 * torch::randn({1, 1, width}));
     head = register_module("head", torch::nn::Linear(width, c.integer("horizon") * kContinuousWaypointDims));
   }
-  // Normalised continuous chunks (B, T*10); the query's hidden state is kept as the
-  // embedding, the encoder's output for the object probe.
-  torch::Tensor forward(const ObservationTensors& observations) {
-    context = encoder->forward(observations);
+  // Normalised continuous chunks (B, T*10).
+  torch::Tensor forward(const ObservationTensors& observations) { return chunks_from(encoder->forward(observations)); }
+  // The same from the encoder's output, which the object probe reads too; the query's
+  // hidden state is kept as the embedding.
+  torch::Tensor chunks_from(const torch::Tensor& context) {
     const auto sequence = torch::cat({context, query.expand({context.size(0), 1, query.size(2)})}, 1);
     hidden = trunk->forward(sequence).select(1, sequence.size(1) - 1);
     return head->forward(hidden);
   }
   ObservationEncoder encoder{nullptr};
   Trunk trunk{nullptr};
-  torch::Tensor query, context, hidden;
+  torch::Tensor query, hidden;
   torch::nn::Linear head{nullptr};
 };
 TORCH_MODULE(ChunkRegressor);
@@ -74,10 +76,8 @@ class RegressionPolicy final : public Policy {
 
     ObjectSupervision object_supervision(config.real("loss.object_probe"), *model_->encoder,
                                          config.integer("model.width"), samples.observations.objects.size(1));
-    auto parameters = model_->parameters();
-    for (const auto& parameter : object_supervision.parameters()) parameters.push_back(parameter);
     const double peak = config.real("train.learning_rate");
-    torch::optim::AdamW optimizer(parameters, torch::optim::AdamWOptions(peak).betas({0.9, 0.95}).weight_decay(
+    torch::optim::AdamW optimizer(object_supervision.with_probe_parameters(model_->parameters()), torch::optim::AdamWOptions(peak).betas({0.9, 0.95}).weight_decay(
                                                             config.real("train.weight_decay")));
     const int64_t steps = config.integer("train.steps"), batch = config.integer("train.batch_size");
     const int64_t image_shift = config.integer("train.image_shift");
@@ -91,8 +91,9 @@ class RegressionPolicy final : public Policy {
                          learning_rate_factor(step, steps, config.integer("train.warmup"), config.real("train.cosine_floor")));
       const auto index = torch::randint(y.size(0), {batch}, generator, torch::kLong);
       const auto observations = with_shifted_frames(samples.observations.rows(index), image_shift, generator);
-      const auto chunk_loss = torch::mse_loss(model_->forward(observations), y.index_select(0, index));
-      const auto loss = chunk_loss + object_supervision.loss(*model_->encoder, model_->context, observations);
+      const auto context = model_->encoder->forward(observations);
+      const auto chunk_loss = torch::mse_loss(model_->chunks_from(context), y.index_select(0, index));
+      const auto loss = chunk_loss + object_supervision.loss(*model_->encoder, context, observations);
       optimizer.zero_grad();
       loss.backward();
       optimizer.step();
@@ -108,12 +109,11 @@ class RegressionPolicy final : public Policy {
                 {"image_size", static_cast<double>(image_size_)},
                 {"control_hz", control_hz_},
                 {"waypoint_dims", static_cast<double>(kContinuousWaypointDims)}};
+    std::optional<SampleSet> held;
     if (object_supervision.enabled() && !split.held_out.demos.empty()) {
-      const SampleSet held = held_out_samples(split.held_out, config, frame.anchored());
-      object_supervision.append_metrics(metrics_, *model_->encoder, &held.observations);
-    } else {
-      object_supervision.append_metrics(metrics_, *model_->encoder, nullptr);
+      held = held_out_samples(split.held_out, config, frame.anchored());
     }
+    object_supervision.append_metrics(metrics_, *model_->encoder, held ? &held->observations : nullptr);
     append_held_out_metrics(metrics_, *this, split.held_out);
     return {metrics_};
   }

@@ -1,6 +1,7 @@
 #include "policy_core/gam_policy.hpp"
 
 #include <filesystem>
+#include <optional>
 
 #include "policy_core/alp.hpp"
 #include "policy_core/anchor.hpp"
@@ -176,9 +177,8 @@ TrainSummary GamPolicy::train(const Dataset& data, const Config& config, Progres
   ObservationEncoderImpl& encoder = *model->planner->encoder;
   ObjectSupervision object_supervision(config.real("loss.object_probe"), encoder, config.integer("model.width"),
                                        samples.observations.objects.size(1));
-  auto planner_parameters = model->planner->parameters();
-  for (const auto& parameter : object_supervision.parameters()) planner_parameters.push_back(parameter);
-  torch::optim::AdamW optimizer({torch::optim::OptimizerParamGroup(planner_parameters),
+  torch::optim::AdamW optimizer({torch::optim::OptimizerParamGroup(
+                                     object_supervision.with_probe_parameters(model->planner->parameters())),
                                  torch::optim::OptimizerParamGroup(model->executor->parameters())},
                                 torch::optim::AdamWOptions(config.real("train.trunk_learning_rate"))
                                     .betas({0.9, 0.95})
@@ -298,15 +298,14 @@ TrainSummary GamPolicy::train(const Dataset& data, const Config& config, Progres
     model->metrics.push_back({"perplexity_level" + std::to_string(level + 1), tokens.perplexity[level]});
   }
   for (auto& stage : clock.seconds_by_stage()) model->metrics.push_back(std::move(stage));
-  if (split.held_out.demos.empty()) {
-    object_supervision.append_metrics(model->metrics, encoder, nullptr);
-  } else {
-    SampleSet held = held_out_samples(split.held_out, config, model->frame.anchored());
-    if (model->relative_to_pose()) held.chunks = chunks_relative_to_first_pose(held.chunks);
-    const auto held_codes = model->tokenizer->codes(model->shape.apply(shapes_of(held.chunks, variant_.saf, model->saf_options()).shapes));
-    model->metrics.push_back({"heldout_token_accuracy", token_accuracy_on(held.observations, held_codes)});
-    object_supervision.append_metrics(model->metrics, encoder, &held.observations);
+  std::optional<SampleSet> held;
+  if (!split.held_out.demos.empty()) {
+    held = held_out_samples(split.held_out, config, model->frame.anchored());
+    if (model->relative_to_pose()) held->chunks = chunks_relative_to_first_pose(held->chunks);
+    const auto held_codes = model->tokenizer->codes(model->shape.apply(shapes_of(held->chunks, variant_.saf, model->saf_options()).shapes));
+    model->metrics.push_back({"heldout_token_accuracy", token_accuracy_on(held->observations, held_codes)});
   }
+  object_supervision.append_metrics(model->metrics, encoder, held ? &held->observations : nullptr);
   model_ = std::move(model);
   append_held_out_metrics(model_->metrics, *this, split.held_out);
   return {model_->metrics};

@@ -63,22 +63,25 @@ ObjectSupervision::ObjectSupervision(double weight, const ObservationEncoderImpl
   probe_ = ObjectProbe(width, encoder.observation_tokens(), objects);
 }
 
-std::vector<torch::Tensor> ObjectSupervision::parameters() const {
-  return enabled() ? probe_->parameters() : std::vector<torch::Tensor>{};
+std::vector<torch::Tensor> ObjectSupervision::with_probe_parameters(std::vector<torch::Tensor> model_parameters) const {
+  if (enabled()) {
+    for (auto& parameter : probe_->parameters()) model_parameters.push_back(std::move(parameter));
+  }
+  return model_parameters;
 }
 
 torch::Tensor ObjectSupervision::loss(const ObservationEncoderImpl& encoder, const torch::Tensor& context,
                                       const ObservationTensors& batch) {
   if (!enabled()) return torch::zeros({});
   const auto mse = torch::mse_loss(probe_->forward(context), probed_object_targets(encoder, batch));
-  last_mse_ = mse.item<double>();
+  last_mse_ = mse.detach();
   return weight_ * mse;
 }
 
 void ObjectSupervision::append_metrics(std::vector<NamedValue>& metrics, ObservationEncoderImpl& encoder,
                                        const ObservationTensors* held_out) {
   if (!enabled()) return;
-  metrics.push_back({"object_probe_mse", last_mse_});
+  metrics.push_back({"object_probe_mse", last_mse_.defined() ? last_mse_.item<double>() : 0.0});
   if (held_out != nullptr && held_out->size() > 0) {
     metrics.push_back({"heldout_object_position_error", object_probe_position_error(encoder, *probe_, *held_out)});
   }

@@ -87,8 +87,8 @@ void ObservationEncoderImpl::check_loaded_layout(const std::string& checkpoint) 
   }
 }
 
-int64_t ObservationEncoderImpl::observation_tokens(int64_t objects) const {
-  if (!rgb) return 1 + objects;
+int64_t ObservationEncoderImpl::observation_tokens() const {
+  if (!rgb) throw std::logic_error("observation_tokens() counts the tokens of frames; this encoder reads states");
   return 1 + image->tokens() + (wrist_image ? wrist_image->tokens() : 0);
 }
 

@@ -74,8 +74,11 @@ TEST(ObjectProbe, TeachesAnEncoderWhereAnObjectIsInTheFrame) {
   const ObservationTensors o = scenes_of_a_moving_object(48);
   encoder->fit_normalization(o);
   ObjectSupervision supervision(1.0, *encoder, kWidth, 2);
-  auto parameters = encoder->parameters();
-  for (const auto& p : supervision.parameters()) parameters.push_back(p);
+  const auto encoder_parameters = encoder->parameters();
+  const auto parameters = supervision.with_probe_parameters(encoder_parameters);
+  // The model's own come first, in their order, so an optimiser's state lines up with them.
+  ASSERT_GT(parameters.size(), encoder_parameters.size());
+  for (std::size_t i = 0; i < encoder_parameters.size(); ++i) EXPECT_TRUE(parameters[i].is_same(encoder_parameters[i]));
   torch::optim::Adam optimizer(parameters, torch::optim::AdamOptions(3e-3));
   std::vector<NamedValue> before;
   supervision.append_metrics(before, *encoder, &o);
@@ -103,7 +106,10 @@ TEST(ObjectSupervision, AtWeightZeroBuildsNothingDrawsNothingAndAddsNothing) {
   torch::manual_seed(5);
   EXPECT_TRUE(torch::equal(drawn_after, torch::randn({3})));
   EXPECT_FALSE(off.enabled());
-  EXPECT_TRUE(off.parameters().empty());
+  const auto model_parameters = encoder->parameters();
+  const auto trained = off.with_probe_parameters(model_parameters);
+  ASSERT_EQ(trained.size(), model_parameters.size());
+  for (std::size_t i = 0; i < trained.size(); ++i) EXPECT_TRUE(trained[i].is_same(model_parameters[i]));
   EXPECT_EQ(off.loss(*encoder, encoder->forward(o), o).item<double>(), 0.0);
   std::vector<NamedValue> metrics;
   off.append_metrics(metrics, *encoder, &o);

@@ -52,8 +52,9 @@ class ObjectSupervision {
   // Throws ConfigError on loss.object_probe when on and `objects` is 0.
   ObjectSupervision(double weight, const ObservationEncoderImpl& encoder, int64_t width, int64_t objects);
   bool enabled() const { return weight_ > 0.0; }
-  // For the optimiser (and the weight average): empty when off.
-  std::vector<torch::Tensor> parameters() const;
+  // `model_parameters` followed by the probe's (none when off): the list the optimiser,
+  // and with it the weight average, trains.
+  std::vector<torch::Tensor> with_probe_parameters(std::vector<torch::Tensor> model_parameters) const;
   // weight * the probe's MSE on this batch: `context` is the encoder's output for
   // `batch`. A zero scalar when off.
   torch::Tensor loss(const ObservationEncoderImpl& encoder, const torch::Tensor& context,
@@ -66,7 +67,7 @@ class ObjectSupervision {
  private:
   double weight_;
   ObjectProbe probe_{nullptr};
-  double last_mse_ = 0.0;
+  torch::Tensor last_mse_;  // detached: read once, for the metrics, not every step
 };
 
 }  // namespace gambench::policy_core

@@ -21,10 +21,9 @@ struct ObservationEncoderImpl : torch::nn::Module {
   // Statistics of proprio and object features from the training observations.
   void fit_normalization(const ObservationTensors& observations);
   torch::Tensor forward(const ObservationTensors& observations);  // (B, S, width)
-  // The tokens of the observed scene that open forward()'s sequence, before the
-  // instruction's: proprio, then the objects' (state mode; `objects` of them) or the
-  // cameras' image tokens.
-  int64_t observation_tokens(int64_t objects = 0) const;
+  // In rgb mode, the tokens of the observed scene that open forward()'s sequence,
+  // before the instruction's: proprio, then the cameras' image tokens.
+  int64_t observation_tokens() const;
   // After loading weights: libtorch's archive silently resizes parameters and buffers
   // to the saved ones, so a checkpoint of a build with other feature sizes would load
   // and then fail every act(). Throws naming `checkpoint` and both sizes.
