@@ -25,7 +25,7 @@ set_tests_properties(ablation_smoke_pipeline PROPERTIES LABELS integration TIMEO
 
 # Every experiment file of experiments/ parses against the real plugins, at full and
 # smoke scale.
-file(GLOB experiment_files "${PROJECT_SOURCE_DIR}/experiments/*.toml")
+file(GLOB experiment_files CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/experiments/*.toml")
 foreach(experiment_file IN LISTS experiment_files)
   get_filename_component(experiment_name "${experiment_file}" NAME_WE)
   add_test(NAME experiment_file_${experiment_name}

@@ -42,10 +42,20 @@ std::optional<fs::path> recorded_copy(const PipelinePlan& plan, const CellPlan& 
   const fs::path results_root = plan.results.parent_path();
   std::error_code ec;
   if (!fs::is_directory(results_root, ec)) return std::nullopt;
+  // results/<experiment>/cells/, or one level deeper for a run kept aside, e.g. with
+  // --results results/in-progress.
   std::vector<fs::path> copies;
-  for (const auto& entry : fs::directory_iterator(results_root, ec)) {
-    const fs::path copy = entry.path() / "cells" / cell.result.filename();
-    if (fs::is_regular_file(copy, ec)) copies.push_back(copy);
+  for (auto it = fs::recursive_directory_iterator(results_root, ec); it != fs::recursive_directory_iterator();
+       it.increment(ec)) {
+    if (ec) break;
+    if (!it->is_directory(ec)) continue;
+    if (it->path().filename() == "cells") {
+      const fs::path copy = it->path() / cell.result.filename();
+      if (fs::is_regular_file(copy, ec)) copies.push_back(copy);
+      it.disable_recursion_pending();
+    } else if (it.depth() >= 2) {
+      it.disable_recursion_pending();
+    }
   }
   if (copies.empty()) return std::nullopt;
   return *std::min_element(copies.begin(), copies.end());

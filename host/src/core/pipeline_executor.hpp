@@ -21,8 +21,8 @@ struct MissingWork {
 };
 MissingWork missing_work(const PipelinePlan& plan);
 
-// A recorded result of the cell: <results root>/<any experiment>/cells/ holding a file
-// of the cell's name (the first such folder by name), or nothing.
+// A recorded result of the cell: a file of the cell's name in <results root>/*/cells/
+// or <results root>/*/*/cells/ (the first by path), or nothing.
 std::optional<std::filesystem::path> recorded_copy(const PipelinePlan& plan, const CellPlan& cell);
 
 // Copies into the cache each cell result that the cache lacks but has a recorded copy,

@@ -125,8 +125,9 @@ TEST_F(PipelinePlanning, MissingWorkComesFromTheCacheAndChildrenRepeatTheScale) 
   fs::remove_all(cache);
 }
 
-// A cell recorded under any results folder with the same content-keyed name fills the
-// cache; a cell of another key, or a file that is not JSON, does not.
+// A cell recorded under a results folder (or one kept aside a level deeper) with the
+// same content-keyed name fills the cache; a cell of another key, a file that is not
+// JSON, or one buried deeper, does not.
 TEST_F(PipelinePlanning, RecordedCellsWithTheSameKeyAreRestoredIntoTheCache) {
   const fs::path dir = fs::temp_directory_path() / ("gambench_restore_" + std::to_string(::getpid()));
   fs::remove_all(dir);
@@ -140,17 +141,25 @@ TEST_F(PipelinePlanning, RecordedCellsWithTheSameKeyAreRestoredIntoTheCache) {
   std::ofstream(other_experiment / p.cells[2].result.filename()) << R"({"episodes": []})";
   std::ofstream(other_experiment / p.cells[3].result.filename()) << "{truncated";
   std::ofstream(other_experiment / ("a-s0-0000000000000000.json")) << "{}";
+  const fs::path kept_aside = dir / "results" / "in-progress" / "plan_fixture" / "cells";
+  fs::create_directories(kept_aside);
+  std::ofstream(kept_aside / p.cells[1].result.filename()) << "{}";
+  const fs::path too_deep = dir / "results" / "a" / "b" / "c" / "cells";
+  fs::create_directories(too_deep);
+  std::ofstream(too_deep / p.cells[0].result.filename()) << "{}";
 
   EXPECT_EQ(recorded_copy(p, p.cells[2]), other_experiment / p.cells[2].result.filename());
   EXPECT_FALSE(recorded_copy(p, p.cells[0]).has_value());
-  EXPECT_EQ(restore_recorded_cells(p), 1u);
+  EXPECT_EQ(recorded_copy(p, p.cells[1]), kept_aside / p.cells[1].result.filename());
+  EXPECT_EQ(restore_recorded_cells(p), 2u);
   ASSERT_TRUE(fs::exists(p.cells[2].result));
+  EXPECT_TRUE(fs::exists(p.cells[1].result));
   std::ifstream restored(p.cells[2].result);
   EXPECT_EQ(std::string(std::istreambuf_iterator<char>(restored), {}), R"({"episodes": []})");
   EXPECT_FALSE(fs::exists(p.cells[0].result));
   EXPECT_FALSE(fs::exists(p.cells[3].result));
   const MissingWork missing = missing_work(p);
-  EXPECT_EQ(missing.cells.size(), 3u);
+  EXPECT_EQ(missing.cells.size(), 2u);
   EXPECT_EQ(restore_recorded_cells(p), 0u);
   fs::remove_all(dir);
 }
