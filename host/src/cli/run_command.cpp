@@ -160,11 +160,12 @@ int run_pipeline(const GlobalOptions& global, const PipelineOptions& options) {
 int list_cells(const GlobalOptions& global, const PipelineOptions& options) {
   host::PluginRegistry registry;
   const host::PipelinePlan plan = plan_of(global, options, registry);
+  const std::vector<fs::path> recorded_folders = host::recorded_cell_folders(plan);
   for (const auto& cell : plan.cells) {
     std::cout << cell.variant << " " << cell.training_seed << " ";
     if (fs::exists(cell.result)) {
       std::cout << "finished\n";
-    } else if (const auto recorded = host::recorded_copy(plan, cell)) {
+    } else if (const auto recorded = host::recorded_copy(recorded_folders, cell)) {
       std::cout << "recorded " << recorded->string() << "\n";
     } else {
       std::cout << "missing\n";

@@ -1,13 +1,12 @@
 #include "core/experiment_run.hpp"
 
 #include <chrono>
-#include <fstream>
-#include <iterator>
 #include <iostream>
 #include <set>
 
 #include <gambench/atomic_write.hpp>
 #include "core/job_pool.hpp"
+#include "core/result_tables.hpp"
 #include "core/run_metadata.hpp"
 
 namespace gambench::host {
@@ -81,9 +80,7 @@ ReportSummary collect_results(const PipelinePlan& plan, double run_seconds, int 
     planned.insert(cell.result.filename());
     if (fs::exists(cell.result)) {
       // Atomically: another run writing the same tables may be reading it.
-      std::ifstream in(cell.result, std::ios::binary);
-      const std::string contents((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-      write_file_atomically(plan.results / "cells" / cell.result.filename(), contents);
+      write_file_atomically(plan.results / "cells" / cell.result.filename(), read_file_bytes(cell.result));
     }
   }
   // Cells of an earlier plan (another scale or config) do not belong with these tables;

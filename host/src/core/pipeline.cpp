@@ -26,9 +26,7 @@ std::string content_key(const nlohmann::json& description) {
 }
 
 std::filesystem::path snapshot_experiment_file(const std::filesystem::path& file, const std::filesystem::path& cache) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw std::runtime_error(file.string() + ": cannot be read");
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string text = read_file_bytes(file);
   const std::filesystem::path copy = std::filesystem::absolute(cache / "experiments" /
                                                                (file.stem().string() + "-" + content_key(text) + ".toml"));
   if (!std::filesystem::exists(copy)) write_file_atomically(copy, text);

@@ -1,9 +1,7 @@
 #include "core/pipeline_executor.hpp"
 
 #include <algorithm>
-#include <fstream>
 #include <iostream>
-#include <iterator>
 #include <unistd.h>
 
 #include <gambench/atomic_write.hpp>
@@ -38,37 +36,45 @@ MissingWork missing_work(const PipelinePlan& plan) {
   return work;
 }
 
-std::optional<fs::path> recorded_copy(const PipelinePlan& plan, const CellPlan& cell) {
+std::vector<fs::path> recorded_cell_folders(const PipelinePlan& plan) {
   const fs::path results_root = plan.results.parent_path();
+  std::vector<fs::path> folders;
   std::error_code ec;
-  if (!fs::is_directory(results_root, ec)) return std::nullopt;
+  if (!fs::is_directory(results_root, ec)) return folders;
   // results/<experiment>/cells/, or one level deeper for a run kept aside, e.g. with
   // --results results/in-progress.
-  std::vector<fs::path> copies;
   for (auto it = fs::recursive_directory_iterator(results_root, ec); it != fs::recursive_directory_iterator();
        it.increment(ec)) {
     if (ec) break;
     if (!it->is_directory(ec)) continue;
     if (it->path().filename() == "cells") {
-      const fs::path copy = it->path() / cell.result.filename();
-      if (fs::is_regular_file(copy, ec)) copies.push_back(copy);
+      folders.push_back(it->path());
       it.disable_recursion_pending();
     } else if (it.depth() >= 2) {
       it.disable_recursion_pending();
     }
   }
-  if (copies.empty()) return std::nullopt;
-  return *std::min_element(copies.begin(), copies.end());
+  std::sort(folders.begin(), folders.end());
+  return folders;
+}
+
+std::optional<fs::path> recorded_copy(const std::vector<fs::path>& recorded_folders, const CellPlan& cell) {
+  std::error_code ec;
+  for (const auto& folder : recorded_folders) {
+    const fs::path copy = folder / cell.result.filename();
+    if (fs::is_regular_file(copy, ec)) return copy;
+  }
+  return std::nullopt;
 }
 
 std::size_t restore_recorded_cells(const PipelinePlan& plan) {
+  const std::vector<fs::path> folders = recorded_cell_folders(plan);
   std::size_t restored = 0;
   for (const auto& cell : plan.cells) {
     if (fs::exists(cell.result)) continue;
-    const std::optional<fs::path> recorded = recorded_copy(plan, cell);
+    const std::optional<fs::path> recorded = recorded_copy(folders, cell);
     if (!recorded) continue;
-    std::ifstream in(*recorded, std::ios::binary);
-    const std::string contents((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string contents = read_file_bytes(*recorded);
     if (!nlohmann::json::parse(contents, nullptr, false).is_object()) {
       std::cerr << "warning: recorded cell " << recorded->string() << " is not a JSON object; not restored\n";
       continue;

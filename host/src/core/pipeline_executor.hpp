@@ -21,9 +21,13 @@ struct MissingWork {
 };
 MissingWork missing_work(const PipelinePlan& plan);
 
-// A recorded result of the cell: a file of the cell's name in <results root>/*/cells/
-// or <results root>/*/*/cells/ (the first by path), or nothing.
-std::optional<std::filesystem::path> recorded_copy(const PipelinePlan& plan, const CellPlan& cell);
+// The folders of recorded cell results beside the plan's own: <results root>/*/cells/
+// and <results root>/*/*/cells/, sorted by path.
+std::vector<std::filesystem::path> recorded_cell_folders(const PipelinePlan& plan);
+
+// The first of `recorded_folders` holding a file of the cell's name, or nothing.
+std::optional<std::filesystem::path> recorded_copy(const std::vector<std::filesystem::path>& recorded_folders,
+                                                   const CellPlan& cell);
 
 // Copies into the cache each cell result that the cache lacks but has a recorded copy,
 // and returns how many. The name carries the cell's content key (plugin library bytes,

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <stdexcept>
 
 #include <gambench/atomic_write.hpp>
@@ -24,10 +25,14 @@ std::string format_p_value(double p) {
   return text;
 }
 
-nlohmann::json read_json_file(const std::filesystem::path& path) {
-  std::ifstream in(path);
+std::string read_file_bytes(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path.string() + ": cannot be read");
-  nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+nlohmann::json read_json_file(const std::filesystem::path& path) {
+  nlohmann::json j = nlohmann::json::parse(read_file_bytes(path), nullptr, false);
   if (j.is_discarded()) throw std::runtime_error(path.string() + ": not valid JSON");
   return j;
 }

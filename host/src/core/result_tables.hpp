@@ -31,6 +31,10 @@ std::string render_markdown(const TextTable& table);
 // RFC 4180 CSV: fields with commas, quotes or newlines are quoted.
 std::string render_csv(const TextTable& table);
 
+// The bytes of the file at `path`; std::runtime_error naming the file if it cannot be
+// read.
+std::string read_file_bytes(const std::filesystem::path& path);
+
 // The JSON document in `path`; std::runtime_error naming the file if it cannot be read
 // or is not JSON.
 nlohmann::json read_json_file(const std::filesystem::path& path);

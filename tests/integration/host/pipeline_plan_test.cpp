@@ -148,9 +148,10 @@ TEST_F(PipelinePlanning, RecordedCellsWithTheSameKeyAreRestoredIntoTheCache) {
   fs::create_directories(too_deep);
   std::ofstream(too_deep / p.cells[0].result.filename()) << "{}";
 
-  EXPECT_EQ(recorded_copy(p, p.cells[2]), other_experiment / p.cells[2].result.filename());
-  EXPECT_FALSE(recorded_copy(p, p.cells[0]).has_value());
-  EXPECT_EQ(recorded_copy(p, p.cells[1]), kept_aside / p.cells[1].result.filename());
+  const std::vector<fs::path> folders = recorded_cell_folders(p);
+  EXPECT_EQ(recorded_copy(folders, p.cells[2]), other_experiment / p.cells[2].result.filename());
+  EXPECT_FALSE(recorded_copy(folders, p.cells[0]).has_value());
+  EXPECT_EQ(recorded_copy(folders, p.cells[1]), kept_aside / p.cells[1].result.filename());
   EXPECT_EQ(restore_recorded_cells(p), 2u);
   ASSERT_TRUE(fs::exists(p.cells[2].result));
   EXPECT_TRUE(fs::exists(p.cells[1].result));
