@@ -167,6 +167,8 @@ int list_cells(const GlobalOptions& global, const PipelineOptions& options) {
       std::cout << "finished\n";
     } else if (const auto recorded = host::recorded_copy(recorded_folders, cell)) {
       std::cout << "recorded " << recorded->string() << "\n";
+    } else if (const auto twin = host::same_key_result(plan, recorded_folders, cell)) {
+      std::cout << "same-as " << twin->string() << "\n";
     } else {
       std::cout << "missing\n";
     }
@@ -278,8 +280,8 @@ void add_pipeline_commands(CLI::App& app, const GlobalOptions& options, Runner& 
   cell_command->add_option("--training-seed", cell_options->training_seed, "training seed of the cell")
       ->each([cell_options](const std::string&) { cell_options->training_seed_given = true; });
   cell_command->add_flag("--list", cell_options->list,
-                         "print the experiment's cells, one per line: variant, training seed, finished or missing "
-                         "(the unit any scheduler can run)");
+                         "print the experiment's cells, one per line: variant, training seed, and finished, recorded PATH, "
+                         "same-as PATH or missing (the unit any scheduler can run)");
   cell_command->callback([&options, &run, cell_options] {
     run = [&options, cell_options] { return run_single_cell(options, *cell_options); };
   });

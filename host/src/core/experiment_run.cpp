@@ -36,9 +36,15 @@ RunOutcome run_experiment(const PipelinePlan& plan, PipelineExecutor& executor, 
                  "results that name their code.\n";
   }
   RunOutcome outcome;
-  if (const std::size_t restored = restore_recorded_cells(plan); restored > 0) {
-    std::cerr << restored << " cells restored from recorded results under " << plan.results.parent_path().string()
-              << "\n";
+  const RestoredCells restored = restore_recorded_cells(plan);
+  if (restored.recorded > 0) {
+    std::cerr << restored.recorded << " cells restored from recorded results under "
+              << plan.results.parent_path().string() << "\n";
+  }
+  if (restored.shared > 0) {
+    std::cerr << restored.shared
+              << " cells copied from finished cells of the same key under another variant id (same checkpoint, "
+                 "same evaluation; cell.same_as names the source)\n";
   }
   if (!request.from_cache) {
     const MissingWork missing = missing_work(plan);

@@ -67,21 +67,76 @@ std::optional<fs::path> recorded_copy(const std::vector<fs::path>& recorded_fold
   return std::nullopt;
 }
 
-std::size_t restore_recorded_cells(const PipelinePlan& plan) {
-  const std::vector<fs::path> folders = recorded_cell_folders(plan);
-  std::size_t restored = 0;
+std::optional<fs::path> same_key_result(const PipelinePlan& plan, const std::vector<fs::path>& recorded_folders,
+                                        const CellPlan& cell) {
+  std::vector<fs::path> folders{plan.cache / "cells"};
+  folders.insert(folders.end(), recorded_folders.begin(), recorded_folders.end());
+  const std::string suffix = "-s" + std::to_string(cell.training_seed) + "-" + cell.cell_key + ".json";
+  const std::string own_name = cell.result.filename().string();
+  std::error_code ec;
+  for (const auto& folder : folders) {
+    if (!fs::is_directory(folder, ec)) continue;
+    std::vector<fs::path> matches;
+    for (const auto& entry : fs::directory_iterator(folder, ec)) {
+      const std::string name = entry.path().filename().string();
+      if (name != own_name && name.size() > suffix.size() && name.ends_with(suffix) && entry.is_regular_file(ec)) {
+        matches.push_back(entry.path());
+      }
+    }
+    if (!matches.empty()) return *std::min_element(matches.begin(), matches.end());
+  }
+  return std::nullopt;
+}
+
+namespace {
+
+// The cell result at `source`, of another variant with the same key, under `cell`'s
+// name; nothing when `source` is not a cell result of that key.
+std::optional<std::string> relabelled_result(const fs::path& source, const PipelinePlan& plan, const CellPlan& cell) {
+  nlohmann::json result = nlohmann::json::parse(read_file_bytes(source), nullptr, false);
+  if (!result.is_object() || !result.contains("data") || !result["data"].is_object()) return std::nullopt;
+  nlohmann::json& data = result["data"];
+  if (!data.contains("cell") || !data["cell"].is_object() || data["cell"].value("cell_key", "") != cell.cell_key) {
+    return std::nullopt;
+  }
+  // A source that is itself a copy names the cell that was computed.
+  if (!data["cell"].contains("same_as") || !data["cell"]["same_as"].is_string()) {
+    data["cell"]["same_as"] = source.filename().string();
+  }
+  data["experiment"] = plan.experiment.name;
+  data["cell"]["variant"] = cell.variant;
+  data["cell"]["label"] = cell.label;
+  return result.dump(2) + "\n";
+}
+
+}  // namespace
+
+RestoredCells restore_recorded_cells(const PipelinePlan& plan) {
+  const std::vector<fs::path> recorded_folders = recorded_cell_folders(plan);
+  RestoredCells restored;
   for (const auto& cell : plan.cells) {
     if (fs::exists(cell.result)) continue;
-    const std::optional<fs::path> recorded = recorded_copy(folders, cell);
-    if (!recorded) continue;
-    const std::string contents = read_file_bytes(*recorded);
-    if (!nlohmann::json::parse(contents, nullptr, false).is_object()) {
+    if (const std::optional<fs::path> recorded = recorded_copy(recorded_folders, cell)) {
+      const std::string contents = read_file_bytes(*recorded);
+      if (nlohmann::json::parse(contents, nullptr, false).is_object()) {
+        fs::create_directories(cell.result.parent_path());
+        write_file_atomically(cell.result, contents);
+        ++restored.recorded;
+        continue;
+      }
       std::cerr << "warning: recorded cell " << recorded->string() << " is not a JSON object; not restored\n";
+    }
+    const std::optional<fs::path> twin = same_key_result(plan, recorded_folders, cell);
+    if (!twin) continue;
+    const std::optional<std::string> relabelled = relabelled_result(*twin, plan, cell);
+    if (!relabelled) {
+      std::cerr << "warning: " << twin->string() << " is not a cell result of key " << cell.cell_key
+                << "; not used for " << cell.name() << "\n";
       continue;
     }
     fs::create_directories(cell.result.parent_path());
-    write_file_atomically(cell.result, contents);
-    ++restored;
+    write_file_atomically(cell.result, *relabelled);
+    ++restored.shared;
   }
   return restored;
 }

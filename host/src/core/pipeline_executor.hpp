@@ -29,12 +29,28 @@ std::vector<std::filesystem::path> recorded_cell_folders(const PipelinePlan& pla
 std::optional<std::filesystem::path> recorded_copy(const std::vector<std::filesystem::path>& recorded_folders,
                                                    const CellPlan& cell);
 
-// Copies into the cache each cell result that the cache lacks but has a recorded copy,
-// and returns how many. The name carries the cell's content key (plugin library bytes,
-// config, seeds, data, evaluation), so a match is the same computation: a fresh
-// clone resumes a committed table instead of retraining it. A file that is not a
-// JSON object is left where it is and named on stderr.
-std::size_t restore_recorded_cells(const PipelinePlan& plan);
+// A finished cell of another variant id with this cell's key (`<id>-s<seed>-<key>.json`),
+// in the cache's cells/ or else the first of `recorded_folders` holding one: the same
+// policy, library, config, training seed, data and evaluation under another row's
+// name, e.g. the reference row that several tables share.
+std::optional<std::filesystem::path> same_key_result(const PipelinePlan& plan,
+                                                     const std::vector<std::filesystem::path>& recorded_folders,
+                                                     const CellPlan& cell);
+
+struct RestoredCells {
+  std::size_t recorded = 0;  // copied byte for byte from a recorded file of the cell's name
+  std::size_t shared = 0;    // copied from another variant's cell of the same key, relabelled
+};
+
+// Fills the cache with each cell result it lacks that is already computed: first a
+// recorded copy of the same name, else a cell of the same key under another variant id
+// (in the cache or recorded), whose episodes are this cell's: its variant, label and
+// experiment are rewritten and `cell.same_as` names the source file. The name carries
+// the cell's content key (plugin library bytes, config, seeds, data, evaluation), so a
+// match is the same computation: a fresh clone resumes a committed table instead of
+// retraining it, and a table that repeats another's row does not train or evaluate it
+// again. A file that is not a JSON cell result is left where it is and named on stderr.
+RestoredCells restore_recorded_cells(const PipelinePlan& plan);
 
 // The command lines of a run's children: the same executable, plugin folders,
 // experiment file and scale options, so every child plans the same experiment.

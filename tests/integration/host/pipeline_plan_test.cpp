@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "core/pipeline_executor.hpp"
+#include "core/result_tables.hpp"
 
 namespace gambench::host {
 namespace {
@@ -42,6 +43,14 @@ class PipelinePlanning : public ::testing::Test {
     const fs::path path = fs::temp_directory_path() / "gambench_pipeline_plan.toml";
     std::ofstream(path) << experiment_text(extra_config, noise_seeds);
     return plan_pipeline(load_experiment(path, registry_, false, {}), registry_, "/cache", "/results");
+  }
+  // The plan of a fresh folder `dir` holding the experiment file, its cache and results.
+  PipelinePlan plan_in(const fs::path& dir, const std::string& extra_config) {
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const fs::path file = dir / "plan.toml";
+    std::ofstream(file) << experiment_text(extra_config, "[0]");
+    return plan_pipeline(load_experiment(file, registry_, false, {}), registry_, dir / "cache", dir / "results");
   }
   static PluginRegistry registry_;
 };
@@ -130,12 +139,8 @@ TEST_F(PipelinePlanning, MissingWorkComesFromTheCacheAndChildrenRepeatTheScale) 
 // JSON, or one buried deeper, does not.
 TEST_F(PipelinePlanning, RecordedCellsWithTheSameKeyAreRestoredIntoTheCache) {
   const fs::path dir = fs::temp_directory_path() / ("gambench_restore_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  const fs::path file = dir / "plan.toml";
-  fs::create_directories(dir);
-  std::ofstream(file) << experiment_text("", "[0]");
-  const PipelinePlan p =
-      plan_pipeline(load_experiment(file, registry_, false, {}), registry_, dir / "cache", dir / "results");
+  // Variants of different configs: no cell shares another's key.
+  const PipelinePlan p = plan_in(dir, ", train.steps = 7");
   const fs::path other_experiment = dir / "results" / "another_table" / "cells";
   fs::create_directories(other_experiment);
   std::ofstream(other_experiment / p.cells[2].result.filename()) << R"({"episodes": []})";
@@ -152,7 +157,7 @@ TEST_F(PipelinePlanning, RecordedCellsWithTheSameKeyAreRestoredIntoTheCache) {
   EXPECT_EQ(recorded_copy(folders, p.cells[2]), other_experiment / p.cells[2].result.filename());
   EXPECT_FALSE(recorded_copy(folders, p.cells[0]).has_value());
   EXPECT_EQ(recorded_copy(folders, p.cells[1]), kept_aside / p.cells[1].result.filename());
-  EXPECT_EQ(restore_recorded_cells(p), 2u);
+  EXPECT_EQ(restore_recorded_cells(p).recorded, 2u);
   ASSERT_TRUE(fs::exists(p.cells[2].result));
   EXPECT_TRUE(fs::exists(p.cells[1].result));
   std::ifstream restored(p.cells[2].result);
@@ -161,7 +166,57 @@ TEST_F(PipelinePlanning, RecordedCellsWithTheSameKeyAreRestoredIntoTheCache) {
   EXPECT_FALSE(fs::exists(p.cells[3].result));
   const MissingWork missing = missing_work(p);
   EXPECT_EQ(missing.cells.size(), 2u);
-  EXPECT_EQ(restore_recorded_cells(p), 0u);
+  const RestoredCells again = restore_recorded_cells(p);
+  EXPECT_EQ(again.recorded, 0u);
+  EXPECT_EQ(again.shared, 0u);
+  fs::remove_all(dir);
+}
+
+// Variants a and b of one config have the same key per seed: b's cell is a's episodes
+// under b's name, found in the cache or a recorded folder; a file of that name that is
+// not a cell result of the key is named and not used.
+TEST_F(PipelinePlanning, ACellOfTheSameKeyUnderAnotherVariantIsCopiedAndRelabelled) {
+  const fs::path dir = fs::temp_directory_path() / ("gambench_same_key_" + std::to_string(::getpid()));
+  const PipelinePlan p = plan_in(dir, "");
+  const CellPlan& a0 = p.cells[0];
+  const CellPlan& a1 = p.cells[1];
+  const CellPlan& b0 = p.cells[2];
+  const CellPlan& b1 = p.cells[3];
+  ASSERT_EQ(a0.cell_key, b0.cell_key);
+  const nlohmann::json a0_result = {
+      {"context", {{"git_commit", "abc"}}},
+      {"data",
+       {{"experiment", "other_table"},
+        {"cell", {{"variant", "a"}, {"label", "row a"}, {"training_seed", 0}, {"cell_key", a0.cell_key}}},
+        {"episodes", nlohmann::json::array({{{"success", true}}})}}}};
+  fs::create_directories(a0.result.parent_path());
+  std::ofstream(a0.result) << a0_result.dump();
+  // A recorded a1 of the right name but without its key inside.
+  const fs::path recorded = dir / "results" / "other_table" / "cells";
+  fs::create_directories(recorded);
+  std::ofstream(recorded / a1.result.filename()) << R"({"data": {"cell": {"cell_key": "0"}}})";
+
+  const std::vector<fs::path> folders = recorded_cell_folders(p);
+  EXPECT_EQ(same_key_result(p, folders, b0), a0.result);
+  EXPECT_EQ(same_key_result(p, folders, b1), recorded / a1.result.filename());
+  EXPECT_FALSE(same_key_result(p, folders, a0).has_value()) << "a cell is not its own twin";
+
+  testing::internal::CaptureStderr();
+  const RestoredCells restored = restore_recorded_cells(p);
+  const std::string warnings = testing::internal::GetCapturedStderr();
+  EXPECT_EQ(restored.recorded, 1u);  // a1, byte for byte: its name is its key
+  EXPECT_EQ(restored.shared, 1u);    // b0 from a0; b1's twin a1 is the bad copy
+  ASSERT_TRUE(fs::exists(b0.result));
+  const nlohmann::json b0_result = read_json_file(b0.result);
+  EXPECT_EQ(b0_result.at("data").at("experiment"), "plan_fixture");
+  EXPECT_EQ(b0_result.at("data").at("cell").at("variant"), "b");
+  EXPECT_EQ(b0_result.at("data").at("cell").at("same_as"), a0.result.filename().string());
+  EXPECT_EQ(b0_result.at("data").at("episodes"), a0_result.at("data").at("episodes"));
+  EXPECT_EQ(b0_result.at("context"), a0_result.at("context"));
+  EXPECT_FALSE(fs::exists(b1.result));
+  EXPECT_NE(warnings.find("is not a cell result of key " + b1.cell_key + "; not used for b/seed1"),
+            std::string::npos)
+      << warnings;
   fs::remove_all(dir);
 }
 
