@@ -161,13 +161,14 @@ int list_cells(const GlobalOptions& global, const PipelineOptions& options) {
   host::PluginRegistry registry;
   const host::PipelinePlan plan = plan_of(global, options, registry);
   const std::vector<fs::path> recorded_folders = host::recorded_cell_folders(plan);
+  const std::vector<fs::path> finished_files = host::finished_cell_files(plan, recorded_folders);
   for (const auto& cell : plan.cells) {
     std::cout << cell.variant << " " << cell.training_seed << " ";
     if (fs::exists(cell.result)) {
       std::cout << "finished\n";
     } else if (const auto recorded = host::recorded_copy(recorded_folders, cell)) {
       std::cout << "recorded " << recorded->string() << "\n";
-    } else if (const auto twin = host::same_key_result(plan, recorded_folders, cell)) {
+    } else if (const auto twin = host::same_key_result(finished_files, cell)) {
       std::cout << "same-as " << twin->string() << "\n";
     } else {
       std::cout << "missing\n";

@@ -67,23 +67,28 @@ std::optional<fs::path> recorded_copy(const std::vector<fs::path>& recorded_fold
   return std::nullopt;
 }
 
-std::optional<fs::path> same_key_result(const PipelinePlan& plan, const std::vector<fs::path>& recorded_folders,
-                                        const CellPlan& cell) {
+std::vector<fs::path> finished_cell_files(const PipelinePlan& plan, const std::vector<fs::path>& recorded_folders) {
   std::vector<fs::path> folders{plan.cache / "cells"};
   folders.insert(folders.end(), recorded_folders.begin(), recorded_folders.end());
-  const std::string suffix = "-s" + std::to_string(cell.training_seed) + "-" + cell.cell_key + ".json";
-  const std::string own_name = cell.result.filename().string();
+  std::vector<fs::path> files;
   std::error_code ec;
   for (const auto& folder : folders) {
     if (!fs::is_directory(folder, ec)) continue;
-    std::vector<fs::path> matches;
+    const std::size_t first = files.size();
     for (const auto& entry : fs::directory_iterator(folder, ec)) {
-      const std::string name = entry.path().filename().string();
-      if (name != own_name && name.size() > suffix.size() && name.ends_with(suffix) && entry.is_regular_file(ec)) {
-        matches.push_back(entry.path());
-      }
+      if (entry.path().extension() == ".json" && entry.is_regular_file(ec)) files.push_back(entry.path());
     }
-    if (!matches.empty()) return *std::min_element(matches.begin(), matches.end());
+    std::sort(files.begin() + static_cast<std::ptrdiff_t>(first), files.end());
+  }
+  return files;
+}
+
+std::optional<fs::path> same_key_result(const std::vector<fs::path>& finished_files, const CellPlan& cell) {
+  const std::string suffix = "-s" + std::to_string(cell.training_seed) + "-" + cell.cell_key + ".json";
+  const fs::path own_name = cell.result.filename();
+  for (const auto& file : finished_files) {
+    const std::string name = file.filename().string();
+    if (file.filename() != own_name && name.size() > suffix.size() && name.ends_with(suffix)) return file;
   }
   return std::nullopt;
 }
@@ -113,6 +118,7 @@ std::optional<std::string> relabelled_result(const fs::path& source, const Pipel
 
 RestoredCells restore_recorded_cells(const PipelinePlan& plan) {
   const std::vector<fs::path> recorded_folders = recorded_cell_folders(plan);
+  const std::vector<fs::path> finished_files = finished_cell_files(plan, recorded_folders);
   RestoredCells restored;
   for (const auto& cell : plan.cells) {
     if (fs::exists(cell.result)) continue;
@@ -126,7 +132,7 @@ RestoredCells restore_recorded_cells(const PipelinePlan& plan) {
       }
       std::cerr << "warning: recorded cell " << recorded->string() << " is not a JSON object; not restored\n";
     }
-    const std::optional<fs::path> twin = same_key_result(plan, recorded_folders, cell);
+    const std::optional<fs::path> twin = same_key_result(finished_files, cell);
     if (!twin) continue;
     const std::optional<std::string> relabelled = relabelled_result(*twin, plan, cell);
     if (!relabelled) {

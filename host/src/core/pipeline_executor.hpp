@@ -29,12 +29,16 @@ std::vector<std::filesystem::path> recorded_cell_folders(const PipelinePlan& pla
 std::optional<std::filesystem::path> recorded_copy(const std::vector<std::filesystem::path>& recorded_folders,
                                                    const CellPlan& cell);
 
-// A finished cell of another variant id with this cell's key (`<id>-s<seed>-<key>.json`),
-// in the cache's cells/ or else the first of `recorded_folders` holding one: the same
-// policy, library, config, training seed, data and evaluation under another row's
-// name, e.g. the reference row that several tables share.
-std::optional<std::filesystem::path> same_key_result(const PipelinePlan& plan,
-                                                     const std::vector<std::filesystem::path>& recorded_folders,
+// The finished cell results to look for a cell's twin in, listed once per run: the
+// cache's cells/*.json, then each recorded folder's, each folder sorted by name.
+std::vector<std::filesystem::path> finished_cell_files(const PipelinePlan& plan,
+                                                       const std::vector<std::filesystem::path>& recorded_folders);
+
+// The first of `finished_files` that is a cell of another variant id with this cell's
+// key (`<id>-s<seed>-<key>.json`): the same policy, library, config, training seed,
+// data and evaluation under another row's name, e.g. the reference row that several
+// tables share.
+std::optional<std::filesystem::path> same_key_result(const std::vector<std::filesystem::path>& finished_files,
                                                      const CellPlan& cell);
 
 struct RestoredCells {

@@ -196,10 +196,10 @@ TEST_F(PipelinePlanning, ACellOfTheSameKeyUnderAnotherVariantIsCopiedAndRelabell
   fs::create_directories(recorded);
   std::ofstream(recorded / a1.result.filename()) << R"({"data": {"cell": {"cell_key": "0"}}})";
 
-  const std::vector<fs::path> folders = recorded_cell_folders(p);
-  EXPECT_EQ(same_key_result(p, folders, b0), a0.result);
-  EXPECT_EQ(same_key_result(p, folders, b1), recorded / a1.result.filename());
-  EXPECT_FALSE(same_key_result(p, folders, a0).has_value()) << "a cell is not its own twin";
+  const std::vector<fs::path> files = finished_cell_files(p, recorded_cell_folders(p));
+  EXPECT_EQ(same_key_result(files, b0), a0.result);
+  EXPECT_EQ(same_key_result(files, b1), recorded / a1.result.filename());
+  EXPECT_FALSE(same_key_result(files, a0).has_value()) << "a cell is not its own twin";
 
   testing::internal::CaptureStderr();
   const RestoredCells restored = restore_recorded_cells(p);
