@@ -28,6 +28,7 @@ add_custom_target(gambench_git_info
 # The host core: everything but main(), linked by the executable and the tests.
 # Never links Bullet or libtorch.
 add_library(gambench_host STATIC
+  src/core/action_trace.cpp
   src/core/chunk_records.cpp
   src/core/config_loader.cpp
   src/core/demo_file.cpp

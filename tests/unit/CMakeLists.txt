@@ -11,6 +11,7 @@ add_executable(host_unit_tests
   host/representation_table_test.cpp
   host/results_summary_test.cpp
   host/open_loop_test.cpp
+  host/action_trace_test.cpp
   host/training_progress_test.cpp
   host/job_progress_test.cpp
   host/slurm_executor_test.cpp)

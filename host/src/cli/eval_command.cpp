@@ -3,20 +3,18 @@
 // episode's outcome with the run's context block.
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <iostream>
 #include <optional>
 
 #include "cli/command.hpp"
 #include "cli/text_columns.hpp"
+#include "core/action_trace.hpp"
 #include "core/config_loader.hpp"
 #include "core/demo_file.hpp"
 #include "core/episode_journal.hpp"
 #include "core/episode_watch.hpp"
 #include "core/evaluation.hpp"
 #include "core/open_loop.hpp"
-#include <gambench/atomic_write.hpp>
-
 #include "core/output_paths.hpp"
 #include "core/result_tables.hpp"
 #include "core/training_run.hpp"
@@ -39,60 +37,6 @@ struct EvalOptions {
   host::TimeLimits limits;
 };
 
-nlohmann::json pose_json(const Vec3& position, const Vec3& rotation) {
-  return {{"position", position}, {"rotation", rotation}};
-}
-
-nlohmann::json action_json(const Action& action) {
-  return {{"position", action.position}, {"rotation", action.rotation}, {"gripper", action.gripper}};
-}
-
-// Every executed action of an evaluation as JSON lines, streamed to FILE.partial and
-// renamed to FILE when the evaluation ends, so a killed run leaves no truncated FILE.
-class TraceWriter final {
- public:
-  explicit TraceWriter(std::filesystem::path path) : path_(std::move(path)), partial_(path_.string() + ".partial") {
-    if (path_.has_parent_path()) std::filesystem::create_directories(path_.parent_path());
-    stream_.open(partial_);
-    if (!stream_) throw host::ConfigErrors({host::ConfigDiagnostic{"--trace", "cannot write " + partial_.string()}});
-  }
-
-  // `demonstrated`: in open loop, the demo's action at this step, beside the policy's.
-  void write(std::size_t episode, const EpisodeSpec& spec, const host::PolicyStep& step,
-             const Action* demonstrated = nullptr) {
-    nlohmann::json objects = nlohmann::json::array();
-    for (const auto& object : step.observation->objects) {
-      objects.push_back({{"name", object.name}, {"pose", pose_json(object.pose.position, object.pose.rotation)}});
-    }
-    const Proprio& proprio = step.observation->proprio;
-    nlohmann::json line = {
-        {"episode", episode},
-        {"task", spec.task},
-        {"grid_index", spec.index},
-        {"seed", spec.seed},
-        {"step", step.step},
-        {"replan", step.replan},
-        {"chunk_index", step.chunk_index},
-        {"end_effector", pose_json(proprio.end_effector.position, proprio.end_effector.rotation)},
-        {"gripper", proprio.gripper},
-        {"objects", objects},
-        {"action", action_json(*step.action)}};
-    if (demonstrated != nullptr) line["demonstrated"] = action_json(*demonstrated);
-    // Flushed per line: a crashing policy must not take the steps before it along.
-    stream_ << line.dump() << '\n' << std::flush;
-  }
-
-  void finish() {
-    stream_.close();
-    if (!stream_) throw std::runtime_error("--trace: writing " + partial_.string() + " failed");
-    rename_into_place(partial_, path_);
-  }
-
- private:
-  std::filesystem::path path_, partial_;
-  std::ofstream stream_;
-};
-
 // The mean errors of a group of compared actions as a table row.
 std::vector<std::string> error_row(std::string label, const host::OpenLoopErrors& e) {
   return {std::move(label), std::to_string(e.count), host::format_fixed(100.0 * e.mean_position(), 2),
@@ -101,7 +45,7 @@ std::vector<std::string> error_row(std::string label, const host::OpenLoopErrors
 
 int offline(Policy& policy, const EvalOptions& eval) {
   const Dataset data = host::read_demo_file(eval.offline);
-  std::optional<TraceWriter> trace;
+  std::optional<host::ActionTraceWriter> trace;
   if (!eval.trace.empty()) trace.emplace(eval.trace);
   host::OpenLoopObserver observer;
   if (trace) {
@@ -180,7 +124,7 @@ int evaluate(const GlobalOptions& options, const EvalOptions& eval) {
     crash_note = "the finished episodes are in " + journal->path().string() +
                  "; the same command with --resume runs the rest";
   }
-  std::optional<TraceWriter> trace;
+  std::optional<host::ActionTraceWriter> trace;
   host::EvaluationStepObserver on_step;
   if (!eval.trace.empty()) {
     trace.emplace(eval.trace);
