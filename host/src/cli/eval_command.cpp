@@ -46,7 +46,7 @@ std::vector<std::string> error_row(std::string label, const host::OpenLoopErrors
 int offline(Policy& policy, const EvalOptions& eval) {
   const Dataset data = host::read_demo_file(eval.offline);
   std::optional<host::ActionTraceWriter> trace;
-  if (!eval.trace.empty()) trace.emplace(eval.trace);
+  if (!eval.trace.empty()) trace.emplace(eval.trace, "--trace");
   host::OpenLoopObserver observer;
   if (trace) {
     observer = [&trace](std::size_t demo, const EpisodeSpec& spec, const host::PolicyStep& step,
@@ -127,7 +127,7 @@ int evaluate(const GlobalOptions& options, const EvalOptions& eval) {
   std::optional<host::ActionTraceWriter> trace;
   host::EvaluationStepObserver on_step;
   if (!eval.trace.empty()) {
-    trace.emplace(eval.trace);
+    trace.emplace(eval.trace, "--trace");
     on_step = [&](std::size_t episode, const EpisodeSpec& spec, const host::PolicyStep& step) {
       trace->write(episode, spec, step);
     };

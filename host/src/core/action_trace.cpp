@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "core/config_loader.hpp"
+#include "core/episode_journal.hpp"
 
 namespace gambench::host {
 namespace {
@@ -20,7 +21,7 @@ nlohmann::json action_json(const Action& action) {
 }  // namespace
 
 ActionTraceWriter::ActionTraceWriter(std::filesystem::path path, std::string option)
-    : path_(std::move(path)), partial_(path_.string() + ".partial"), option_(std::move(option)) {
+    : path_(std::move(path)), partial_(journal_path_for(path_)), option_(std::move(option)) {
   if (path_.has_parent_path()) std::filesystem::create_directories(path_.parent_path());
   stream_.open(partial_);
   if (!stream_) throw ConfigErrors({ConfigDiagnostic{option_, "cannot write " + partial_.string()}});

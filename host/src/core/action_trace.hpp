@@ -17,9 +17,9 @@ namespace gambench::host {
 
 class ActionTraceWriter final {
  public:
-  // Creates FILE's folder and opens FILE.partial; a ConfigErrors naming `option` if it
-  // cannot be written.
-  ActionTraceWriter(std::filesystem::path path, std::string option = "--trace");
+  // Creates FILE's folder and opens FILE.partial; a ConfigErrors naming `option` (the
+  // command-line option that asked for the trace) if it cannot be written.
+  ActionTraceWriter(std::filesystem::path path, std::string option);
 
   // One line: the episode, the step's observation (end effector, gripper, objects) and
   // the action; `demonstrated`, in open loop, the demo's action at this step.
@@ -28,8 +28,6 @@ class ActionTraceWriter final {
 
   // Closes the stream and renames FILE.partial to FILE.
   void finish();
-
-  const std::filesystem::path& partial_path() const { return partial_; }
 
  private:
   std::filesystem::path path_, partial_;

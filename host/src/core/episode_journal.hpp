@@ -47,7 +47,8 @@ class EpisodeJournal final {
   std::vector<EpisodeRecord> finished_;
 };
 
-// The journal next to an output file: FILE.partial.
+// The name an output is streamed under until it is complete, FILE.partial: an episode
+// journal's, and an action trace's.
 std::filesystem::path journal_path_for(const std::filesystem::path& output);
 
 }  // namespace gambench::host

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/config_loader.hpp"
+#include "core/episode_journal.hpp"
 
 namespace gambench::host {
 namespace {
@@ -54,15 +55,15 @@ struct TraceStep {
 TEST(ActionTraceWriter, StreamsToThePartialFileAndRenamesOnFinish) {
   const auto folder = fresh_folder("finish");
   const auto path = folder / "sub" / "trace.jsonl";
-  ActionTraceWriter trace(path);
+  ActionTraceWriter trace(path, "--trace");
   const TraceStep s;
   trace.write(0, s.spec, s.step);
   // Flushed per line: readable before finish(), and only under the partial name.
   EXPECT_FALSE(std::filesystem::exists(path));
-  ASSERT_EQ(read_lines(trace.partial_path()).size(), 1u);
+  ASSERT_EQ(read_lines(journal_path_for(path)).size(), 1u);
   trace.write(1, s.spec, s.step, &s.action);
   trace.finish();
-  EXPECT_FALSE(std::filesystem::exists(trace.partial_path()));
+  EXPECT_FALSE(std::filesystem::exists(journal_path_for(path)));
   const auto lines = read_lines(path);
   ASSERT_EQ(lines.size(), 2u);
   EXPECT_EQ(lines[0].at("task"), "put_spoon");
@@ -84,18 +85,18 @@ TEST(ActionTraceWriter, AnUnfinishedTraceLeavesNoFileUnderItsFinalName) {
   const auto folder = fresh_folder("unfinished");
   const auto path = folder / "trace.jsonl";
   {
-    ActionTraceWriter trace(path);
+    ActionTraceWriter trace(path, "--trace");
     const TraceStep s;
     trace.write(0, s.spec, s.step);
   }
   EXPECT_FALSE(std::filesystem::exists(path));
-  EXPECT_EQ(read_lines(path.string() + ".partial").size(), 1u);
+  EXPECT_EQ(read_lines(journal_path_for(path)).size(), 1u);
   std::filesystem::remove_all(folder);
 }
 
 TEST(ActionTraceWriter, AnUnwritablePathIsAnErrorNamingTheOption) {
   const auto folder = fresh_folder("unwritable");
-  std::filesystem::create_directories(folder / "trace.jsonl.partial");  // a folder where the file goes
+  std::filesystem::create_directories(journal_path_for(folder / "trace.jsonl"));  // a folder where the file goes
   try {
     ActionTraceWriter trace(folder / "trace.jsonl", "--trace");
     FAIL() << "expected ConfigErrors";
