@@ -82,6 +82,21 @@ void BM_TrainSamplesPerSecond(benchmark::State& state, const std::string& policy
       benchmark::Counter(static_cast<double>(kTrainSteps * kBatch), benchmark::Counter::kIsIterationInvariantRate);
 }
 
+// Stage-2 samples/s at the batch size state.range(0) on state.range(1) threads: the
+// same samples in fewer, larger steps amortise libtorch's per-op cost.
+void BM_TrainRateByBatch(benchmark::State& state, const std::string& policy) {
+  const std::int64_t batch = state.range(0);
+  const std::vector<std::string> overrides{"train.batch_size=" + std::to_string(batch),
+                                           "train.threads=" + std::to_string(state.range(1))};
+  for (auto _ : state) {
+    double seconds = 0;
+    trained(policy, "state", &seconds, kImageSize, overrides);
+    state.SetIterationTime(seconds);
+  }
+  state.counters["samples_per_s"] =
+      benchmark::Counter(static_cast<double>(kTrainSteps * batch), benchmark::Counter::kIsIterationInvariantRate);
+}
+
 void BM_ActLatency(benchmark::State& state, const std::string& policy, const std::string& observation) {
   auto p = trained(policy, observation, nullptr);
   const Observation& observation_in = fixture().data(kImageSize).demos[0].observations[3];
@@ -189,6 +204,12 @@ BENCHMARK_CAPTURE(BM_TrainSamplesPerSecond, gam_rgb_recipe_object_probe_16keypoi
     ->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_TrainSamplesPerSecond, regression_state, "regression", "state")->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_TrainSamplesPerSecond, regression_rgb, "regression", "rgb")->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_TrainRateByBatch, gam_state, "gam")
+    ->ArgsProduct({{64, 128, 256, 512}, {1, 2}})->ArgNames({"batch", "threads"})
+    ->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_TrainRateByBatch, regression_state, "regression")
+    ->ArgsProduct({{64, 128, 256, 512}, {1, 2}})->ArgNames({"batch", "threads"})
+    ->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ActLatency, gam_state, "gam", "state")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ActLatency, gam_rgb, "gam", "rgb")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ActLatency, regression_state, "regression", "state")->Unit(benchmark::kMillisecond);
