@@ -51,6 +51,7 @@ add_library(gambench_host STATIC
   src/core/report_pages.cpp
   src/core/representation_run.cpp
   src/core/results_summary.cpp
+  src/core/experiment_status.cpp
   src/core/result_tables.cpp
   src/core/rollout.cpp
   src/core/saf_tool.cpp

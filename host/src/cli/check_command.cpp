@@ -5,6 +5,7 @@
 #include "cli/command.hpp"
 #include "cli/text_columns.hpp"
 #include "core/experiment.hpp"
+#include "core/experiment_status.hpp"
 #include "core/row_differences.hpp"
 
 namespace gambench::cli {
@@ -14,7 +15,22 @@ struct CheckOptions {
   std::filesystem::path file;
   bool smoke = false;
   std::vector<std::string> overrides;
+  std::filesystem::path results;  // with --results: the recorded table's status too
 };
+
+// Whether results/<experiment>/ is what this build and the file would compute, and why not.
+void print_recorded_status(const host::Experiment& experiment, const host::PluginRegistry& registry,
+                           const std::filesystem::path& results_root) {
+  const host::PipelinePlan plan = host::plan_pipeline(experiment, registry, ".gambench-cache", results_root);
+  const host::ExperimentStatus status = host::experiment_status(plan, plan.results);
+  std::cout << "\nstatus of " << plan.results.string() << ": " << status.summary() << "\n";
+  for (const auto& cell : status.stale) {
+    std::string causes;
+    for (const auto& cause : cell.causes) causes += (causes.empty() ? "" : ", ") + cause;
+    std::cout << "  " << cell.name << ": stale (" << causes << ")\n";
+  }
+  for (const auto& name : status.missing) std::cout << "  " << name << ": not recorded\n";
+}
 
 int check_experiment(const GlobalOptions& options, const CheckOptions& check) {
   const host::PluginRegistry registry = load_plugins(options);
@@ -69,6 +85,7 @@ int check_experiment(const GlobalOptions& options, const CheckOptions& check) {
     if (!only_reference.empty()) std::cout << "    keys only the reference's policy has: " << only_reference << "\n";
     if (!only_row.empty()) std::cout << "    keys only this row's policy has: " << only_row << "\n";
   }
+  if (!check.results.empty()) print_recorded_status(experiment, registry, check.results);
   return kExitOk;
 }
 
@@ -80,6 +97,9 @@ void add_check_command(CLI::App& app, const GlobalOptions& options, Runner& run)
   command->add_option("file", check->file, "experiment TOML file")->required();
   command->add_flag("--smoke", check->smoke, "apply the file's [smoke] scale");
   command->add_option("--set", check->overrides, "key=value override for every variant's config (repeatable)");
+  command->add_option("--results", check->results,
+                      "also say whether RESULTS/<experiment>/ is current: every recorded cell's key is what this build "
+                      "computes, or stale (which cells, and why), or incomplete");
   command->callback([&options, &run, check] { run = [&options, check] { return check_experiment(options, *check); }; });
 }
 

@@ -11,6 +11,7 @@
 #include "cli/command.hpp"
 #include "core/config_loader.hpp"
 #include "core/experiment_run.hpp"
+#include "core/experiment_status.hpp"
 #include "core/pipeline.hpp"
 #include "core/report.hpp"
 #include "core/results_summary.hpp"
@@ -164,7 +165,7 @@ int list_cells(const GlobalOptions& global, const PipelineOptions& options) {
   const std::vector<fs::path> finished_files = host::finished_cell_files(plan, recorded_folders);
   for (const auto& cell : plan.cells) {
     std::cout << cell.variant << " " << cell.training_seed << " ";
-    if (fs::exists(cell.result)) {
+    if (host::cached_cell_finished(cell)) {
       std::cout << "finished\n";
     } else if (const auto recorded = host::recorded_copy(recorded_folders, cell)) {
       std::cout << "recorded " << recorded->string() << "\n";
@@ -213,9 +214,11 @@ int run_report(const fs::path& results_dir) {
   return kExitOk;
 }
 
-int run_summary(const fs::path& results_root) {
-  const host::ResultsSummary summary =
-      host::write_results_summary(results_root, "gambench report --summary " + results_root.string());
+int run_summary(const GlobalOptions& global, const fs::path& results_root) {
+  const host::PluginRegistry registry = load_plugins(global);
+  const host::ResultsSummary summary = host::write_results_summary(
+      results_root, "gambench report --summary " + results_root.string(),
+      [&registry](const fs::path& folder) { return host::table_status_line(folder, registry); });
   std::cout << summary.markdown << "\nwrote " << (results_root / "README.md").string() << " from "
             << summary.experiments << " experiment(s)\n";
   print_pages_outcome(host::write_results_index(results_root));
@@ -298,11 +301,12 @@ void add_pipeline_commands(CLI::App& app, const GlobalOptions& options, Runner& 
   report_command->add_option("results_dir", report_options->dir, "e.g. results/ablation (with --summary: results)")
       ->required();
   report_command->add_flag("--summary", report_options->summary,
-                           "write RESULTS_DIR/README.md: each experiment's question, size, rows and the paper's claims "
+                           "write RESULTS_DIR/README.md: each experiment's question, size, rows, status (current, stale, "
+                           "incomplete) and the paper's claims "
                            "it tests, with p-values and verdicts");
-  report_command->callback([&run, report_options] {
-    run = [report_options] {
-      return report_options->summary ? run_summary(report_options->dir) : run_report(report_options->dir);
+  report_command->callback([&options, &run, report_options] {
+    run = [&options, report_options] {
+      return report_options->summary ? run_summary(options, report_options->dir) : run_report(report_options->dir);
     };
   });
 }

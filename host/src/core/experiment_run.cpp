@@ -84,7 +84,7 @@ ReportSummary collect_results(const PipelinePlan& plan, double run_seconds, int 
   std::set<fs::path> planned;
   for (const auto& cell : plan.cells) {
     planned.insert(cell.result.filename());
-    if (fs::exists(cell.result)) {
+    if (cached_cell_finished(cell)) {
       // Atomically: another run writing the same tables may be reading it.
       write_file_atomically(plan.results / "cells" / cell.result.filename(), read_file_bytes(cell.result));
     }

@@ -77,10 +77,11 @@ PipelinePlan plan_pipeline(const Experiment& experiment, const PluginRegistry& p
       cell.label = variant.label;
       cell.policy = variant.policy;
       cell.training_seed = seed;
+      cell.fingerprint = record->fingerprint;
       cell.config = variant.config;
       if (record->schema.find("train.seed") != nullptr) cell.config.set("train.seed", seed, "training seed of the cell");
       cell.checkpoint_key = content_key({{"policy", variant.policy},
-                                         {"fingerprint", record->fingerprint},
+                                         {"fingerprint", cell.fingerprint},
                                          {"library", library},
                                          {"training_seed", seed},
                                          {"config", to_json(cell.config)},
@@ -106,13 +107,41 @@ const CellPlan& find_cell(const PipelinePlan& plan, const std::string& variant, 
                               std::to_string(training_seed) + " (cells: " + known + ")");
 }
 
+std::string cell_result_problem(const nlohmann::json& result, const std::string& cell_key) {
+  if (result.is_discarded()) return "not valid JSON";
+  if (!result.is_object() || !result.contains("data") || !result["data"].is_object() ||
+      !result["data"].contains("cell") || !result["data"]["cell"].is_object()) {
+    return "not a cell result (no data.cell)";
+  }
+  const nlohmann::json& cell = result["data"]["cell"];
+  if (!cell.contains("cell_key") || !cell["cell_key"].is_string()) return "no data.cell.cell_key";
+  if (cell["cell_key"] != cell_key) return "its key is " + cell["cell_key"].get<std::string>() + ", not " + cell_key;
+  if (!result["data"].contains("episodes") || !result["data"]["episodes"].is_array()) return "no episodes";
+  return "";
+}
+
+bool cached_cell_finished(const CellPlan& cell) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(cell.result, ec)) return false;
+  const std::string problem =
+      cell_result_problem(nlohmann::json::parse(read_file_bytes(cell.result), nullptr, false), cell.cell_key);
+  if (problem.empty()) return true;
+  std::filesystem::path aside = cell.result;
+  aside += ".corrupt";
+  std::filesystem::rename(cell.result, aside, ec);
+  std::cerr << "cell " << cell.name() << ": cached result " << cell.result.string() << " is unusable (" << problem
+            << "); " << (ec ? "could not move it aside (" + ec.message() + ")" : "moved aside to " + aside.string())
+            << "; the cell is computed again\n";
+  return false;
+}
+
 CellRunOutcome run_cell(const PipelinePlan& plan, const CellPlan& cell, const PluginRegistry& plugins,
                         const std::string& command) {
-  if (std::filesystem::exists(cell.result)) return CellRunOutcome::finished_before;
+  if (cached_cell_finished(cell)) return CellRunOutcome::finished_before;
   const FileLock lock(cell.result, [&](long holder) {
     std::cerr << "cell " << cell.name() << " is being computed by process " << holder << "; waiting for it\n";
   });
-  if (std::filesystem::exists(cell.result)) return CellRunOutcome::finished_by_another_process;
+  if (cached_cell_finished(cell)) return CellRunOutcome::finished_by_another_process;
   RunContext context;
   context.command = command;
   context.config = to_json(cell.config);

@@ -37,6 +37,7 @@ struct CellPlan {
   std::string policy;
   std::int64_t training_seed = 0;
   Config config;  // the variant's config with train.seed = training_seed
+  std::string fingerprint;  // the policy plugin's build fingerprint, part of both keys
   std::string checkpoint_key, cell_key;
   std::filesystem::path checkpoint;  // <cache>/checkpoints/<policy>-<key>/
   std::filesystem::path result;      // <cache>/cells/<variant>-s<seed>-<key>.json
@@ -57,6 +58,15 @@ PipelinePlan plan_pipeline(const Experiment& experiment, const PluginRegistry& p
 
 // Throws std::invalid_argument naming the known cells when none matches.
 const CellPlan& find_cell(const PipelinePlan& plan, const std::string& variant, std::int64_t training_seed);
+
+// Whether the cache holds the cell's finished result: the file exists, parses, and
+// carries the cell's own key. A file that does not (truncated by a full disk or a
+// killed copy, or another cell's) is named on stderr, moved aside to FILE.corrupt and
+// counted as not finished, so the cell is computed again instead of stopping the run.
+bool cached_cell_finished(const CellPlan& cell);
+
+// Why `result` (a parsed cell file) is not a result of `cell_key`, or "" when it is.
+std::string cell_result_problem(const nlohmann::json& result, const std::string& cell_key);
 
 enum class CellRunOutcome { computed, finished_before, finished_by_another_process };
 

@@ -31,7 +31,7 @@ MissingWork missing_work(const PipelinePlan& plan) {
     if (!fs::exists(demos.path)) work.demos.push_back(&demos);
   }
   for (const auto& cell : plan.cells) {
-    if (!fs::exists(cell.result)) work.cells.push_back(&cell);
+    if (!cached_cell_finished(cell)) work.cells.push_back(&cell);
   }
   return work;
 }
@@ -121,16 +121,17 @@ RestoredCells restore_recorded_cells(const PipelinePlan& plan) {
   const std::vector<fs::path> finished_files = finished_cell_files(plan, recorded_folders);
   RestoredCells restored;
   for (const auto& cell : plan.cells) {
-    if (fs::exists(cell.result)) continue;
+    if (cached_cell_finished(cell)) continue;
     if (const std::optional<fs::path> recorded = recorded_copy(recorded_folders, cell)) {
       const std::string contents = read_file_bytes(*recorded);
-      if (nlohmann::json::parse(contents, nullptr, false).is_object()) {
+      const std::string problem = cell_result_problem(nlohmann::json::parse(contents, nullptr, false), cell.cell_key);
+      if (problem.empty()) {
         fs::create_directories(cell.result.parent_path());
         write_file_atomically(cell.result, contents);
         ++restored.recorded;
         continue;
       }
-      std::cerr << "warning: recorded cell " << recorded->string() << " is not a JSON object; not restored\n";
+      std::cerr << "warning: recorded cell " << recorded->string() << " is unusable (" << problem << "); not restored\n";
     }
     const std::optional<fs::path> twin = same_key_result(finished_files, cell);
     if (!twin) continue;

@@ -147,7 +147,8 @@ const char* to_string(ClaimVerdict verdict) {
   return "?";
 }
 
-ResultsSummary write_results_summary(const fs::path& results_root, const std::string& command) {
+ResultsSummary write_results_summary(const fs::path& results_root, const std::string& command,
+                                     const TableStatus& status_of) {
   if (!fs::is_directory(results_root)) throw std::runtime_error(results_root.string() + ": not a folder");
   std::vector<fs::path> folders;
   for (const auto& entry : fs::directory_iterator(results_root)) {
@@ -172,11 +173,15 @@ ResultsSummary write_results_summary(const fs::path& results_root, const std::st
      << "Rates are success in % over every episode of a row, with a 95% bootstrap interval over training seeds "
         "and grid configurations (see each `table.md` for the per-task tables, Wilson intervals and the method). "
         "A claim is tested by the exact McNemar test on the episodes both rows ran (in brackets: solved by the "
-        "better row only / by the worse only); it agrees or contradicts only at p < 0.05.\n\n";
+        "better row only / by the worse only); it agrees or contradicts only at p < 0.05. The status says whether "
+        "a table is still what this build and its experiment file would compute: current, or stale (how many "
+        "cells would be recomputed, and why), or incomplete. A stale table's figures describe older code.\n\n";
   TextTable overview;
-  overview.header = {"experiment", "question", "size", "claims"};
-  for (const auto& e : experiments) {
+  overview.header = {"experiment", "question", "size", "claims", "status"};
+  for (std::size_t i = 0; i < experiments.size(); ++i) {
+    const RecordedExperiment& e = experiments[i];
     const json& d = e.description;
+    const std::string status = status_of(folders[i]);
     const bool smoke = d.value("smoke", false);
     const std::string title = d.value("title", "").empty() ? d.at("name").get<std::string>() : d.value("title", "");
     sections << "## " << e.folder << ": " << title << (smoke ? " — SMOKE RUN, not a result" : "") << "\n\n";
@@ -195,7 +200,8 @@ ResultsSummary write_results_summary(const fs::path& results_root, const std::st
              << list(d.at("noise_seeds")) << "], " << d.at("demos_per_task") << " demonstrations per task, "
              << episodes << " episodes per row at most; " << e.cells_found << "/" << d.at("cells").size()
              << " cells recorded, from commit " << (commits.empty() ? "unknown" : commits)
-             << (e.any_dirty ? " (dirty: not a publishable result)" : "") << ".\n\n";
+             << (e.any_dirty ? " (dirty: not a publishable result)" : "") << ".\n\n"
+             << "**Status.** " << status << ".\n\n";
     TextTable rows;
     rows.header = {"Variant", "success, all tasks"};
     for (const auto& row : d.at("rows")) {
@@ -225,7 +231,8 @@ ResultsSummary write_results_summary(const fs::path& results_root, const std::st
                              d.value("question", ""), size,
                              claims.empty() ? "none stated"
                                             : std::to_string(agree) + " agree, " + std::to_string(contradict) +
-                                                  " contradict, " + std::to_string(unresolved) + " not resolved"});
+                                                  " contradict, " + std::to_string(unresolved) + " not resolved",
+                             status});
   }
   md << render_markdown(overview) << "\n" << sections.str();
   ResultsSummary summary{md.str(), static_cast<int>(experiments.size())};

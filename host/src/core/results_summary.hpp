@@ -6,6 +6,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <string>
 
 namespace gambench::host {
@@ -21,10 +22,15 @@ enum class ClaimVerdict { agrees, contradicts, unresolved };
 ClaimVerdict claim_verdict(double better_rate, double worse_rate, double p);
 const char* to_string(ClaimVerdict verdict);
 
+// Whether a recorded folder's table is what this build would compute (one line, e.g.
+// ExperimentStatus::summary()); the summary prints it beside each experiment.
+using TableStatus = std::function<std::string(const std::filesystem::path& recorded_folder)>;
+
 // Reads every immediate sub-folder of `results_root` that holds experiment.json and
 // episodes.jsonl (sorted by name) and writes results_root/README.md. Throws
 // std::runtime_error naming the folder when it holds no experiment, and naming the
 // file of any experiment that cannot be read.
-ResultsSummary write_results_summary(const std::filesystem::path& results_root, const std::string& command);
+ResultsSummary write_results_summary(const std::filesystem::path& results_root, const std::string& command,
+                                     const TableStatus& status_of);
 
 }  // namespace gambench::host

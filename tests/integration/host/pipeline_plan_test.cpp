@@ -8,7 +8,9 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include "core/experiment_status.hpp"
 #include "core/pipeline_executor.hpp"
+#include "core/run_metadata.hpp"
 #include "core/result_tables.hpp"
 
 namespace gambench::host {
@@ -116,7 +118,9 @@ TEST_F(PipelinePlanning, MissingWorkComesFromTheCacheAndChildrenRepeatTheScale) 
   fs::create_directories(p.demos[0].path.parent_path());
   std::ofstream(p.demos[0].path) << "x";
   fs::create_directories(p.cells[1].result.parent_path());
-  std::ofstream(p.cells[1].result) << "{}";
+  std::ofstream(p.cells[1].result)
+      << nlohmann::json{{"data", {{"cell", {{"cell_key", p.cells[1].cell_key}}}, {"episodes", nlohmann::json::array()}}}}
+             .dump();
   missing = missing_work(p);
   EXPECT_TRUE(missing.demos.empty());
   ASSERT_EQ(missing.cells.size(), 3u);
@@ -141,17 +145,21 @@ TEST_F(PipelinePlanning, RecordedCellsWithTheSameKeyAreRestoredIntoTheCache) {
   const fs::path dir = fs::temp_directory_path() / ("gambench_restore_" + std::to_string(::getpid()));
   // Variants of different configs: no cell shares another's key.
   const PipelinePlan p = plan_in(dir, ", train.steps = 7");
+  auto result_of = [](const CellPlan& cell) {
+    return nlohmann::json{{"data", {{"cell", {{"cell_key", cell.cell_key}}}, {"episodes", nlohmann::json::array()}}}}
+        .dump();
+  };
   const fs::path other_experiment = dir / "results" / "another_table" / "cells";
   fs::create_directories(other_experiment);
-  std::ofstream(other_experiment / p.cells[2].result.filename()) << R"({"episodes": []})";
+  std::ofstream(other_experiment / p.cells[2].result.filename()) << result_of(p.cells[2]);
   std::ofstream(other_experiment / p.cells[3].result.filename()) << "{truncated";
   std::ofstream(other_experiment / ("a-s0-0000000000000000.json")) << "{}";
   const fs::path kept_aside = dir / "results" / "in-progress" / "plan_fixture" / "cells";
   fs::create_directories(kept_aside);
-  std::ofstream(kept_aside / p.cells[1].result.filename()) << "{}";
+  std::ofstream(kept_aside / p.cells[1].result.filename()) << result_of(p.cells[1]);
   const fs::path too_deep = dir / "results" / "a" / "b" / "c" / "cells";
   fs::create_directories(too_deep);
-  std::ofstream(too_deep / p.cells[0].result.filename()) << "{}";
+  std::ofstream(too_deep / p.cells[0].result.filename()) << result_of(p.cells[0]);
 
   const std::vector<fs::path> folders = recorded_cell_folders(p);
   EXPECT_EQ(recorded_copy(folders, p.cells[2]), other_experiment / p.cells[2].result.filename());
@@ -161,7 +169,7 @@ TEST_F(PipelinePlanning, RecordedCellsWithTheSameKeyAreRestoredIntoTheCache) {
   ASSERT_TRUE(fs::exists(p.cells[2].result));
   EXPECT_TRUE(fs::exists(p.cells[1].result));
   std::ifstream restored(p.cells[2].result);
-  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(restored), {}), R"({"episodes": []})");
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(restored), {}), result_of(p.cells[2]));
   EXPECT_FALSE(fs::exists(p.cells[0].result));
   EXPECT_FALSE(fs::exists(p.cells[3].result));
   const MissingWork missing = missing_work(p);
@@ -204,8 +212,12 @@ TEST_F(PipelinePlanning, ACellOfTheSameKeyUnderAnotherVariantIsCopiedAndRelabell
   testing::internal::CaptureStderr();
   const RestoredCells restored = restore_recorded_cells(p);
   const std::string warnings = testing::internal::GetCapturedStderr();
-  EXPECT_EQ(restored.recorded, 1u);  // a1, byte for byte: its name is its key
+  EXPECT_EQ(restored.recorded, 0u);  // a1's name is its key, but the file inside is not of that key
   EXPECT_EQ(restored.shared, 1u);    // b0 from a0; b1's twin a1 is the bad copy
+  EXPECT_NE(warnings.find("recorded cell " + (recorded / a1.result.filename()).string() + " is unusable (its key is 0, not " +
+                          a1.cell_key + "); not restored"),
+            std::string::npos)
+      << warnings;
   ASSERT_TRUE(fs::exists(b0.result));
   const nlohmann::json b0_result = read_json_file(b0.result);
   EXPECT_EQ(b0_result.at("data").at("experiment"), "plan_fixture");
@@ -217,6 +229,58 @@ TEST_F(PipelinePlanning, ACellOfTheSameKeyUnderAnotherVariantIsCopiedAndRelabell
   EXPECT_NE(warnings.find("is not a cell result of key " + b1.cell_key + "; not used for b/seed1"),
             std::string::npos)
       << warnings;
+  fs::remove_all(dir);
+}
+
+// The recorded cell files of `plan`, as `gambench run` writes their key parts.
+void record_table(const PipelinePlan& plan) {
+  fs::create_directories(plan.results / "cells");
+  std::ofstream(plan.results / "experiment.json") << experiment_description(plan).dump();
+  for (const auto& cell : plan.cells) {
+    const nlohmann::json result = {
+        {"context", {{"config", to_json(cell.config)}, {"build_fingerprint", cell.fingerprint}}},
+        {"data",
+         {{"cell",
+           {{"variant", cell.variant}, {"policy", cell.policy}, {"training_seed", cell.training_seed},
+            {"cell_key", cell.cell_key}}}}}};
+    std::ofstream(plan.results / "cells" / cell.result.filename()) << result.dump();
+  }
+}
+
+// A recorded table is current while every cell's key is the planned one. A new value
+// that every row inherits (given with --set, as a changed policy default would reach
+// the resolved config) makes every cell stale, named by the key that moved; a cell
+// whose config, data and evaluation still match but whose key does not comes from
+// other library bytes; a cell file that is gone makes the table incomplete.
+TEST_F(PipelinePlanning, ARecordedTableTurnsStaleNamingTheCause) {
+  const fs::path dir = fs::temp_directory_path() / ("gambench_status_" + std::to_string(::getpid()));
+  const PipelinePlan p = plan_in(dir, ", train.steps = 7");
+  record_table(p);
+  EXPECT_EQ(experiment_status(p, p.results).summary(), "current (4/4 cells)");
+  EXPECT_EQ(recorded_table_status(p.results, registry_).summary(), "current (4/4 cells)");
+
+  const Experiment changed = load_experiment(dir / "plan.toml", registry_, false, {"train.learning_rate=0.01"});
+  const ExperimentStatus stale = experiment_status(plan_pipeline(changed, registry_, dir / "cache", dir / "results"), p.results);
+  ASSERT_EQ(stale.stale.size(), 4u);
+  EXPECT_EQ(stale.stale[0].name, "a/seed0");
+  EXPECT_EQ(stale.stale[0].causes, std::vector<std::string>{"config (train.learning_rate)"});
+  EXPECT_EQ(stale.summary(), "stale: 4 of 4 cells would be recomputed (config (train.learning_rate): 4)");
+
+  const fs::path a1 = p.results / "cells" / p.cells[1].result.filename();
+  nlohmann::json other_library = read_json_file(a1);
+  other_library["data"]["cell"]["cell_key"] = "0123456789abcdef";
+  std::ofstream(a1) << other_library.dump();
+  fs::remove(p.results / "cells" / p.cells[3].result.filename());
+  const ExperimentStatus mixed = experiment_status(p, p.results);
+  ASSERT_EQ(mixed.stale.size(), 1u);
+  EXPECT_EQ(mixed.stale[0].causes, std::vector<std::string>{"library bytes"});
+  EXPECT_EQ(mixed.missing, std::vector<std::string>{"b/seed1"});
+  EXPECT_EQ(mixed.summary(),
+            "stale: 1 of 4 cells would be recomputed (library bytes: 1); incomplete: 3 of 4 cells recorded");
+
+  fs::remove(dir / "plan.toml");
+  EXPECT_NE(table_status_line(p.results, registry_).find("unknown: " + p.results.string() + ": its experiment file"),
+            std::string::npos);
   fs::remove_all(dir);
 }
 

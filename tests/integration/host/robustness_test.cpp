@@ -302,6 +302,34 @@ TEST_F(RunRobustness, KillingRunKillsItsChildren) {
   for (pid_t survivor : survivors) ::kill(survivor, SIGKILL);
 }
 
+// A cell file cut short in the cache (a full disk, a killed copy) is not a finished
+// cell: the next run names it, moves it aside, computes the cell again and writes the
+// same episodes.
+TEST_F(RunRobustness, ATruncatedCachedCellIsNamedMovedAsideAndComputedAgain) {
+  const std::string arguments = run_arguments(experiment({{"a", ""}, {"b", ", train.steps = 3"}}), "--jobs 1");
+  const CommandRun first = run(arguments);
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  const std::string episodes = read_text(dir_ / "results" / "robust" / "episodes.jsonl");
+  fs::path truncated;
+  for (const auto& entry : fs::directory_iterator(dir_ / "cache" / "cells")) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("b-s0-", 0) == 0 && entry.path().extension() == ".json") truncated = entry.path();
+  }
+  ASSERT_FALSE(truncated.empty());
+  fs::resize_file(truncated, fs::file_size(truncated) / 2);
+  fs::remove_all(dir_ / "results");  // else the recorded copy there would be restored
+
+  const CommandRun second = run(arguments);
+  ASSERT_EQ(second.exit_code, 0) << second.output;
+  EXPECT_TRUE(contains(second.output, "cell b/seed0: cached result " + truncated.string() +
+                                          " is unusable (not valid JSON); moved aside to " + truncated.string() +
+                                          ".corrupt; the cell is computed again"))
+      << second.output;
+  EXPECT_TRUE(contains(second.output, "1/2 cells already finished (cache)")) << second.output;
+  EXPECT_TRUE(fs::exists(truncated.string() + ".corrupt"));
+  EXPECT_EQ(read_text(dir_ / "results" / "robust" / "episodes.jsonl"), episodes);
+}
+
 TEST_F(RunRobustness, TwoRunsOverOneCacheComputeNothingTwice) {
   // Two variants with the same config share one checkpoint, and slow training makes
   // the runs overlap.

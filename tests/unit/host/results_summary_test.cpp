@@ -70,7 +70,8 @@ TEST_F(ResultsSummaryTest, EachExperimentsClaimIsJudgedFromItsEpisodes) {
   write_experiment("contradicting", 4, 20, true);  // the other way round
   write_experiment("tied", 12, 12, false);
   fs::create_directories(root_ / "not_an_experiment");
-  const ResultsSummary summary = write_results_summary(root_, "gambench report --summary R");
+  const ResultsSummary summary = write_results_summary(
+      root_, "gambench report --summary R", [](const fs::path& folder) { return "status of " + folder.filename().string(); });
   EXPECT_EQ(summary.experiments, 3);
   const std::string& md = summary.markdown;
   EXPECT_TRUE(fs::exists(root_ / "README.md"));
@@ -82,9 +83,10 @@ TEST_F(ResultsSummaryTest, EachExperimentsClaimIsJudgedFromItsEpisodes) {
   EXPECT_NE(md.find("(0/0) | not resolved (p >= 0.05) |"), std::string::npos) << md;
   EXPECT_NE(md.find("from commit abcdef0 (dirty: not a publishable result)"), std::string::npos) << md;
   EXPECT_NE(md.find("| [agreeing](agreeing/table.md) | Does strong beat weak? | 2 training seeds x 2 noise seeds, "
-                    "up to 96 episodes per row | 1 agree, 0 contradict, 0 not resolved |"),
+                    "up to 96 episodes per row | 1 agree, 0 contradict, 0 not resolved | status of agreeing |"),
             std::string::npos)
       << md;
+  EXPECT_NE(md.find("**Status.** status of tied."), std::string::npos) << md;
   EXPECT_EQ(md.find("not_an_experiment"), std::string::npos);
   // Sorted by folder name.
   EXPECT_LT(md.find("## agreeing"), md.find("## contradicting"));
@@ -93,7 +95,7 @@ TEST_F(ResultsSummaryTest, EachExperimentsClaimIsJudgedFromItsEpisodes) {
 
 TEST_F(ResultsSummaryTest, AFolderWithoutExperimentsIsAnErrorNamingIt) {
   try {
-    write_results_summary(root_, "x");
+    write_results_summary(root_, "x", [](const fs::path&) { return "current"; });
     FAIL() << "expected an error";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find(root_.string() + ": no experiment results in it"), std::string::npos)
@@ -106,7 +108,7 @@ TEST_F(ResultsSummaryTest, AMalformedEpisodeLineIsNamedWithItsLine) {
   write_experiment("broken", 10, 5, false);
   std::ofstream(root_ / "broken" / "episodes.jsonl", std::ios::app) << "{not json\n";
   try {
-    write_results_summary(root_, "x");
+    write_results_summary(root_, "x", [](const fs::path&) { return "current"; });
     FAIL() << "expected an error";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("episodes.jsonl:193: not an episode record"), std::string::npos) << e.what();
