@@ -36,14 +36,14 @@ MissingWork missing_work(const PipelinePlan& plan) {
   return work;
 }
 
-std::vector<fs::path> recorded_cell_folders(const PipelinePlan& plan) {
-  const fs::path results_root = plan.results.parent_path();
-  std::vector<fs::path> folders;
+namespace {
+
+// <root>/<experiment>/cells/, or one level deeper for a run kept aside, e.g. with
+// --results results/in-progress.
+void add_cell_folders(const fs::path& root, std::vector<fs::path>& folders) {
   std::error_code ec;
-  if (!fs::is_directory(results_root, ec)) return folders;
-  // results/<experiment>/cells/, or one level deeper for a run kept aside, e.g. with
-  // --results results/in-progress.
-  for (auto it = fs::recursive_directory_iterator(results_root, ec); it != fs::recursive_directory_iterator();
+  if (!fs::is_directory(root, ec)) return;
+  for (auto it = fs::recursive_directory_iterator(root, ec); it != fs::recursive_directory_iterator();
        it.increment(ec)) {
     if (ec) break;
     if (!it->is_directory(ec)) continue;
@@ -53,6 +53,20 @@ std::vector<fs::path> recorded_cell_folders(const PipelinePlan& plan) {
     } else if (it.depth() >= 2) {
       it.disable_recursion_pending();
     }
+  }
+}
+
+}  // namespace
+
+std::vector<fs::path> recorded_cell_folders(const PipelinePlan& plan) {
+  const fs::path results_root = plan.results.parent_path();
+  std::vector<fs::path> folders;
+  // A table recorded part by part into results/in-progress shares cells with the
+  // finished tables beside it in results/ (a reference row, the same key).
+  if (results_root.filename() == kInProgressFolder) {
+    add_cell_folders(results_root.parent_path(), folders);
+  } else {
+    add_cell_folders(results_root, folders);
   }
   std::sort(folders.begin(), folders.end());
   return folders;

@@ -21,8 +21,13 @@ struct MissingWork {
 };
 MissingWork missing_work(const PipelinePlan& plan);
 
+// Where a table is recorded part by part (`--results results/in-progress`).
+inline constexpr const char* kInProgressFolder = "in-progress";
+
 // The folders of recorded cell results beside the plan's own: <results root>/*/cells/
-// and <results root>/*/*/cells/, sorted by path.
+// and <results root>/*/*/cells/, sorted by path. For a results root named in-progress
+// the search starts at its parent, so a table recorded aside also finds the cells of
+// the finished tables (results/*/cells/) as well as its own.
 std::vector<std::filesystem::path> recorded_cell_folders(const PipelinePlan& plan);
 
 // The first of `recorded_folders` holding a file of the cell's name, or nothing.

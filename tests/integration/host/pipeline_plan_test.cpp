@@ -180,6 +180,24 @@ TEST_F(PipelinePlanning, RecordedCellsWithTheSameKeyAreRestoredIntoTheCache) {
   fs::remove_all(dir);
 }
 
+// A table recorded aside into results/in-progress finds the finished tables' cells in
+// results/ (its reference row may be theirs) as well as its own.
+TEST_F(PipelinePlanning, ATableRecordedInProgressFindsTheFinishedTablesCells) {
+  const fs::path dir = fs::temp_directory_path() / ("gambench_in_progress_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "plan.toml") << experiment_text("", "[0]");
+  const PipelinePlan p =
+      plan_pipeline(load_experiment(dir / "plan.toml", registry_, false, {}), registry_, dir / "cache",
+                    dir / "results" / "in-progress");
+  for (const fs::path& folder : {dir / "results" / "ablation" / "cells", dir / "results" / "in-progress" / "x" / "cells"}) {
+    fs::create_directories(folder);
+  }
+  EXPECT_EQ(recorded_cell_folders(p), (std::vector<fs::path>{dir / "results" / "ablation" / "cells",
+                                                             dir / "results" / "in-progress" / "x" / "cells"}));
+  fs::remove_all(dir);
+}
+
 // Variants a and b of one config have the same key per seed: b's cell is a's episodes
 // under b's name, found in the cache or a recorded folder; a file of that name that is
 // not a cell result of the key is named and not used.
