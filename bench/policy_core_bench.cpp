@@ -1,10 +1,13 @@
 // SAF and ALP on a batch of 256 chunks of 30x7, single-threaded. The "per_chunk"
-// counter is seconds per chunk (shown in us by --benchmark_counters_tabular).
+// counter is seconds per chunk (shown in us by --benchmark_counters_tabular). And the
+// executor's attention, forward and backward, for a batch of 64 and 256 samples x 4
+// heads of 31 x 16: libtorch's bmm against small_batched_attention.
 #include <benchmark/benchmark.h>
 #include <torch/torch.h>
 
 #include "policy_core/alp.hpp"
 #include "policy_core/saf.hpp"
+#include "policy_core/small_attention.hpp"
 
 namespace {
 
@@ -76,5 +79,25 @@ void BM_AlpTargetWithBackward(benchmark::State& state) {
 BENCHMARK(BM_AlpTargetWithBackward)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
+
+// Forward and backward of softmax(Q Kᵀ / 4) V over state.range(0) samples x 4 heads.
+template <bool kSmall>
+void BM_ExecutorAttention(benchmark::State& state) {
+  torch::set_num_threads(1);
+  torch::manual_seed(0);
+  const int64_t matrices = 4 * state.range(0);
+  const auto q = torch::randn({matrices, 31, 16}).requires_grad_(), k = torch::randn({matrices, 31, 16}).requires_grad_(),
+             v = torch::randn({matrices, 31, 16}).requires_grad_();
+  for (auto _ : state) {
+    const auto out = kSmall ? small_batched_attention(q, k, v)
+                            : torch::softmax(torch::bmm(q, k.transpose(1, 2)) * 0.25, 2).bmm(v);
+    out.sum().backward();
+  }
+  state.counters["per_sample"] = benchmark::Counter(static_cast<double>(state.range(0)),
+                                                    benchmark::Counter::kIsIterationInvariantRate |
+                                                        benchmark::Counter::kInvert);
+}
+BENCHMARK_TEMPLATE(BM_ExecutorAttention, false)->Arg(64)->Arg(256)->Unit(benchmark::kMicrosecond)->Name("BM_ExecutorAttention/bmm");
+BENCHMARK_TEMPLATE(BM_ExecutorAttention, true)->Arg(64)->Arg(256)->Unit(benchmark::kMicrosecond)->Name("BM_ExecutorAttention/small");
 
 BENCHMARK_MAIN();

@@ -48,6 +48,11 @@ add_test(NAME installed_tasks_find_their_assets
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/installed_assets.sh" "${CMAKE_BINARY_DIR}" "${PROJECT_SOURCE_DIR}")
 set_tests_properties(installed_tasks_find_their_assets PROPERTIES LABELS integration TIMEOUT 600 SKIP_RETURN_CODE 77)
 
+add_test(NAME eval_on_a_full_disk_names_the_cause_and_resumes
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/full_disk.sh" "$<TARGET_FILE:gambench>" "${GAMBENCH_TEST_FIXTURE_PLUGIN_DIR}")
+set_tests_properties(eval_on_a_full_disk_names_the_cause_and_resumes PROPERTIES LABELS integration TIMEOUT 300
+                     SKIP_RETURN_CODE 77)
+
 if(TARGET gambench-saf)
   add_dependencies(host_integration_tests gambench-saf)
 endif()

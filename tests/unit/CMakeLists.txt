@@ -14,7 +14,8 @@ add_executable(host_unit_tests
   host/action_trace_test.cpp
   host/training_progress_test.cpp
   host/job_progress_test.cpp
-  host/slurm_executor_test.cpp)
+  host/slurm_executor_test.cpp
+  host/content_hash_test.cpp)
 target_link_libraries(host_unit_tests PRIVATE gambench_host GTest::gtest_main)
 gambench_set_warnings(host_unit_tests)
 gtest_discover_tests(host_unit_tests PROPERTIES LABELS unit)
@@ -28,6 +29,7 @@ add_executable(policy_core_unit_tests
   policies/core/chunk_frame_test.cpp
   policies/core/episode_observations_test.cpp
   policies/core/gam_models_test.cpp
+  policies/core/small_attention_test.cpp
   policies/core/held_out_test.cpp
   policies/core/image_encoder_test.cpp
   policies/core/object_probe_test.cpp

@@ -34,6 +34,24 @@ EpisodeRecord crashed_record(const nlohmann::json& crash) {
   return record;
 }
 
+// Writes all of `line` at the end of the journal. A short write (the disk filled
+// mid-line) is continued, so the call that fails reports why; errno is read at once,
+// before anything else can overwrite it.
+void append_all(int fd, const std::string& line, const std::filesystem::path& path, std::size_t kept) {
+  std::size_t done = 0;
+  while (done < line.size()) {
+    const ssize_t written = ::write(fd, line.data() + done, line.size() - done);
+    if (written < 0 && errno == EINTR) continue;
+    if (written <= 0) {
+      const int error = written < 0 ? errno : ENOSPC;
+      throw std::runtime_error("writing " + path.string() + " failed: " + std::strerror(error) + "; the " +
+                               std::to_string(kept) + " episode(s) finished before are kept in it, and a rerun " +
+                               "continues after them once the file can be written");
+    }
+    done += static_cast<std::size_t>(written);
+  }
+}
+
 }  // namespace
 
 std::filesystem::path journal_path_for(const std::filesystem::path& output) {
@@ -79,10 +97,7 @@ EpisodeJournal::EpisodeJournal(std::filesystem::path path, nlohmann::json header
   fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
   if (fd_ < 0) throw std::runtime_error("cannot write " + path_.string() + ": " + std::strerror(errno));
   if (finished_.empty() && std::filesystem::file_size(path_) == 0) {
-    const std::string line = nlohmann::json{{"header", header}}.dump() + "\n";
-    if (::write(fd_, line.data(), line.size()) != static_cast<ssize_t>(line.size())) {
-      throw std::runtime_error("writing " + path_.string() + " failed: " + std::strerror(errno));
-    }
+    append_all(fd_, nlohmann::json{{"header", header}}.dump() + "\n", path_, 0);
   }
 }
 
@@ -91,11 +106,9 @@ EpisodeJournal::~EpisodeJournal() {
 }
 
 void EpisodeJournal::append(const EpisodeRecord& record) {
-  const std::string line = nlohmann::json{{"episode", to_json(record)}}.dump() + "\n";
-  // One write of the whole line: a crash leaves whole lines or a cut last one.
-  if (::write(fd_, line.data(), line.size()) != static_cast<ssize_t>(line.size())) {
-    throw std::runtime_error("writing " + path_.string() + " failed: " + std::strerror(errno));
-  }
+  // One write of the whole line where it fits: a crash leaves whole lines or a cut last one.
+  append_all(fd_, nlohmann::json{{"episode", to_json(record)}}.dump() + "\n", path_, finished_.size() + appended_);
+  ++appended_;
 }
 
 void EpisodeJournal::prepare_crash_line(WatchedEpisode& episode, const EpisodeSpec& spec,

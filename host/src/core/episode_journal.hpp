@@ -45,6 +45,7 @@ class EpisodeJournal final {
   std::filesystem::path path_;
   int fd_ = -1;
   std::vector<EpisodeRecord> finished_;
+  std::size_t appended_ = 0;  // episodes written since the file was opened
 };
 
 // The name an output is streamed under until it is complete, FILE.partial: an episode

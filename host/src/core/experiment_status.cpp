@@ -60,7 +60,7 @@ std::string config_difference(const json& recorded, const json& planned) {
 
 // What the whole table's recorded cells share: the demo sets and the evaluation.
 struct SharedParts {
-  bool data_differs = false, evaluation_differs = false;
+  bool scheme_differs = false, data_differs = false, evaluation_differs = false;
 };
 
 SharedParts shared_parts(const PipelinePlan& plan, const json& description) {
@@ -71,7 +71,9 @@ SharedParts shared_parts(const PipelinePlan& plan, const json& description) {
   const bool evaluation_differs = description.value("tasks", json::array()) != json(e.tasks) ||
                                   description.value("noise_seeds", json::array()) != json(e.noise_seeds) ||
                                   description.value("shifts", json::array()) != json(e.shifts);
-  return {planned_demos != recorded_demos, evaluation_differs};
+  // Keys of another hash differ whatever they describe: the demo keys say nothing then.
+  const bool scheme_differs = description.value("key_scheme", "") != kContentKeyScheme;
+  return {scheme_differs, !scheme_differs && planned_demos != recorded_demos, evaluation_differs};
 }
 
 std::vector<std::string> causes_of(const CellPlan& cell, const RecordedCell& recorded, const SharedParts& shared) {
@@ -80,6 +82,7 @@ std::vector<std::string> causes_of(const CellPlan& cell, const RecordedCell& rec
   if (std::string config = config_difference(recorded.config, to_json(cell.config)); !config.empty()) {
     causes.push_back(std::move(config));
   }
+  if (shared.scheme_differs) causes.push_back("content-key hash");
   if (shared.data_differs) causes.push_back("data");
   if (shared.evaluation_differs) causes.push_back("evaluation");
   if (!recorded.fingerprint.empty() && recorded.fingerprint != cell.fingerprint) causes.push_back("build fingerprint");

@@ -7,6 +7,7 @@
 #include <map>
 
 #include <gambench/atomic_write.hpp>
+#include <gambench/content_hash.hpp>
 #include "core/episode_journal.hpp"
 #include "core/episode_watch.hpp"
 #include "core/evaluation.hpp"
@@ -17,13 +18,7 @@
 
 namespace gambench::host {
 
-std::string content_key(const nlohmann::json& description) {
-  std::uint64_t hash = 1469598103934665603ULL;
-  for (unsigned char c : description.dump()) hash = (hash ^ c) * 1099511628211ULL;
-  char text[17];
-  std::snprintf(text, sizeof(text), "%016llx", static_cast<unsigned long long>(hash));
-  return text;
-}
+std::string content_key(const nlohmann::json& description) { return Fnv1a().update(description.dump()).hex(); }
 
 std::filesystem::path snapshot_experiment_file(const std::filesystem::path& file, const std::filesystem::path& cache) {
   const std::string text = read_file_bytes(file);
@@ -252,6 +247,7 @@ nlohmann::json experiment_description(const PipelinePlan& plan) {
   nlohmann::json claims = nlohmann::json::array();
   for (const auto& c : e.claims) claims.push_back({{"text", c.text}, {"better", c.better}, {"worse", c.worse}});
   return {{"name", e.name},
+          {"key_scheme", kContentKeyScheme},
           {"title", e.title},
           {"question", e.question},
           {"claims", claims},

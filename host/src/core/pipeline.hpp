@@ -18,6 +18,11 @@ namespace gambench::host {
 // 16 hex digits of FNV-1a over the JSON's canonical text (keys sorted).
 std::string content_key(const nlohmann::json& description);
 
+// Names the hash content_key uses; experiment.json records it, so a table keyed by
+// another hash is known to be stale for that reason alone. (Before 2026-12-21 the keys
+// used FNV-1a's prime with a wrong offset basis; those tables record no scheme.)
+inline constexpr const char* kContentKeyScheme = "fnv1a-64";
+
 // A copy of the experiment file in cache/experiments/, named by its content, for the
 // cells a run starts: a cell reads the file again, and a file edited while the run is
 // going (a new row, another seed) must not change the cells already planned, or make

@@ -8,6 +8,7 @@
 
 #include <gambench/atomic_write.hpp>
 
+#include <gambench/content_hash.hpp>
 #include "core/config_loader.hpp"
 #include "core/demo_file.hpp"
 #include "core/output_paths.hpp"
@@ -16,17 +17,15 @@
 namespace gambench::host {
 
 std::string file_content_key(const std::vector<std::filesystem::path>& files) {
-  std::uint64_t hash = 1469598103934665603ULL;
+  Fnv1a hash;
   for (const auto& file : files) {
     std::ifstream in(file, std::ios::binary);
     char buffer[65536];
     while (in.read(buffer, sizeof(buffer)) || in.gcount() > 0) {
-      for (std::streamsize i = 0; i < in.gcount(); ++i) hash = (hash ^ static_cast<unsigned char>(buffer[i])) * 1099511628211ULL;
+      hash.update(std::string_view(buffer, static_cast<std::size_t>(in.gcount())));
     }
   }
-  char text[17];
-  std::snprintf(text, sizeof(text), "%016llx", static_cast<unsigned long long>(hash));
-  return text;
+  return hash.hex();
 }
 
 Dataset read_demo_files(const std::vector<std::filesystem::path>& files) {

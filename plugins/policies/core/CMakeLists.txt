@@ -22,6 +22,7 @@ add_library(gambench_policy_core STATIC
   src/rotation.cpp
   src/saf.cpp
   src/samples.cpp
+  src/small_attention.cpp
   src/tokenizer.cpp
   src/training.cpp)
 target_include_directories(gambench_policy_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")

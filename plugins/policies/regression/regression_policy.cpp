@@ -50,7 +50,7 @@ class RegressionPolicy final : public Policy {
  public:
   ConfigSchema config_schema() const override {
     ConfigSchema schema;
-    add_common_keys(schema, 20000, 64);
+    add_common_keys(schema, TrainingSchedule{});
     add_frame_keys(schema, /*saf=*/false);
     schema.real("train.learning_rate", 1e-3, 0.0, 1.0, "peak AdamW learning rate");
     return schema;

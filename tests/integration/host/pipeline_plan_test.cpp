@@ -296,6 +296,14 @@ TEST_F(PipelinePlanning, ARecordedTableTurnsStaleNamingTheCause) {
   EXPECT_EQ(mixed.summary(),
             "stale: 1 of 4 cells would be recomputed (library bytes: 1); incomplete: 3 of 4 cells recorded");
 
+  // A table keyed by another hash is stale for that reason, whatever else matches.
+  nlohmann::json description = read_json_file(p.results / "experiment.json");
+  description.erase("key_scheme");
+  std::ofstream(p.results / "experiment.json") << description.dump();
+  const ExperimentStatus old_hash = experiment_status(p, p.results);
+  ASSERT_EQ(old_hash.stale.size(), 1u);  // a1: the others' keys still match
+  EXPECT_EQ(old_hash.stale[0].causes, std::vector<std::string>{"content-key hash"});
+
   fs::remove(dir / "plan.toml");
   EXPECT_NE(table_status_line(p.results, registry_).find("unknown: " + p.results.string() + ": its experiment file"),
             std::string::npos);

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "policy_core/small_attention.hpp"
+
 namespace gambench::policy_core {
 namespace {
 
@@ -17,8 +19,9 @@ torch::nn::Linear zero_linear(int64_t in, int64_t out) {
   return layer;
 }
 
+// x * (1 + scale) + shift, one pass over x.
 torch::Tensor modulate(const torch::Tensor& x, const torch::Tensor& shift, const torch::Tensor& scale) {
-  return x * (1 + scale.unsqueeze(1)) + shift.unsqueeze(1);
+  return torch::addcmul(shift.unsqueeze(1), x, 1 + scale.unsqueeze(1));
 }
 
 // Sinusoidal features of the flow time, scaled so t in [0, 1] spans many periods.
@@ -29,9 +32,24 @@ torch::Tensor time_features(const torch::Tensor& t, int64_t width) {
   return torch::cat({torch::sin(angles), torch::cos(angles)}, 1);
 }
 
+// Multi-head self-attention of (B, T, W) rows with the weights of `attention`
+// (torch::nn::MultiheadAttention's in- and out-projections, no dropout), the heads'
+// products done by small_batched_attention instead of one bmm call per matrix.
+torch::Tensor self_attention(torch::nn::MultiheadAttention attention, const torch::Tensor& h, int64_t heads) {
+  const int64_t batch = h.size(0), rows = h.size(1), width = h.size(2), head_width = width / heads;
+  // (B, T, 3W) -> three (B * heads, T, head_width)
+  const auto qkv = torch::nn::functional::linear(h, attention->in_proj_weight, attention->in_proj_bias)
+                       .view({batch, rows, 3, heads, head_width})
+                       .permute({2, 0, 3, 1, 4})
+                       .reshape({3, batch * heads, rows, head_width});
+  const auto attended = small_batched_attention(qkv[0], qkv[1], qkv[2]);
+  return attention->out_proj->forward(
+      attended.view({batch, heads, rows, head_width}).transpose(1, 2).reshape({batch, rows, width}));
+}
+
 }  // namespace
 
-DitBlockImpl::DitBlockImpl(int64_t width, int64_t heads) {
+DitBlockImpl::DitBlockImpl(int64_t width, int64_t heads) : heads_(heads) {
   norm1 = register_module("norm1", plain_norm(width));
   norm2 = register_module("norm2", plain_norm(width));
   attention = register_module("attention", torch::nn::MultiheadAttention(torch::nn::MultiheadAttentionOptions(width, heads)));
@@ -42,10 +60,9 @@ DitBlockImpl::DitBlockImpl(int64_t width, int64_t heads) {
 
 torch::Tensor DitBlockImpl::forward(const torch::Tensor& x, const torch::Tensor& condition) {
   const auto m = modulation->forward(torch::silu(condition)).chunk(6, 1);
-  const auto h = modulate(norm1->forward(x), m[0], m[1]).transpose(0, 1);  // attention is sequence-first
-  const auto attended = std::get<0>(attention->forward(h, h, h)).transpose(0, 1);
-  auto y = x + m[2].unsqueeze(1) * attended;
-  return y + m[5].unsqueeze(1) * mlp->forward(modulate(norm2->forward(y), m[3], m[4]));
+  const auto attended = self_attention(attention, modulate(norm1->forward(x), m[0], m[1]), heads_);
+  auto y = torch::addcmul(x, m[2].unsqueeze(1), attended);
+  return torch::addcmul(y, m[5].unsqueeze(1), mlp->forward(modulate(norm2->forward(y), m[3], m[4])));
 }
 
 ExecutorImpl::ExecutorImpl(const ExecutorOptions& o) : options(o) {

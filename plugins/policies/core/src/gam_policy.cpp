@@ -99,7 +99,10 @@ GamPolicy::~GamPolicy() = default;
 
 ConfigSchema GamPolicy::config_schema() const {
   ConfigSchema schema;
-  add_common_keys(schema, 20000, 64);
+  // The paper's batch of 256: the same 1.28 M samples as 20,000 steps of 64, rates by
+  // the square-root rule (2x for 4x the batch), warm-up and weight average kept equal in
+  // samples; paired against 64 x 20,000 in results/batch_recipe.
+  add_common_keys(schema, TrainingSchedule{.steps = 5000, .batch_size = 256, .warmup = 50, .ema_decay = 0.996});
   schema.integer("model.executor_blocks", 3, 1.0, 32.0, "DiT blocks of the executor");
   schema.integer("tokenizer.codebook_size", 1024, 2.0, 65536.0, "codebook size K of every RVQ level");
   schema.integer("tokenizer.levels", 3, 1.0, 8.0, "residual quantisation levels (schema tokens per chunk)");
@@ -114,8 +117,8 @@ ConfigSchema GamPolicy::config_schema() const {
   schema.real("loss.lambda_vel", 2.0, 0.0, 1000.0, "weight lambda of L_vel");
   schema.real("loss.lambda_cls", 1.0, 0.0, 1000.0, "weight of the token cross-entropy");
   schema.real("loss.lambda_reg", 1.0, 0.0, 1000.0, "weight of the z_pose and z_time regression");
-  schema.real("train.trunk_learning_rate", 1e-3, 0.0, 1.0, "peak AdamW rate of the encoder, trunk and heads");
-  schema.real("train.executor_learning_rate", 1e-3, 0.0, 1.0, "peak AdamW rate of the executor");
+  schema.real("train.trunk_learning_rate", 2e-3, 0.0, 1.0, "peak AdamW rate of the encoder, trunk and heads");
+  schema.real("train.executor_learning_rate", 2e-3, 0.0, 1.0, "peak AdamW rate of the executor");
   schema.integer("inference.flow_steps", 10, 1.0, 1000.0, "Euler steps of the flow at inference");
   schema.real("inference.noise_scale", 1.0, 0.0, 4.0,
               "standard deviation of the flow's starting noise at inference (1: samples the trained distribution; "

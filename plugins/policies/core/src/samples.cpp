@@ -9,6 +9,8 @@
 #include "policy_core/speed_jitter.hpp"
 #include <stdexcept>
 
+#include <gambench/content_hash.hpp>
+
 #include "policy_core/rotation.hpp"
 #include "policy_core/saf.hpp"
 
@@ -19,9 +21,7 @@ std::vector<int64_t> instruction_tokens(const std::string& instruction) {
   std::string word;
   auto flush = [&] {
     if (word.empty() || static_cast<int64_t>(tokens.size()) == kInstructionTokens) return;
-    std::uint64_t hash = 1469598103934665603ull;  // FNV-1a
-    for (unsigned char c : word) hash = (hash ^ c) * 1099511628211ull;
-    tokens.push_back(1 + static_cast<int64_t>(hash % static_cast<std::uint64_t>(kInstructionVocabulary - 1)));
+    tokens.push_back(1 + static_cast<int64_t>(fnv1a(word) % static_cast<std::uint64_t>(kInstructionVocabulary - 1)));
     word.clear();
   };
   for (unsigned char c : instruction) {

@@ -80,7 +80,7 @@ SampleSet held_out_samples(const Dataset& data, const Config& config, bool start
   return samples_of(data, config, start_at_observed_pose, false, 0);
 }
 
-void add_common_keys(ConfigSchema& schema, int64_t default_steps, int64_t default_batch) {
+void add_common_keys(ConfigSchema& schema, const TrainingSchedule& schedule) {
   schema.integer("horizon", 30, 2.0, 200.0, "waypoints per predicted chunk (T)");
   schema.integer("execute_steps", 5, 1.0, 200.0, "actions executed from each chunk before replanning");
   schema.choice("observation", "state", {"state", "rgb"},
@@ -88,9 +88,9 @@ void add_common_keys(ConfigSchema& schema, int64_t default_steps, int64_t defaul
   schema.integer("model.width", 64, 16.0, 4096.0, "token width of the encoder and trunk");
   schema.integer("model.heads", 4, 1.0, 64.0, "attention heads");
   schema.integer("model.trunk_layers", 2, 1.0, 32.0, "transformer layers over the observation tokens");
-  schema.integer("train.steps", default_steps, 1.0, 10000000.0, "optimiser steps");
-  schema.integer("train.batch_size", default_batch, 1.0, 65536.0, "samples per step");
-  schema.integer("train.warmup", 200, 0.0, 1000000.0, "linear warm-up steps");
+  schema.integer("train.steps", schedule.steps, 1.0, 10000000.0, "optimiser steps");
+  schema.integer("train.batch_size", schedule.batch_size, 1.0, 65536.0, "samples per step");
+  schema.integer("train.warmup", schedule.warmup, 0.0, 1000000.0, "linear warm-up steps");
   schema.real("train.cosine_floor", 0.05, 0.0, 1.0, "final learning rate as a fraction of the peak");
   schema.real("train.weight_decay", 0.1, 0.0, 10.0, "AdamW weight decay");
   schema.real("train.speed_jitter", 0.0, 0.0, 3.0, "speed jitter delta: alpha = e^U[-delta, delta] (0: none)");
@@ -122,7 +122,7 @@ void add_common_keys(ConfigSchema& schema, int64_t default_steps, int64_t defaul
               "weight of an auxiliary loss in training only: a small head regresses each object's position and yaw "
               "from the proprio and image tokens, against the object states the demos record (privileged "
               "simulator labels; the policy never sees them at inference) (rgb only; 0: none)");
-  schema.real("train.ema_decay", 0.999, 0.0, 0.99999,
+  schema.real("train.ema_decay", schedule.ema_decay, 0.0, 0.99999,
               "decay of the exponential moving average of the weights the checkpoint keeps (0: the last step's)");
   schema.integer("train.threads", 2, 1.0, 256.0, "CPU threads for libtorch (training and inference)");
   schema.integer("train.seed", 0, 0.0, {}, "initialisation, batch, noise and jitter seed");

@@ -24,6 +24,9 @@ struct DitBlockImpl : torch::nn::Module {
   torch::nn::MultiheadAttention attention{nullptr};
   torch::nn::Sequential mlp{nullptr};
   torch::nn::Linear modulation{nullptr};  // -> shift, scale, gate for attention and mlp
+
+ private:
+  int64_t heads_;
 };
 TORCH_MODULE(DitBlock);
 

@@ -16,11 +16,20 @@
 
 namespace gambench::policy_core {
 
+// A policy's default optimiser schedule: train.steps of train.batch_size samples, the
+// linear warm-up's steps, and the decay per step of the weights' moving average.
+struct TrainingSchedule {
+  int64_t steps = 20000;
+  int64_t batch_size = 64;
+  int64_t warmup = 200;
+  double ema_decay = 0.999;
+};
+
 // horizon, execute_steps, observation, model.width, model.heads, model.trunk_layers,
 // train.{steps, batch_size, warmup, cosine_floor, weight_decay, speed_jitter,
-// threads, seed}, the encoder's keys and loss.object_probe, with the paper's defaults
-// scaled to a CPU.
-void add_common_keys(ConfigSchema& schema, int64_t default_steps, int64_t default_batch);
+// ema_decay, threads, seed}, the encoder's keys and loss.object_probe, with the paper's
+// defaults scaled to a CPU and `schedule`'s.
+void add_common_keys(ConfigSchema& schema, const TrainingSchedule& schedule);
 
 // Rules across keys (execute_steps <= horizon); throws ConfigError naming the key.
 void check_common_keys(const Config& config);
