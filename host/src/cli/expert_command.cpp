@@ -6,6 +6,8 @@
 
 #include "cli/command.hpp"
 #include "cli/text_columns.hpp"
+#include "core/evaluation.hpp"
+#include "core/output_paths.hpp"
 #include "core/result_tables.hpp"
 #include "core/rollout.hpp"
 #include "core/progress_line.hpp"
@@ -17,6 +19,8 @@ struct ExpertOptions {
   std::vector<std::string> tasks;
   int noise_seeds = 4;
   std::vector<std::string> overrides;
+  std::filesystem::path out;  // every episode's outcome, as JSON
+  bool force = false;
 };
 
 std::vector<std::string> resolve_tasks(const host::PluginRegistry& registry, const std::vector<std::string>& asked) {
@@ -34,7 +38,12 @@ std::vector<std::string> resolve_tasks(const host::PluginRegistry& registry, con
 }
 
 int check_experts(const GlobalOptions& options, const ExpertOptions& expert) {
+  host::RunContext context;
   const host::PluginRegistry registry = load_plugins(options);
+  if (!expert.out.empty()) {
+    host::check_output_path(expert.out, host::OutputKind::json_result, {}, expert.force, "--out " + expert.out.string());
+  }
+  nlohmann::json records = nlohmann::json::array();
   std::vector<std::int64_t> seeds;
   for (int s = 0; s < expert.noise_seeds; ++s) seeds.push_back(s);
   TextColumns table({"TASK", "SUCCESS", "GRASP", "STRICT", "ERRORS", "WALL"});
@@ -47,6 +56,11 @@ int check_experts(const GlobalOptions& options, const ExpertOptions& expert) {
     host::ProgressLine progress = host::ProgressLine::on_stderr();
     for (std::size_t i = 0; i < episodes.size(); ++i) {
       const auto outcome = host::run_expert_episode(*task, episodes[i], 1000 + i, nullptr);
+      nlohmann::json record = host::to_json(host::EpisodeRecord{name, outcome});
+      record["expert_seed"] = 1000 + i;
+      record["strategy"] = outcome.strategy;
+      record["speed_scale"] = outcome.speed_scale;
+      records.push_back(std::move(record));
       success += outcome.success;
       grasp += outcome.grasped;
       strict += outcome.success_strict;
@@ -70,6 +84,9 @@ int check_experts(const GlobalOptions& options, const ExpertOptions& expert) {
   std::cout << "Expert on each task's grid x " << expert.noise_seeds << " noise seeds (rate [Wilson 95%] (n), %)\n"
             << table.render();
   if (!all_good) std::cout << "below 95% on at least one task: demonstrations from it are not trustworthy\n";
+  if (!expert.out.empty()) {
+    host::write_json_result(expert.out, context, {{"command", "gambench expert"}, {"episodes", records}});
+  }
   return all_good ? kExitOk : kExitRunFailure;
 }
 
@@ -82,6 +99,8 @@ void add_expert_command(CLI::App& app, const GlobalOptions& options, Runner& run
   command->add_option("--noise-seeds", expert->noise_seeds, "repeat each grid with this many noise seeds")
       ->check(CLI::Range(1, 100));
   command->add_option("--set", expert->overrides, "task config override key=value (repeatable)");
+  command->add_option("--out", expert->out, "JSON file for every episode's outcome");
+  command->add_flag("--force", expert->force, "replace an --out file that is not a result file");
   command->callback([&options, &run, expert] { run = [&options, expert] { return check_experts(options, *expert); }; });
 }
 
