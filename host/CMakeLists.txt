@@ -60,7 +60,7 @@ add_library(gambench_host STATIC
   src/core/slurm_executor.cpp
   src/core/statistics.cpp
   src/core/subprocess.cpp
-  src/core/suggest.cpp
+  src/core/task_file_check.cpp
   src/core/training_run.cpp
   "${GIT_INFO_CPP}")
 add_dependencies(gambench_host gambench_git_info)

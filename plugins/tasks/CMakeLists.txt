@@ -1,5 +1,2 @@
 add_subdirectory(sim)
-add_subdirectory(put_spoon)
-add_subdirectory(put_carrot)
-add_subdirectory(stack_block)
-add_subdirectory(put_eggplant)
+add_subdirectory(tabletop)

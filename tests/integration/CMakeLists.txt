@@ -10,7 +10,7 @@ target_compile_definitions(host_integration_tests PRIVATE
   "GAMBENCH_TEST_FIXTURE_PLUGIN_DIR=\"${GAMBENCH_TEST_FIXTURE_PLUGIN_DIR}\""
   "GAMBENCH_TEST_BROKEN_PLUGIN_DIR=\"${GAMBENCH_TEST_BROKEN_PLUGIN_DIR}\""
   "GAMBENCH_EXECUTABLE=\"$<TARGET_FILE:gambench>\"")
-add_dependencies(host_integration_tests gambench fixture_policy fixture_task put_spoon put_carrot stack_block put_eggplant
+add_dependencies(host_integration_tests gambench fixture_policy fixture_task tabletop
   broken_missing_manifest broken_wrong_abi_version broken_wrong_struct_size broken_fingerprint_mismatch
   broken_throwing_create broken_duplicate_a broken_duplicate_b broken_unresolved_symbol)
 gambench_set_warnings(host_integration_tests)
@@ -57,16 +57,25 @@ if(TARGET gambench-saf)
   add_dependencies(host_integration_tests gambench-saf)
 endif()
 
-add_executable(sim_integration_tests tasks/sim/arm_control_test.cpp tasks/sim/renderer_test.cpp
-  tasks/sim/pick_place_rules_test.cpp)
+add_executable(sim_integration_tests tasks/sim/arm_control_test.cpp tasks/sim/renderer_test.cpp)
 target_link_libraries(sim_integration_tests PRIVATE gambench_sim GTest::gtest_main)
 gambench_set_warnings(sim_integration_tests)
 gtest_discover_tests(sim_integration_tests PROPERTIES LABELS integration)
 
+add_executable(tabletop_integration_tests tasks/tabletop/goal_rules_test.cpp tasks/tabletop/task_file_test.cpp)
+target_link_libraries(tabletop_integration_tests PRIVATE gambench_tabletop GTest::gtest_main)
+gambench_set_warnings(tabletop_integration_tests)
+gtest_discover_tests(tabletop_integration_tests PROPERTIES LABELS integration)
+
+# A task written as a file only, through check, expert, collect, train and eval.
+add_test(NAME task_file_runs_through_the_cli
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/task_file_cli.sh" "$<TARGET_FILE:gambench>")
+set_tests_properties(task_file_runs_through_the_cli PROPERTIES LABELS integration TIMEOUT 900)
+
 add_executable(task_plugin_tests tasks/task_plugins_test.cpp)
 target_link_libraries(task_plugin_tests PRIVATE gambench_host GTest::gtest_main)
 target_compile_definitions(task_plugin_tests PRIVATE "GAMBENCH_BUILD_PLUGIN_DIR=\"${GAMBENCH_PLUGIN_OUTPUT_DIR}\"")
-add_dependencies(task_plugin_tests put_spoon put_carrot stack_block put_eggplant)
+add_dependencies(task_plugin_tests tabletop)
 gambench_set_warnings(task_plugin_tests)
 gtest_discover_tests(task_plugin_tests PROPERTIES LABELS integration)
 
@@ -76,7 +85,7 @@ if(TARGET regression)
   target_compile_definitions(policy_plugin_tests PRIVATE "GAMBENCH_BUILD_PLUGIN_DIR=\"${GAMBENCH_PLUGIN_OUTPUT_DIR}\"")
   find_package(nlohmann_json REQUIRED)
   target_link_libraries(policy_plugin_tests PRIVATE nlohmann_json::nlohmann_json)
-  add_dependencies(policy_plugin_tests regression gam gam_no_saf gam_no_alp gam_plain stack_block)
+  add_dependencies(policy_plugin_tests regression gam gam_no_saf gam_no_alp gam_plain tabletop)
   gambench_set_warnings(policy_plugin_tests)
   gtest_discover_tests(policy_plugin_tests PROPERTIES LABELS integration)
 endif()

@@ -42,8 +42,12 @@ gtest_discover_tests(policy_core_unit_tests PROPERTIES LABELS unit)
 add_executable(sim_unit_tests
   tasks/sim/urdf_loading_test.cpp
   tasks/sim/kinematics_test.cpp
-  tasks/sim/equivalent_yaw_test.cpp
   tasks/sim/wrist_camera_test.cpp)
 target_link_libraries(sim_unit_tests PRIVATE gambench_sim GTest::gtest_main)
 gambench_set_warnings(sim_unit_tests)
 gtest_discover_tests(sim_unit_tests PROPERTIES LABELS unit)
+
+add_executable(tabletop_unit_tests tasks/tabletop/equivalent_yaw_test.cpp)
+target_link_libraries(tabletop_unit_tests PRIVATE gambench_tabletop GTest::gtest_main)
+gambench_set_warnings(tabletop_unit_tests)
+gtest_discover_tests(tabletop_unit_tests PROPERTIES LABELS unit)

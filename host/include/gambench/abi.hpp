@@ -3,10 +3,10 @@
 
 #include <cstdint>
 
-// Everything a plugin and the host share lives in gambench::abi_v3; an incompatible
+// Everything a plugin and the host share lives in gambench::abi_v4; an incompatible
 // change bumps both the inline namespace and kAbiVersion so old plugins are refused
 // by the loader instead of crashing.
-#define GAMBENCH_ABI_NAMESPACE abi_v3
+#define GAMBENCH_ABI_NAMESPACE abi_v4
 
 // SDK types are thrown and caught across the plugin boundary; plugins are built with
 // hidden visibility, so those types must keep default visibility for RTTI to match.
@@ -14,6 +14,6 @@
 
 namespace gambench::inline GAMBENCH_ABI_NAMESPACE {
 
-inline constexpr std::uint32_t kAbiVersion = 3;
+inline constexpr std::uint32_t kAbiVersion = 4;
 
 }  // namespace gambench::inline GAMBENCH_ABI_NAMESPACE

@@ -4,6 +4,9 @@
 //   class MyPolicy final : public gambench::Policy { ... };
 //   GAMBENCH_REGISTER_POLICY(MyPolicy, "my_policy", "one line saying what it is")
 //
+// A task family (GAMBENCH_REGISTER_TASK_FAMILY) is one library whose tasks are files:
+// the host registers a task for every file it reads (see task_family.hpp).
+//
 // A plugin exports exactly one symbol, the alias "gambench_manifest", pointing at a
 // PluginManifest. The host reads abi_version and struct_size first and trusts the rest
 // only if both match; then it compares build fingerprints before calling create.
@@ -19,13 +22,19 @@
 #include "gambench/fingerprint.hpp"
 #include "gambench/policy.hpp"
 #include "gambench/task.hpp"
+#include "gambench/task_family.hpp"
 
 namespace gambench::inline GAMBENCH_ABI_NAMESPACE {
 
-enum class PluginKind : std::uint32_t { policy = 1, task = 2 };
+enum class PluginKind : std::uint32_t { policy = 1, task = 2, task_family = 3 };
 
 inline const char* to_string(PluginKind kind) {
-  return kind == PluginKind::policy ? "policy" : kind == PluginKind::task ? "task" : "unknown";
+  switch (kind) {
+    case PluginKind::policy: return "policy";
+    case PluginKind::task: return "task";
+    case PluginKind::task_family: return "task family";
+  }
+  return "unknown";
 }
 
 inline constexpr const char* kManifestSymbol = "gambench_manifest";
@@ -38,7 +47,7 @@ struct PluginManifest {
   const char* name;
   const char* description;
   const char* build_fingerprint;
-  // Returns a Policy* or Task* (by kind) as void*, or nullptr after writing a
+  // Returns a Policy*, Task* or TaskFamily* (by kind) as void*, or nullptr after writing a
   // NUL-terminated reason of at most capacity bytes into error. Never throws.
   void* (*create)(char* error, std::size_t capacity) noexcept;
   void (*destroy)(void* object) noexcept;
@@ -99,4 +108,8 @@ void destroy_object(void* object) noexcept {
 
 #define GAMBENCH_REGISTER_TASK(Implementation, plugin_name, plugin_description)           \
   GAMBENCH_DETAIL_REGISTER(::gambench::PluginKind::task, ::gambench::Task, Implementation, \
+                           plugin_name, plugin_description)
+
+#define GAMBENCH_REGISTER_TASK_FAMILY(Implementation, plugin_name, plugin_description)                   \
+  GAMBENCH_DETAIL_REGISTER(::gambench::PluginKind::task_family, ::gambench::TaskFamily, Implementation, \
                            plugin_name, plugin_description)

@@ -95,6 +95,8 @@ struct StepResult {
   bool success = false;         // SimplerEnv's rule, evaluated at this step
   bool success_strict = false;  // released and resting on the target
   bool done = false;            // max steps reached
+  int stages_completed = 0;     // of the goal's ordered stages, how many are complete
+  int stages = 1;               // how many the goal has
   std::string failure_reason;   // why success is false, e.g. "not above target"
   std::vector<NamedValue> diagnostics;
 };

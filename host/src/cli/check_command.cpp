@@ -1,12 +1,15 @@
 // gambench check: validate an experiment file against the loaded plugins and show
-// the cells it expands to, without running anything.
+// the cells it expands to, or a task file and the grid it defines, without running
+// anything.
 #include <iostream>
 
 #include "cli/command.hpp"
 #include "cli/text_columns.hpp"
 #include "core/experiment.hpp"
 #include "core/experiment_status.hpp"
+#include "core/result_tables.hpp"
 #include "core/row_differences.hpp"
+#include "core/task_file_check.hpp"
 
 namespace gambench::cli {
 namespace {
@@ -32,7 +35,37 @@ void print_recorded_status(const host::Experiment& experiment, const host::Plugi
   for (const auto& name : status.missing) std::cout << "  " << name << ": not recorded\n";
 }
 
+// The task, its objects, and every grid configuration's placements.
+int check_task(const GlobalOptions& options, const CheckOptions& check) {
+  const host::PluginRegistry registry = load_plugins(options);
+  const host::TaskFileReport report = host::check_task_file(registry, check.file);
+  const TaskInfo& info = report.info;
+  std::cout << check.file.string() << ": ok\n"
+            << "task '" << info.name << "' (" << report.family << "): \"" << info.instruction << "\"; "
+            << info.observation.objects.size() << " object(s); max_steps " << info.max_steps << " at "
+            << info.control_hz << " Hz; " << report.grid.size() << " configurations:\n";
+  std::vector<std::string> header = {"INDEX"};
+  for (const auto& object : info.observation.objects) header.push_back(object + " (x, y, yaw)");
+  TextColumns table(header);
+  for (const auto& spec : report.grid) {
+    std::vector<std::string> row = {std::to_string(spec.index)};
+    for (std::size_t p = 0; p + 2 < spec.parameters.size(); p += 3) {
+      row.push_back(host::format_fixed(spec.parameters[p].value, 3) + ", " +
+                    host::format_fixed(spec.parameters[p + 1].value, 3) + ", " +
+                    host::format_fixed(spec.parameters[p + 2].value, 3));
+    }
+    table.add(row);
+  }
+  std::cout << table.render();
+  if (report.registered != nullptr && report.registered->task_file != std::filesystem::absolute(check.file).lexically_normal()) {
+    std::cout << "note: a task named '" << info.name << "' is already registered from "
+              << report.registered->path.string() << "; this file would be refused as a duplicate\n";
+  }
+  return kExitOk;
+}
+
 int check_experiment(const GlobalOptions& options, const CheckOptions& check) {
+  if (host::looks_like_task_file(check.file)) return check_task(options, check);
   const host::PluginRegistry registry = load_plugins(options);
   const host::Experiment experiment = host::load_experiment(check.file, registry, check.smoke, check.overrides);
   const std::size_t cells = experiment.variants.size() * experiment.training_seeds.size();
@@ -92,9 +125,10 @@ int check_experiment(const GlobalOptions& options, const CheckOptions& check) {
 }  // namespace
 
 void add_check_command(CLI::App& app, const GlobalOptions& options, Runner& run) {
-  auto* command = app.add_subcommand("check", "validate an experiment file and list the cells it expands to");
+  auto* command = app.add_subcommand(
+      "check", "validate an experiment file and list the cells it expands to, or a task file and its grid");
   auto check = std::make_shared<CheckOptions>();
-  command->add_option("file", check->file, "experiment TOML file")->required();
+  command->add_option("file", check->file, "experiment or task TOML file")->required();
   command->add_flag("--smoke", check->smoke, "apply the file's [smoke] scale");
   command->add_option("--set", check->overrides, "key=value override for every variant's config (repeatable)");
   command->add_option("--results", check->results,

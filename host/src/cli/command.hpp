@@ -16,9 +16,11 @@ enum ExitCode : int { kExitOk = 0, kExitRunFailure = 1, kExitUsage = 2 };
 
 struct GlobalOptions {
   std::vector<std::filesystem::path> plugin_dirs;
+  std::vector<std::filesystem::path> task_dirs;
 };
 
-// Scans the build's plugin folder, GAMBENCH_PLUGIN_PATH and --plugin-dir.
+// Scans the build's plugin folder, GAMBENCH_PLUGIN_PATH and --plugin-dir, then the
+// task families' task files: their own, GAMBENCH_TASK_PATH's and --task-dir's.
 host::PluginRegistry load_plugins(const GlobalOptions& options);
 
 // A policy plugin with a checkpoint loaded; a bad name or checkpoint is a ConfigErrors

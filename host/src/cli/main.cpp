@@ -10,6 +10,7 @@ namespace gambench::cli {
 host::PluginRegistry load_plugins(const GlobalOptions& options) {
   host::PluginRegistry registry;
   registry.scan(host::PluginRegistry::search_path(options.plugin_dirs));
+  registry.scan_task_folders(options.task_dirs);
   return registry;
 }
 
@@ -46,6 +47,8 @@ int main(int argc, char** argv) {
   app.fallthrough();
   GlobalOptions options;
   app.add_option("--plugin-dir", options.plugin_dirs, "extra folder to load plugins from (repeatable)");
+  app.add_option("--task-dir", options.task_dirs,
+                 "extra folder of task files, searched recursively after GAMBENCH_TASK_PATH (repeatable)");
 
   Runner run;
   add_plugins_command(app, options, run);

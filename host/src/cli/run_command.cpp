@@ -110,6 +110,7 @@ host::ChildInvocation invocation_of(const GlobalOptions& global, const PipelineO
   host::ChildInvocation invocation;
   invocation.executable = self_executable();
   for (const auto& dir : global.plugin_dirs) invocation.plugin_dirs.push_back(fs::absolute(dir));
+  for (const auto& dir : global.task_dirs) invocation.task_dirs.push_back(fs::absolute(dir));
   invocation.experiment_file = host::snapshot_experiment_file(options.file, plan.cache);
   invocation.scale_arguments = scale_arguments(options);
   return invocation;

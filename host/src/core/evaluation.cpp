@@ -157,6 +157,8 @@ nlohmann::json to_json(const EpisodeRecord& record) {
           {"success_strict", o.success_strict},
           {"grasped", o.grasped},
           {"steps", o.steps},
+          {"stages_completed", o.stages_completed},
+          {"stages", o.stages},
           {"failure_reason", o.failure_reason},
           {"error", o.error},
           {"diagnostics", diagnostics}};
@@ -175,6 +177,9 @@ EpisodeRecord episode_record_from_json(const nlohmann::json& json) {
   o.success_strict = json.at("success_strict").get<bool>();
   o.grasped = json.at("grasped").get<bool>();
   o.steps = json.at("steps").get<int>();
+  // Recorded before goals had stages: one stage, its completion not recorded (-1).
+  o.stages = json.value("stages", 1);
+  o.stages_completed = json.value("stages_completed", -1);
   o.failure_reason = json.at("failure_reason").get<std::string>();
   o.error = json.at("error").get<std::string>();
   for (const auto& [name, value] : json.at("diagnostics").items()) o.diagnostics.push_back({name, value.get<double>()});

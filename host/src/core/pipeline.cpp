@@ -30,12 +30,12 @@ std::filesystem::path snapshot_experiment_file(const std::filesystem::path& file
 
 PipelinePlan plan_pipeline(const Experiment& experiment, const PluginRegistry& plugins,
                            const std::filesystem::path& cache, const std::filesystem::path& results_root) {
-  // Library bytes are hashed once per file: variants often share one policy plugin,
-  // and every cell child plans the whole experiment again.
-  std::map<std::filesystem::path, std::string> library_keys;
-  auto library_key = [&](const std::filesystem::path& path) -> const std::string& {
-    auto found = library_keys.find(path);
-    if (found == library_keys.end()) found = library_keys.emplace(path, file_content_key({path})).first;
+  // Library bytes (and a task file's) are hashed once per plugin: variants often share
+  // one policy plugin, and every cell child plans the whole experiment again.
+  std::map<std::vector<std::filesystem::path>, std::string> library_keys;
+  auto library_key = [&](const PluginRecord& record) -> const std::string& {
+    auto found = library_keys.find(record.key_files);
+    if (found == library_keys.end()) found = library_keys.emplace(record.key_files, file_content_key(record.key_files)).first;
     return found->second;
   };
   PipelinePlan plan;
@@ -49,7 +49,7 @@ PipelinePlan plan_pipeline(const Experiment& experiment, const PluginRegistry& p
     demos.task = task;
     demos.description = {{"task", task},
                          {"fingerprint", record->fingerprint},
-                         {"library", library_key(record->path)},
+                         {"library", library_key(*record)},
                          {"episodes", experiment.demos_per_task},
                          {"held_out", experiment.held_out_demos_per_task},
                          {"seed", experiment.data_seed},
@@ -65,7 +65,7 @@ PipelinePlan plan_pipeline(const Experiment& experiment, const PluginRegistry& p
                                      {"shifts", experiment.shifts}};
   for (const auto& variant : experiment.variants) {
     const PluginRecord* record = plugins.find(PluginKind::policy, variant.policy);
-    const std::string library = library_key(record->path);
+    const std::string library = library_key(*record);
     for (std::int64_t seed : experiment.training_seeds) {
       CellPlan cell;
       cell.variant = variant.id;

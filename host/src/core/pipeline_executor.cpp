@@ -20,6 +20,10 @@ std::vector<std::string> prefix(const ChildInvocation& invocation) {
     argv.push_back("--plugin-dir");
     argv.push_back(dir.string());
   }
+  for (const auto& dir : invocation.task_dirs) {
+    argv.push_back("--task-dir");
+    argv.push_back(dir.string());
+  }
   return argv;
 }
 

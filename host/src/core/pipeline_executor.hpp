@@ -61,11 +61,12 @@ struct RestoredCells {
 // again. A file that is not a JSON cell result is left where it is and named on stderr.
 RestoredCells restore_recorded_cells(const PipelinePlan& plan);
 
-// The command lines of a run's children: the same executable, plugin folders,
+// The command lines of a run's children: the same executable, plugin and task folders,
 // experiment file and scale options, so every child plans the same experiment.
 struct ChildInvocation {
   std::filesystem::path executable;
   std::vector<std::filesystem::path> plugin_dirs;   // absolute
+  std::vector<std::filesystem::path> task_dirs;     // absolute
   std::filesystem::path experiment_file;            // absolute
   std::vector<std::string> scale_arguments;         // --smoke, --set, seeds, time limits
 

@@ -22,6 +22,7 @@ const char* to_string(LoadStage stage) {
     case LoadStage::fingerprint_mismatch: return "fingerprint_mismatch";
     case LoadStage::create_failed: return "create_failed";
     case LoadStage::duplicate_name: return "duplicate_name";
+    case LoadStage::task_file: return "task_file";
   }
   return "unknown";
 }
@@ -56,7 +57,31 @@ std::string join(const std::vector<std::string>& items, const std::string& separ
   return out;
 }
 
+// A task from a family's file; the deleter holds the family, and so its library, for
+// as long as the task lives.
+LoadResult<std::shared_ptr<Task>> task_from_file(const std::shared_ptr<const TaskFamily>& family, const fs::path& file,
+                                                 LoadStage stage) {
+  try {
+    std::unique_ptr<Task> task = family->create(file.string());
+    return std::shared_ptr<Task>(task.release(), [family](Task* t) { delete t; });
+  } catch (const std::exception& e) {
+    return LoadError{stage, file.string(), e.what()};
+  }
+}
+
 }  // namespace
+
+std::vector<fs::path> environment_folders(const char* variable) {
+  std::vector<fs::path> folders;
+  if (const char* env = std::getenv(variable); env != nullptr) {
+    std::stringstream stream(env);
+    std::string item;
+    while (std::getline(stream, item, ':')) {
+      if (!item.empty()) folders.emplace_back(item);
+    }
+  }
+  return folders;
+}
 
 std::vector<std::string> fingerprint_differences(const std::string& host, const std::string& plugin) {
   const auto host_fields = parse_fingerprint(host);
@@ -94,13 +119,7 @@ std::vector<fs::path> PluginRegistry::search_path(const std::vector<fs::path>& e
       dirs.push_back(installed_dir);
     }
   }
-  if (const char* env = std::getenv("GAMBENCH_PLUGIN_PATH"); env != nullptr) {
-    std::stringstream stream(env);
-    std::string item;
-    while (std::getline(stream, item, ':')) {
-      if (!item.empty()) dirs.emplace_back(item);
-    }
-  }
+  for (const auto& dir : environment_folders("GAMBENCH_PLUGIN_PATH")) dirs.push_back(dir);
   for (const auto& dir : extra_dirs) dirs.push_back(dir);
   return dirs;
 }
@@ -120,6 +139,90 @@ void PluginRegistry::scan(const std::vector<fs::path>& directories) {
     std::sort(files.begin(), files.end());
     for (const auto& file : files) load_file(file);
   }
+  // Each new family's own task files, then GAMBENCH_TASK_PATH's.
+  for (std::size_t i = 0; i < plugins_.size(); ++i) {
+    if (plugins_[i].kind != PluginKind::task_family || plugins_[i].task_files_scanned) continue;
+    plugins_[i].task_files_scanned = true;
+    const std::shared_ptr<const TaskFamily> family = plugins_[i].family;
+    const PluginRecord family_record = plugins_[i];
+    std::vector<fs::path> folders;
+    try {
+      for (const auto& folder : family->builtin_folders()) folders.emplace_back(folder);
+    } catch (const std::exception& e) {
+      refused_.push_back({LoadStage::create_failed, family_record.path.string(), std::string("builtin_folders() threw: ") + e.what()});
+    }
+    for (const auto& folder : environment_folders("GAMBENCH_TASK_PATH")) folders.push_back(folder);
+    for (const auto& folder : folders) load_task_folder(family_record, folder);
+  }
+}
+
+void PluginRegistry::scan_task_folders(const std::vector<fs::path>& folders) {
+  for (const auto& folder : folders) {
+    bool any_family = false;
+    for (std::size_t i = 0; i < plugins_.size(); ++i) {
+      if (plugins_[i].kind != PluginKind::task_family) continue;
+      any_family = true;
+      const PluginRecord family_record = plugins_[i];
+      load_task_folder(family_record, folder);
+    }
+    if (!any_family) {
+      refused_.push_back({LoadStage::not_found, folder.string(), "no task family plugin (e.g. tabletop) is loaded to read it"});
+    }
+  }
+}
+
+void PluginRegistry::load_task_folder(const PluginRecord& family, const fs::path& folder) {
+  searched_.push_back(folder);
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec)) {
+    refused_.push_back({LoadStage::not_found, folder.string(), "task folder does not exist"});
+    return;
+  }
+  const std::string extension = family.family->file_extension();
+  std::vector<fs::path> files;
+  for (auto it = fs::recursive_directory_iterator(folder, ec); !ec && it != fs::recursive_directory_iterator();
+       it.increment(ec)) {
+    if (it->is_regular_file() && it->path().extension() == extension) files.push_back(it->path());
+  }
+  std::sort(files.begin(), files.end());
+  for (const auto& file : files) load_task_file(family, file);
+}
+
+void PluginRegistry::load_task_file(const PluginRecord& family, const fs::path& file) {
+  const fs::path path = fs::absolute(file).lexically_normal();
+  auto created = task_from_file(family.family, path, LoadStage::task_file);
+  if (!created.ok()) {
+    refused_.push_back(created.error());
+    return;
+  }
+  const std::shared_ptr<Task> probe = std::move(created).value();
+  PluginRecord record = family;
+  record.kind = PluginKind::task;
+  record.path = path;
+  record.task_file = path;
+  record.key_files = {family.path, path};
+  try {
+    const TaskInfo info = probe->info();
+    record.name = info.name;
+    record.description = info.instruction;
+    record.schema = probe->config_schema();
+  } catch (const std::exception& e) {
+    refused_.push_back({LoadStage::create_failed, path.string(), std::string("info() threw: ") + e.what()});
+    return;
+  }
+  if (const PluginRecord* existing = find(PluginKind::task, record.name); existing != nullptr) {
+    refused_.push_back({LoadStage::duplicate_name, path.string(),
+                        "task '" + record.name + "' is already provided by " + existing->path.string()});
+    return;
+  }
+  plugins_.push_back(std::move(record));
+}
+
+const PluginRecord* PluginRegistry::family_for(const fs::path& file) const {
+  for (const auto& record : plugins_) {
+    if (record.kind == PluginKind::task_family && file.extension() == record.family->file_extension()) return &record;
+  }
+  return nullptr;
 }
 
 void PluginRegistry::load_file(const fs::path& path) {
@@ -154,7 +257,8 @@ void PluginRegistry::load_file(const fs::path& path) {
                             std::to_string(sizeof(PluginManifest)) + "; rebuild it against this SDK"});
     return;
   }
-  if (manifest.kind != PluginKind::policy && manifest.kind != PluginKind::task) {
+  if (manifest.kind != PluginKind::policy && manifest.kind != PluginKind::task &&
+      manifest.kind != PluginKind::task_family) {
     refused_.push_back({LoadStage::abi_mismatch, path_text,
                         "unknown plugin kind " + std::to_string(static_cast<std::uint32_t>(manifest.kind))});
     return;
@@ -180,12 +284,24 @@ void PluginRegistry::load_file(const fs::path& path) {
     return;
   }
 
-  PluginRecord record{manifest.kind, name, manifest.description != nullptr ? manifest.description : "",
-                      fingerprint, path, {}, library, &manifest};
+  PluginRecord record;
+  record.kind = manifest.kind;
+  record.name = name;
+  record.description = manifest.description != nullptr ? manifest.description : "";
+  record.fingerprint = fingerprint;
+  record.path = path;
+  record.library = library;
+  record.manifest = &manifest;
+  record.key_files = {path};
   // A probe instance proves create() works and yields the config schema.
   auto probe = create_from_manifest(record);
   if (!probe.ok()) {
     refused_.push_back(probe.error());
+    return;
+  }
+  if (record.kind == PluginKind::task_family) {
+    record.family = std::static_pointer_cast<const TaskFamily>(std::move(probe).value());
+    plugins_.push_back(std::move(record));
     return;
   }
   try {
@@ -240,6 +356,8 @@ LoadResult<std::shared_ptr<void>> PluginRegistry::create_object(PluginKind kind,
   return create_from_manifest(*record);
 }
 
+
+
 LoadResult<std::shared_ptr<Policy>> PluginRegistry::create_policy(const std::string& name) const {
   auto object = create_object(PluginKind::policy, name);
   if (!object.ok()) return object.error();
@@ -247,6 +365,9 @@ LoadResult<std::shared_ptr<Policy>> PluginRegistry::create_policy(const std::str
 }
 
 LoadResult<std::shared_ptr<Task>> PluginRegistry::create_task(const std::string& name) const {
+  if (const PluginRecord* record = find(PluginKind::task, name); record != nullptr && record->family) {
+    return task_from_file(record->family, record->task_file, LoadStage::create_failed);
+  }
   auto object = create_object(PluginKind::task, name);
   if (!object.ok()) return object.error();
   return std::static_pointer_cast<Task>(std::move(object).value());

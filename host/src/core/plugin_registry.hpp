@@ -24,6 +24,7 @@ enum class LoadStage {
   fingerprint_mismatch,
   create_failed,
   duplicate_name,
+  task_file,  // a task file a task family refused, with its located problems
 };
 
 const char* to_string(LoadStage stage);
@@ -53,15 +54,23 @@ class LoadResult {
 };
 
 struct PluginRecord {
-  PluginKind kind;
+  PluginKind kind = PluginKind::policy;
   std::string name;
   std::string description;
   std::string fingerprint;
-  std::filesystem::path path;
+  std::filesystem::path path;  // the library, or the task file of a task a family reads
   ConfigSchema schema;  // read from a probe instance at load time
   std::shared_ptr<boost::dll::shared_library> library;
   const PluginManifest* manifest = nullptr;
+  // The bytes that define what it does, for content keys: the library, and a task file.
+  std::vector<std::filesystem::path> key_files;
+  std::shared_ptr<const TaskFamily> family;  // a task family, or the family of a file's task
+  std::filesystem::path task_file;           // set for a task read from a file
+  bool task_files_scanned = false;           // a family whose own task folders were read
 };
+
+// The ':'-separated folders of an environment variable (none if it is unset).
+std::vector<std::filesystem::path> environment_folders(const char* variable);
 
 // The fields of two fingerprints that differ, as "field: host=... plugin=..." lines.
 std::vector<std::string> fingerprint_differences(const std::string& host, const std::string& plugin);
@@ -77,7 +86,10 @@ class PluginRegistry final {
 
   // Loads every *.so in each folder (sorted by name, so duplicates resolve the same way
   // every time: the first path wins). A folder that does not exist is a not_found error.
+  // Then each task family's task files: its own folders, then GAMBENCH_TASK_PATH's.
   void scan(const std::vector<std::filesystem::path>& directories);
+  // Task files (searched recursively) for every loaded family: --task-dir.
+  void scan_task_folders(const std::vector<std::filesystem::path>& folders);
   // Loads one file.
   void load_file(const std::filesystem::path& path);
 
@@ -92,9 +104,13 @@ class PluginRegistry final {
   // New objects; each keeps its library loaded for as long as it lives.
   LoadResult<std::shared_ptr<Policy>> create_policy(const std::string& name) const;
   LoadResult<std::shared_ptr<Task>> create_task(const std::string& name) const;
+  // The loaded task family that reads files like this one (by ending), or nullptr.
+  const PluginRecord* family_for(const std::filesystem::path& file) const;
 
  private:
   LoadResult<std::shared_ptr<void>> create_object(PluginKind kind, const std::string& name) const;
+  void load_task_folder(const PluginRecord& family, const std::filesystem::path& folder);
+  void load_task_file(const PluginRecord& family, const std::filesystem::path& file);
 
   std::vector<PluginRecord> plugins_;
   std::vector<LoadError> refused_;

@@ -51,6 +51,8 @@ void finish(EpisodeOutcome& outcome, const StepResult& step) {
   outcome.success = step.success;
   outcome.success_strict = step.success_strict;
   outcome.failure_reason = step.failure_reason;
+  outcome.stages_completed = step.stages_completed;
+  outcome.stages = step.stages;
   outcome.diagnostics = step.diagnostics;
 }
 

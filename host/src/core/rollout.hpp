@@ -24,6 +24,8 @@ struct EpisodeOutcome {
   bool success = false;         // at the final step
   bool success_strict = false;  // at the final step
   int steps = 0;
+  int stages_completed = 0;    // of the goal's ordered stages, at the final step
+  int stages = 1;
   std::string failure_reason;  // the task's reason at the final step
   std::string error;           // a plugin failure, if any (then success is false)
   std::string strategy;        // expert episodes

@@ -9,7 +9,6 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 add_library(gambench_sim STATIC
   src/arm_controller.cpp
   src/kinematics.cpp
-  src/pick_place_task.cpp
   src/renderer.cpp
   src/widowx.cpp
   src/wrist_camera.cpp

@@ -17,7 +17,7 @@ namespace fs = std::filesystem;
 // What follows `flag` on the command line that collects the plan's first demo set
 // ("(missing)" when the flag is not there).
 std::string collect_argument(const fs::path& experiment_file, const PipelinePlan& plan, const std::string& flag) {
-  const ChildInvocation invocation{"/bin/gambench", {}, experiment_file, {}};
+  const ChildInvocation invocation{"/bin/gambench", {}, {}, experiment_file, {}};
   const auto argv = invocation.collect_argv(plan, plan.demos[0]);
   const auto found = std::find(argv.begin(), argv.end(), flag);
   return found == argv.end() || found + 1 == argv.end() ? "(missing)" : *(found + 1);

@@ -127,13 +127,13 @@ TEST_F(PipelinePlanning, MissingWorkComesFromTheCacheAndChildrenRepeatTheScale) 
   EXPECT_EQ(missing.cells[0]->name(), "a/seed0");
   EXPECT_EQ(missing.cells[1]->name(), "b/seed0");
 
-  const ChildInvocation invocation{"/bin/gambench", {"/plugins"}, file, {"--smoke", "--noise-seeds", "0"}};
+  const ChildInvocation invocation{"/bin/gambench", {"/plugins"}, {"/tasks"}, file, {"--smoke", "--noise-seeds", "0"}};
   EXPECT_EQ(invocation.cell_argv(p, p.cells[3]),
-            (std::vector<std::string>{"/bin/gambench", "--plugin-dir", "/plugins", "cell", file.string(), "--variant",
-                                      "b", "--training-seed", "1", "--cache", cache.string(), "--smoke",
-                                      "--noise-seeds", "0"}));
+            (std::vector<std::string>{"/bin/gambench", "--plugin-dir", "/plugins", "--task-dir", "/tasks", "cell",
+                                      file.string(), "--variant", "b", "--training-seed", "1", "--cache",
+                                      cache.string(), "--smoke", "--noise-seeds", "0"}));
   const auto collect = invocation.collect_argv(p, p.demos[0]);
-  EXPECT_EQ(collect.at(3), "collect");
+  EXPECT_EQ(collect.at(5), "collect");
   EXPECT_EQ(collect.back(), p.demos[0].path.string());
   fs::remove_all(cache);
 }

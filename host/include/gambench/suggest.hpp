@@ -1,12 +1,17 @@
-#include "core/suggest.hpp"
+// "Did you mean ...?" for misspelled names, shared by the host's config checks and
+// plugins that read their own files (the tabletop task files).
+#pragma once
 
 #include <algorithm>
-#include <numeric>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
 
-namespace gambench::host {
+namespace gambench {
 
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  // Optimal-string-alignment distance: a swap of two neighbours counts as one edit.
+// Optimal-string-alignment distance: a swap of two neighbours counts as one edit.
+inline std::size_t edit_distance(std::string_view a, std::string_view b) {
   const std::size_t n = a.size();
   const std::size_t m = b.size();
   std::vector<std::vector<std::size_t>> d(n + 1, std::vector<std::size_t>(m + 1));
@@ -24,7 +29,9 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
   return d[n][m];
 }
 
-std::optional<std::string> nearest(std::string_view word, const std::vector<std::string>& candidates) {
+// The candidate closest to word, if it is close enough to be a plausible typo: at most
+// a third of the longer name, and never more than 4 edits.
+inline std::optional<std::string> nearest(std::string_view word, const std::vector<std::string>& candidates) {
   std::optional<std::string> best;
   std::size_t best_distance = 0;
   for (const auto& candidate : candidates) {
@@ -34,7 +41,6 @@ std::optional<std::string> nearest(std::string_view word, const std::vector<std:
       best_distance = distance;
     }
   }
-  // Plausible typo: at most a third of the longer name, and never more than 4 edits.
   if (best) {
     const std::size_t longest = std::max(word.size(), best->size());
     const std::size_t allowed = std::clamp<std::size_t>(longest / 3, 1, 4);
@@ -43,4 +49,4 @@ std::optional<std::string> nearest(std::string_view word, const std::vector<std:
   return best;
 }
 
-}  // namespace gambench::host
+}  // namespace gambench

@@ -4,9 +4,9 @@
 #include <gtest/gtest.h>
 #include <stdexcept>
 
-#include "sim/pick_place_task.hpp"
+#include "tabletop/tabletop_task.hpp"
 
-namespace gambench::sim {
+namespace gambench::tabletop {
 namespace {
 
 double angular_distance(double a, double b) { return std::abs(std::atan2(std::sin(a - b), std::cos(a - b))); }
@@ -41,4 +41,4 @@ TEST(NearestEquivalentYaw, RefusesANonPositivePeriod) {
 }
 
 }  // namespace
-}  // namespace gambench::sim
+}  // namespace gambench::tabletop

@@ -1,1 +1,0 @@
-gambench_add_plugin(put_eggplant SOURCES put_eggplant_task.cpp LINK gambench_sim)

@@ -1,1 +1,0 @@
-gambench_add_plugin(stack_block SOURCES stack_block_task.cpp LINK gambench_sim)

@@ -1,0 +1,49 @@
+// A task file's goal judged on the simulator state. A predicate holds or says why not;
+// stages complete in order (a stage counts once every stage before it has), and an
+// episode succeeds at a step where every stage is complete and every predicate holds.
+// Strict success also needs the gripper open, nothing placed still held, and every
+// placed object resting on its support, for 3 consecutive control steps.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "sim/arm_controller.hpp"
+#include "sim/world.hpp"
+#include "tabletop/task_definition.hpp"
+
+namespace gambench::tabletop {
+
+struct PredicateState {
+  bool holds = false;
+  bool resting = false;     // on/in: touching its support and slow; at: slow
+  std::string reason;       // why it does not hold: "not above target", "touching table"
+  double xy_distance = 0, gap = 0;
+};
+
+// Where an object placed on (top) or in (floor) a support comes to rest.
+double support_height(sim::World& world, const std::string& support, bool into);
+
+PredicateState evaluate_predicate(const Predicate& predicate, sim::World& world);
+
+struct GoalState {
+  bool success = false, success_strict = false;
+  int stages_completed = 0;
+  std::string failure_reason;
+  std::vector<NamedValue> diagnostics;
+};
+
+class GoalTracker final {
+ public:
+  explicit GoalTracker(const Goal& goal) : goal_(goal) {}
+  void reset();
+  // Judges the state after a control step (call once per step).
+  GoalState update(sim::World& world, const sim::ArmController& controller);
+
+ private:
+  const Goal& goal_;
+  int completed_ = 0;
+  int resting_steps_ = 0;
+};
+
+}  // namespace gambench::tabletop

@@ -1,0 +1,116 @@
+// A tabletop task as a task file describes it: objects, layout, goal and expert. The
+// reader (task_file.hpp) fills it and checks it; TabletopTask runs it on the WidowX.
+#pragma once
+
+#include <Eigen/Core>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <gambench/types.hpp>
+
+#include "sim/urdf_model.hpp"
+#include "sim/world.hpp"
+
+namespace gambench::tabletop {
+
+using sim::Vec3d;
+using sim::Vec4d;
+using Box2d = Eigen::Vector4d;  // xmin ymin xmax ymax, metres in the robot base frame
+
+struct ObjectDefinition {
+  std::string name;
+  std::filesystem::path asset;  // a URDF; empty for a primitive
+  sim::UrdfModel model;         // loaded from the asset, or built from the primitive
+  sim::SurfaceMaterial material;
+  bool movable = true;           // false: a fixture that never moves
+  double rest_z = 0;             // height of the object's frame when it stands on the table
+  double yaw_noise = 0;          // uniform noise added to its yaw at every reset (radians)
+  std::optional<Vec3d> position; // x, y, yaw where neither the grid nor a random draw places it
+  std::string location;          // file:line:column of its table, for messages
+};
+
+// Where random (demonstration) episodes put one object.
+struct RandomPlacement {
+  std::string object;
+  Box2d region;
+  std::vector<double> yaws;  // one is picked, plus uniform jitter; empty: the yaw stays 0
+  double yaw_jitter = 0.3;
+  std::string location;  // where the file set it (or the grid, for a default region)
+};
+
+struct Layout {
+  std::vector<RandomPlacement> random;  // in object order
+  double min_separation = 0.12;         // between any two randomly placed objects (xy, metres)
+  double position_noise = 0.004;        // uniform noise on every object's x and y at reset
+  std::vector<EpisodeSpec> grid;        // 24 evaluation configurations
+  std::string grid_location;
+};
+
+enum class PredicateKind { on, in, at, joint_at_least };
+
+struct Predicate {
+  PredicateKind kind = PredicateKind::on;
+  std::string object;   // what must be on, in or at
+  std::string support;  // on/in: the object it rests on or in
+  Box2d region{0, 0, 0, 0};  // at: where its centre must be (xy)
+  double gap_limit = 0.02;   // on/in: its bottom at most this far above the support's top
+  bool exclusive = false;    // on/in: touching nothing but the support and the robot
+  double value = 0;          // joint: the threshold
+  std::string text;          // as written: "on(spoon, towel)"
+};
+
+// An ordered sequence of stages, each a conjunction of predicates.
+struct Goal {
+  std::vector<std::vector<Predicate>> stages;
+};
+
+enum class PrimitiveKind { pick, place, push };
+
+struct Primitive {
+  PrimitiveKind kind = PrimitiveKind::pick;
+  std::string object;
+  // pick: where and how the gripper holds it.
+  double grasp_yaw_offset = 0;       // gripper yaw at the grasp relative to the object's
+  double grasp_symmetry = 3.14159265358979323846;  // yaw turns after which the grasp is the same
+  double grasp_height = 0;           // tool centre above the object frame
+  double grasp_along = 0;            // grasp point along the object's x axis
+  // place: onto or into a support, released this far above it.
+  std::string support;
+  bool into = false;
+  double release_clearance = 0.012;
+  // push: to the centre of a region, the fingers closed at push_height above the table.
+  Box2d region{0, 0, 0, 0};
+  double push_height = 0.02;
+};
+
+struct Strategy {
+  std::string name;
+  int approach_side = 0;      // +1: via a point left of the straight approach, -1 right, 0 straight
+  double lift_height = 0.08;  // carry height above grasp and place
+};
+
+struct ExpertDefinition {
+  std::vector<Primitive> primitives;
+  std::vector<Strategy> strategies;
+  double approach_offset = 0.06;  // metres from the straight approach to the via-point
+  double speed_min = 0.85, speed_max = 1.3;
+  double warp = 0.6;  // amplitude of the monotone time warp
+};
+
+struct TaskDefinition {
+  std::filesystem::path file;
+  std::string name, instruction, suite;
+  int max_steps = 60;
+  double control_hz = 5.0;
+  std::vector<ObjectDefinition> objects;
+  Layout layout;
+  Goal goal;
+  ExpertDefinition expert;
+
+  const ObjectDefinition& object(const std::string& name) const;
+  int object_index(const std::string& name) const;  // -1 if absent
+};
+
+}  // namespace gambench::tabletop

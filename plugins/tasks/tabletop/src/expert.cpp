@@ -1,0 +1,188 @@
+#include "expert.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "readers.hpp"
+
+namespace gambench::tabletop {
+namespace {
+
+using Keyframe = TabletopExpert::Keyframe;
+
+double wrap_angle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
+
+sim::Transform from_pose(const Pose& pose) {
+  return sim::make_transform(Vec3d(pose.position[0], pose.position[1], pose.position[2]),
+                             sim::rotation_from_vector(Vec3d(pose.rotation[0], pose.rotation[1], pose.rotation[2])));
+}
+
+double yaw_of(const Pose& pose) {
+  const sim::Mat3d r = from_pose(pose).linear();
+  return std::atan2(r(1, 0), r(0, 0));
+}
+
+// The yaw of a top-down gripper pose: from its y axis (the fingers' closing
+// direction), which stays horizontal when the tool's x axis points down.
+double gripper_yaw(const Pose& pose) {
+  const sim::Mat3d r = from_pose(pose).linear();
+  return std::atan2(-r(0, 1), r(1, 1));
+}
+
+sim::Mat3d top_down(double yaw) {
+  return Eigen::AngleAxisd(yaw, Vec3d::UnitZ()).toRotationMatrix() *
+         Eigen::AngleAxisd(M_PI / 2, Vec3d::UnitY()).toRotationMatrix();
+}
+
+const Pose& pose_of(const Observation& observation, const std::string& name) {
+  for (const auto& o : observation.objects) {
+    if (o.name == name) return o.pose;
+  }
+  throw std::invalid_argument("the observation has no object '" + name + "'");
+}
+
+// Plans keyframes primitive by primitive, each starting where the last one ended.
+class Planner {
+ public:
+  Planner(TabletopTask& task, const Strategy& strategy, const Observation& observation)
+      : task_(task), strategy_(strategy), observation_(observation) {
+    const Pose& tool = observation.proprio.end_effector;
+    plan_.push_back({Vec3d(tool.position[0], tool.position[1], tool.position[2]), gripper_yaw(tool), 1, 0});
+  }
+
+  void pick(const Primitive& p) {
+    const Pose& object = pose_of(observation_, p.object);
+    const sim::Transform frame = from_pose(object);
+    const Vec3d grasp = frame * Vec3d(p.grasp_along, 0, 0) + Vec3d(0, 0, p.grasp_height);
+    const double yaw = nearest_equivalent_yaw(yaw_of(object) + p.grasp_yaw_offset, p.grasp_symmetry, last().yaw);
+    const double lift = strategy_.lift_height;
+    approach(grasp + Vec3d(0, 0, lift), yaw);
+    add(grasp, yaw, 1, 1.0);
+    add(grasp, yaw, -1, 0.6);
+    add(grasp + Vec3d(0, 0, lift), yaw, -1, 0.8);
+    held_offset_ = frame.linear() * Vec3d(p.grasp_along, 0, 0);
+    held_rest_z_ = task_.definition().object(p.object).rest_z;
+    held_grasp_height_ = p.grasp_height;
+  }
+
+  void place(const Primitive& p) {
+    const Pose& support = pose_of(observation_, p.support);
+    // The object rests on the support's top (or a container's floor) after a short drop.
+    const double z =
+        support_height(task_.world(), p.support, p.into) + held_rest_z_ + held_grasp_height_ + p.release_clearance;
+    const Vec3d at(support.position[0] + held_offset_.x(), support.position[1] + held_offset_.y(), z);
+    const double yaw = last().yaw, lift = strategy_.lift_height;
+    add(at + Vec3d(0, 0, lift), yaw, -1, 1.6);
+    add(at, yaw, -1, 0.8);
+    add(at, yaw, 1, 0.8);
+    add(at + Vec3d(0, 0, 0.06), yaw, 1, 0.6);
+  }
+
+  // From behind the object, fingers closed, through to where its centre reaches the
+  // region's centre; the fingers' flat side faces the push.
+  void push(const Primitive& p) {
+    const Pose& object = pose_of(observation_, p.object);
+    const Vec3d from(object.position[0], object.position[1], 0);
+    const Vec3d to(0.5 * (p.region[0] + p.region[2]), 0.5 * (p.region[1] + p.region[3]), 0);
+    Vec3d direction = to - from;
+    if (direction.norm() < 1e-6) direction = Vec3d(1, 0, 0);
+    direction.normalize();
+    const LocalBounds b = local_bounds(task_.definition().object(p.object).model);
+    const double standoff = 0.5 * (b.max - b.min).head<2>().norm() + 0.02;
+    const double yaw = nearest_equivalent_yaw(std::atan2(direction.y(), direction.x()), M_PI, last().yaw);
+    const Vec3d behind = from - standoff * direction + Vec3d(0, 0, p.push_height);
+    const Vec3d end = to - standoff * direction + Vec3d(0, 0, p.push_height);
+    approach(behind + Vec3d(0, 0, strategy_.lift_height), yaw);
+    add(behind + Vec3d(0, 0, strategy_.lift_height), yaw, -1, 0.4);
+    add(behind, yaw, -1, 0.8);
+    add(end, yaw, -1, 0.4 + 8.0 * (end - behind).norm());
+    add(end + Vec3d(0, 0, 0.06), yaw, -1, 0.6);
+  }
+
+  std::vector<Keyframe> finish() { return std::move(plan_); }
+
+ private:
+  const Keyframe& last() const { return plan_.back(); }
+  void add(const Vec3d& p, double yaw, double gripper, double duration) { plan_.push_back({p, yaw, gripper, duration}); }
+
+  // Through the strategy's via-point: halfway to `above`, moved sideways, at its height.
+  void approach(const Vec3d& above, double yaw) {
+    const Vec3d start = last().position;
+    Vec3d along = above - start;
+    along.z() = 0;
+    const Vec3d left = along.norm() > 1e-6 ? Vec3d(-along.y(), along.x(), 0).normalized() : Vec3d(0, 1, 0);
+    Vec3d via = 0.5 * (start + above) + strategy_.approach_side * task_.definition().expert.approach_offset * left;
+    via.z() = above.z();
+    const double start_yaw = last().yaw;
+    add(via, start_yaw + 0.5 * wrap_angle(yaw - start_yaw), last().gripper, 0.8);
+    add(above, yaw, 1, 0.8);
+  }
+
+  TabletopTask& task_;
+  const Strategy& strategy_;
+  const Observation& observation_;
+  std::vector<Keyframe> plan_;
+  Vec3d held_offset_ = Vec3d::Zero();
+  double held_rest_z_ = 0, held_grasp_height_ = 0;
+};
+
+}  // namespace
+
+void TabletopExpert::reset(const EpisodeSpec&, std::uint64_t seed) {
+  std::mt19937_64 rng(seed ^ 0x9e3779b97f4a7c15ULL);
+  const auto& e = task_.definition().expert;
+  strategy_ = e.strategies.at(std::uniform_int_distribution<std::size_t>(0, e.strategies.size() - 1)(rng));
+  speed_ = std::uniform_real_distribution<double>(e.speed_min, e.speed_max)(rng);
+  warp_ = std::uniform_real_distribution<double>(-e.warp, e.warp)(rng);
+  step_ = 0;
+  finished_ = false;
+  plan_.clear();
+}
+
+Action TabletopExpert::act(const Observation& observation) {
+  if (plan_.empty()) build_plan(observation);
+  // Time along the plan: a global speed scale and a smooth monotone warp
+  // tau + a sin(2 pi tau) / (2 pi), |a| < 1.
+  const double seconds = static_cast<double>(++step_) / task_.info().control_hz;
+  const double tau = std::min(1.0, seconds * speed_ / total_);
+  const double warped = std::clamp(tau + warp_ * std::sin(2 * M_PI * tau) / (2 * M_PI), 0.0, 1.0);
+  finished_ = tau >= 1.0;
+  return sample(warped * total_);
+}
+
+void TabletopExpert::build_plan(const Observation& observation) {
+  Planner planner(task_, strategy_, observation);
+  for (const auto& p : task_.definition().expert.primitives) {
+    switch (p.kind) {
+      case PrimitiveKind::pick: planner.pick(p); break;
+      case PrimitiveKind::place: planner.place(p); break;
+      case PrimitiveKind::push: planner.push(p); break;
+    }
+  }
+  plan_ = planner.finish();
+  total_ = 0;
+  for (const auto& k : plan_) total_ += k.duration;
+}
+
+Action TabletopExpert::sample(double t) const {
+  std::size_t i = 1;
+  double begin = 0;
+  while (i + 1 < plan_.size() && t > begin + plan_[i].duration) begin += plan_[i++].duration;
+  const Keyframe& a = plan_[i - 1];
+  const Keyframe& b = plan_[i];
+  const double s = b.duration > 0 ? std::clamp((t - begin) / b.duration, 0.0, 1.0) : 1.0;
+  const double smooth = s * s * (3 - 2 * s);  // ease in and out
+  const Vec3d p = a.position + smooth * (b.position - a.position);
+  const double yaw = a.yaw + smooth * wrap_angle(b.yaw - a.yaw);
+  Action action;
+  for (int k = 0; k < 3; ++k) action.position[static_cast<std::size_t>(k)] = p[k];
+  const Vec3d r = sim::rotation_vector(top_down(yaw));
+  for (int k = 0; k < 3; ++k) action.rotation[static_cast<std::size_t>(k)] = r[k];
+  // The gripper is commanded from the start of a segment that changes it, so a fast
+  // timing cannot skip the close (or release) between two 5 Hz samples.
+  action.gripper = t > begin ? b.gripper : a.gripper;
+  return action;
+}
+
+}  // namespace gambench::tabletop

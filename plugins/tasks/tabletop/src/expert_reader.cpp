@@ -1,0 +1,134 @@
+// [expert]: the scripted demonstrator as a sequence of primitives, with the strategies
+// it draws from (via-point side, carry height) and its speed profile.
+#include <cmath>
+
+#include "readers.hpp"
+
+namespace gambench::tabletop {
+namespace {
+
+const std::vector<std::string> kExpertKeys = {"speed", "warp", "approach_offset", "strategies", "step"};
+const std::vector<std::string> kStrategyKeys = {"name", "side", "lift"};
+const std::vector<std::string> kStepKeys = {"pick",         "place",          "push",          "on",
+                                            "in",           "to",             "grasp_along",   "grasp_height",
+                                            "grasp_yaw_offset", "grasp_symmetry", "release_clearance", "push_height"};
+
+bool known(TableReader& step, const std::string& key, const std::string& name, const TaskDefinition& task) {
+  if (task.object_index(name) >= 0) return true;
+  step.problem(key, step.what() + ": " + unknown_object_message(name, task));
+  return false;
+}
+
+void read_pick(TableReader& step, Primitive& p, const TaskDefinition& task) {
+  p.kind = PrimitiveKind::pick;
+  p.object = *step.text("pick");
+  if (known(step, "pick", p.object, task) && !task.object(p.object).movable) {
+    step.problem("pick", step.what() + ": '" + p.object + "' is a fixture (movable = false) and cannot be picked");
+  }
+  p.grasp_along = step.bounded("grasp_along", 0.0, -0.2, 0.2);
+  p.grasp_height = step.bounded("grasp_height", 0.0, -0.1, 0.2);
+  p.grasp_yaw_offset = step.bounded("grasp_yaw_offset", 0.0, -M_PI, M_PI);
+  p.grasp_symmetry = step.bounded("grasp_symmetry", M_PI, 0.1, 2 * M_PI);
+}
+
+void read_place(TableReader& step, Primitive& p, const TaskDefinition& task) {
+  p.kind = PrimitiveKind::place;
+  p.object = *step.text("place");
+  const auto on = step.text("on"), in = step.text("in");
+  if (on.has_value() == in.has_value()) {
+    return step.problem("place", step.what() + ": place needs exactly one of on = \"support\" or in = \"container\"");
+  }
+  p.support = on ? *on : *in;
+  p.into = in.has_value();
+  known(step, "place", p.object, task);
+  known(step, on ? "on" : "in", p.support, task);
+  p.release_clearance = step.bounded("release_clearance", p.release_clearance, 0.0, 0.1);
+}
+
+void read_push(TableReader& step, Primitive& p, const std::map<std::string, Box2d>& regions, const TaskDefinition& task) {
+  p.kind = PrimitiveKind::push;
+  p.object = *step.text("push");
+  known(step, "push", p.object, task);
+  const auto to = step.text("to");
+  if (!to) return step.problem("push", step.what() + ": push needs to = \"region\" (a name under [regions])");
+  const auto region = regions.find(*to);
+  if (region == regions.end()) return step.problem("to", step.what() + ": unknown region '" + *to + "'");
+  p.support = *to;
+  p.region = region->second;
+  p.push_height = step.bounded("push_height", p.push_height, 0.0, 0.1);
+}
+
+void read_steps(const toml::array& steps, const std::map<std::string, Box2d>& regions, TaskDefinition& task,
+                Problems& problems) {
+  std::string held;
+  for (const auto& item : steps) {
+    TableReader step(*item.as_table(), "expert step " + std::to_string(task.expert.primitives.size() + 1), problems);
+    const int kinds = step.table().contains("pick") + step.table().contains("place") + step.table().contains("push");
+    Primitive p;
+    if (kinds != 1) {
+      step.problem("pick", step.what() + ": give exactly one of pick = \"a\", place = \"a\", push = \"a\"");
+      step.node("pick"), step.node("place"), step.node("push");
+    } else if (step.text("pick")) {
+      read_pick(step, p, task);
+      if (!held.empty()) step.problem("pick", step.what() + ": picks '" + p.object + "' while holding '" + held + "'");
+      held = p.object;
+    } else if (step.text("place")) {
+      read_place(step, p, task);
+      if (held != p.object) step.problem("place", step.what() + ": places '" + p.object + "', which is not held (pick it first)");
+      held.clear();
+    } else if (step.text("push")) {
+      read_push(step, p, regions, task);
+      if (!held.empty()) step.problem("push", step.what() + ": pushes while holding '" + held + "'");
+    }
+    step.finish(kStepKeys);
+    task.expert.primitives.push_back(p);
+  }
+  if (!held.empty()) problems.push_back({task.file.string(), "[expert]: the last step leaves '" + held + "' held; place it"});
+}
+
+void read_strategies(TableReader& expert, TaskDefinition& task) {
+  const toml::node* node = expert.node("strategies");
+  if (node == nullptr || !node->is_array() || node->as_array()->empty()) {
+    return expert.problem("strategies", "[expert]: 'strategies' is a non-empty array of {name, side, lift} tables");
+  }
+  for (const auto& item : *node->as_array()) {
+    if (!item.is_table()) {
+      expert.problems().push_back({location_of(item), "[expert]: a strategy is a table {name, side, lift}"});
+      continue;
+    }
+    TableReader s(*item.as_table(), "strategy", expert.problems());
+    Strategy strategy;
+    strategy.name = s.required_text("name");
+    const auto side = s.integer("side");
+    if (side && (*side < -1 || *side > 1)) s.problem("side", "strategy: 'side' is -1 (right), 0 (straight) or 1 (left)");
+    strategy.approach_side = static_cast<int>(side.value_or(0));
+    strategy.lift_height = s.bounded("lift", strategy.lift_height, 0.0, 0.3);
+    s.finish(kStrategyKeys);
+    task.expert.strategies.push_back(strategy);
+  }
+}
+
+}  // namespace
+
+void read_expert(TableReader& expert, const std::map<std::string, Box2d>& regions, TaskDefinition& task) {
+  if (const auto speed = expert.reals("speed", {2})) {
+    if (!((*speed)[0] > 0 && (*speed)[0] <= (*speed)[1] && (*speed)[1] < 5)) {
+      expert.problem("speed", "[expert]: 'speed' is [min, max] with 0 < min <= max < 5");
+    } else {
+      task.expert.speed_min = (*speed)[0];
+      task.expert.speed_max = (*speed)[1];
+    }
+  }
+  task.expert.warp = expert.bounded("warp", task.expert.warp, 0.0, 0.95);
+  task.expert.approach_offset = expert.bounded("approach_offset", task.expert.approach_offset, 0.0, 0.2);
+  read_strategies(expert, task);
+  const toml::array* steps = expert.array_of_tables("step");
+  if (steps == nullptr) {
+    if (!expert.table().contains("step")) expert.problem("step", "[expert]: needs its steps, [[expert.step]] tables");
+  } else {
+    read_steps(*steps, regions, task, expert.problems());
+  }
+  expert.finish(kExpertKeys);
+}
+
+}  // namespace gambench::tabletop

@@ -1,0 +1,122 @@
+// [goal]: predicates written as text, "on(spoon, towel)", "in(eggplant, basket, gap=0.06)",
+// "at(box, left_zone)", grouped into an ordered sequence of stages.
+#include <regex>
+
+#include "readers.hpp"
+
+namespace gambench::tabletop {
+namespace {
+
+const std::vector<std::string> kGoalKeys = {"all", "stages"};
+constexpr double kOnGap = 0.02, kInGap = 0.06;
+
+std::string trim(const std::string& s) {
+  const auto begin = s.find_first_not_of(" \t");
+  const auto end = s.find_last_not_of(" \t");
+  return begin == std::string::npos ? "" : s.substr(begin, end - begin + 1);
+}
+
+std::vector<std::string> split_arguments(const std::string& inside) {
+  std::vector<std::string> out;
+  std::string current;
+  for (char c : inside) {
+    if (c == ',') out.push_back(trim(current)), current.clear();
+    else current += c;
+  }
+  out.push_back(trim(current));
+  return out;
+}
+
+// The predicate, or an error message saying what is wrong with the text.
+std::variant<Predicate, std::string> parse_predicate(const std::string& text, const std::map<std::string, Box2d>& regions,
+                                                     const TaskDefinition& task) {
+  static const std::regex form(R"(\s*([a-z_]+)\s*\(([^)]*)\)\s*)");
+  std::smatch m;
+  if (!std::regex_match(text, m, form)) {
+    return "cannot read predicate '" + text + "'; write on(a, b), in(a, b), at(a, region)";
+  }
+  Predicate p;
+  p.text = text;
+  const std::string kind = m[1];
+  const std::vector<std::string> args = split_arguments(m[2]);
+  if (kind == "on" || kind == "in") {
+    p.kind = kind == "on" ? PredicateKind::on : PredicateKind::in;
+    p.gap_limit = kind == "on" ? kOnGap : kInGap;
+    if (args.size() < 2) return kind + "(...) takes an object and its support: " + kind + "(a, b)";
+    p.object = args[0];
+    p.support = args[1];
+    for (std::size_t i = 2; i < args.size(); ++i) {
+      if (args[i] == "exclusive") p.exclusive = true;
+      else if (args[i].rfind("gap=", 0) == 0) {
+        try {
+          p.gap_limit = std::stod(args[i].substr(4));
+        } catch (const std::exception&) {
+          return "gap= needs a number of metres, not '" + args[i].substr(4) + "'";
+        }
+      } else {
+        return "unknown option '" + args[i] + "' of " + kind + "(...); options: exclusive, gap=<metres>";
+      }
+    }
+  } else if (kind == "at") {
+    p.kind = PredicateKind::at;
+    if (args.size() != 2) return "at(...) takes an object and a region of [regions]: at(a, zone)";
+    p.object = args[0];
+    const auto region = regions.find(args[1]);
+    if (region == regions.end()) return "at(...): unknown region '" + args[1] + "'; define it under [regions]";
+    p.support = args[1];
+    p.region = region->second;
+  } else if (kind == "joint") {
+    return "joint(...) needs an articulated fixture with a readable joint, which task files cannot declare yet";
+  } else {
+    return "unknown predicate '" + kind + "'; predicates: on, in, at";
+  }
+  for (const std::string& name : {p.object, p.kind == PredicateKind::at ? std::string() : p.support}) {
+    if (!name.empty() && task.object_index(name) < 0) return "in '" + text + "': " + unknown_object_message(name, task);
+  }
+  if (p.object == p.support) return "in '" + text + "': an object cannot rest on itself";
+  return p;
+}
+
+std::vector<Predicate> read_stage(const toml::node& node, TableReader& goal, const std::map<std::string, Box2d>& regions,
+                                  const TaskDefinition& task) {
+  std::vector<Predicate> stage;
+  const toml::array* items = node.as_array();
+  if (items == nullptr || items->empty()) {
+    goal.problems().push_back({location_of(node), "[goal]: a stage is a non-empty array of predicates"});
+    return stage;
+  }
+  for (const auto& item : *items) {
+    if (!item.is_string()) {
+      goal.problems().push_back({location_of(item), "[goal]: a predicate is a string such as \"on(a, b)\""});
+      continue;
+    }
+    auto parsed = parse_predicate(std::string(*item.value<std::string>()), regions, task);
+    if (auto* message = std::get_if<std::string>(&parsed)) {
+      goal.problems().push_back({location_of(item), "[goal]: " + *message});
+    } else {
+      stage.push_back(std::get<Predicate>(parsed));
+    }
+  }
+  return stage;
+}
+
+}  // namespace
+
+void read_goal(TableReader& goal, const std::map<std::string, Box2d>& regions, TaskDefinition& task) {
+  const toml::node* all = goal.node("all");
+  const toml::node* stages = goal.node("stages");
+  goal.finish(kGoalKeys);
+  if ((all != nullptr) == (stages != nullptr)) {
+    return goal.problem("all", "[goal]: give either all = [predicates] (one stage) or stages = [[...], [...]]");
+  }
+  if (all != nullptr) {
+    task.goal.stages.push_back(read_stage(*all, goal, regions, task));
+    return;
+  }
+  if (!stages->is_array() || stages->as_array()->empty()) {
+    return goal.problems().push_back({location_of(*stages), "[goal]: 'stages' is an array of stages"});
+  }
+  for (const auto& stage : *stages->as_array()) task.goal.stages.push_back(read_stage(stage, goal, regions, task));
+}
+
+}  // namespace gambench::tabletop

@@ -1,0 +1,25 @@
+// The parts of the task file reader, one section each; all add to one problem list.
+#pragma once
+
+#include "table_reader.hpp"
+#include "tabletop/task_definition.hpp"
+
+namespace gambench::tabletop {
+
+void read_objects(const toml::table& root, TaskDefinition& task, Problems& problems);
+void read_layout(TableReader& layout, TaskDefinition& task);
+void read_goal(TableReader& goal, const std::map<std::string, Box2d>& regions, TaskDefinition& task);
+void read_expert(TableReader& expert, const std::map<std::string, Box2d>& regions, TaskDefinition& task);
+// Reach of every placement (grid, fixed positions, random regions) and overlap at reset.
+void check_placements(const TaskDefinition& task, Problems& problems);
+
+// The object's collision geometry bounds in its own frame (link 0).
+struct LocalBounds {
+  Vec3d min, max;
+};
+LocalBounds local_bounds(const sim::UrdfModel& model);
+
+// "unknown object 'x'; the file's objects: a, b" (with a nearest-name suggestion).
+std::string unknown_object_message(const std::string& name, const TaskDefinition& task);
+
+}  // namespace gambench::tabletop

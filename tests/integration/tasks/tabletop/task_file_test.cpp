@@ -1,0 +1,144 @@
+// The task file reader: a valid file's grid and random episodes, and broken files, each
+// refused with the place it went wrong (file:line:column) and what is wrong.
+#include <gtest/gtest.h>
+
+#include <regex>
+
+#include "tabletop/tabletop_task.hpp"
+#include "tabletop/task_file.hpp"
+
+namespace gambench::tabletop {
+namespace {
+
+// One block to put in a basket; each test breaks one line of it.
+const std::string kValid = R"toml([task]
+name = "block_in_basket"
+instruction = "put the red block in the basket"
+
+[[object]]
+name = "block"
+shape = "box"
+size = [0.03, 0.03, 0.03]
+colour = [0.8, 0.1, 0.1]
+mass = 0.05
+yaw_noise = 0.05
+
+[[object]]
+name = "basket"
+asset = "objects/yellow_basket.urdf"
+movable = false
+
+[layout.grid.corner_pairs]
+objects = ["block", "basket"]
+centre = [0.30, 0.0]
+half_edges = [0.09]
+yaws = [0.0, 0.5]
+
+[goal]
+all = ["in(block, basket)"]
+
+[expert]
+strategies = [{ name = "left", side = 1, lift = 0.1 }, { name = "right", side = -1, lift = 0.1 }]
+[[expert.step]]
+pick = "block"
+[[expert.step]]
+place = "block"
+in = "basket"
+)toml";
+
+std::string replaced(const std::string& from, const std::string& to) {
+  const auto at = kValid.find(from);
+  if (at == std::string::npos) throw std::logic_error("test text has no '" + from + "'");
+  return kValid.substr(0, at) + to + kValid.substr(at + from.size());
+}
+
+// The problems of a text, or a failure if it was accepted.
+std::vector<TaskFileProblem> problems_of(const std::string& text) {
+  try {
+    parse_task_text(text, "broken.toml");
+  } catch (const TaskFileError& e) {
+    return e.problems();
+  }
+  ADD_FAILURE() << "the broken file was accepted";
+  return {};
+}
+
+// The first problem is at `line` of broken.toml and its message has every fragment;
+// with `only`, it is the only one.
+void expect_problem(const std::string& text, int line, const std::vector<std::string>& fragments, bool only = true) {
+  const auto problems = problems_of(text);
+  ASSERT_FALSE(problems.empty());
+  if (only) {
+    EXPECT_EQ(problems.size(), 1u) << problems[0].message << " / " << problems.back().message;
+  }
+  EXPECT_TRUE(std::regex_match(problems[0].location, std::regex("broken\\.toml:" + std::to_string(line) + ":[0-9]+")))
+      << problems[0].location;
+  for (const auto& fragment : fragments) {
+    EXPECT_NE(problems[0].message.find(fragment), std::string::npos) << "'" << fragment << "' not in: " << problems[0].message;
+  }
+}
+
+TEST(TaskFile, AValidFileGivesItsGridAndRandomEpisodes) {
+  const TaskDefinition d = parse_task_text(kValid, "valid.toml");
+  EXPECT_EQ(d.name, "block_in_basket");
+  ASSERT_EQ(d.layout.grid.size(), 24u);
+  EXPECT_EQ(d.layout.grid[0].parameters[0].name, "block_x");
+  EXPECT_DOUBLE_EQ(d.object("block").rest_z, 0.015);  // a primitive stands on its bottom face
+  ASSERT_EQ(d.layout.random.size(), 2u);
+  TabletopTask task(d);
+  const EpisodeSpec a = task.random_episode(3), b = task.random_episode(3), c = task.random_episode(4);
+  EXPECT_EQ(a.parameters[0].value, b.parameters[0].value);
+  EXPECT_NE(a.parameters[0].value, c.parameters[0].value);
+  const double dx = a.parameters[0].value - a.parameters[3].value, dy = a.parameters[1].value - a.parameters[4].value;
+  EXPECT_GE(std::hypot(dx, dy), d.layout.min_separation);
+}
+
+TEST(TaskFile, ATypoedKeyIsRefusedWithTheNearestKey) {
+  expect_problem(replaced("yaw_noise = 0.05", "yaw_nosie = 0.05"), 11,
+                     {"object 'block'", "unknown key 'yaw_nosie'", "did you mean 'yaw_noise'"});
+}
+
+TEST(TaskFile, AWrongTypeIsRefused) {
+  expect_problem(replaced("mass = 0.05", "mass = \"heavy\""), 10, {"'mass' must be a number"});
+}
+
+TEST(TaskFile, AnUnknownAssetIsRefusedNamingWhereItWasLookedFor) {
+  expect_problem(replaced("objects/yellow_basket.urdf", "objects/no_such_basket.urdf"), 15,
+                     {"unknown asset 'objects/no_such_basket.urdf'", "beside the task file"});
+}
+
+TEST(TaskFile, AnUnknownObjectInTheGoalIsRefused) {
+  expect_problem(replaced("in(block, basket)", "in(blok, basket)"), 25,
+                     {"unknown object 'blok'", "did you mean 'block'"});
+}
+
+TEST(TaskFile, APlacementOutOfReachIsRefusedNamingTheObjectAndPosition) {
+  expect_problem(replaced("centre = [0.30, 0.0]", "centre = [0.60, 0.0]"), 18,
+                 {"grid configuration 0: object 'block' at (0.51, -0.09)", "outside its reach"}, false);
+}
+
+TEST(TaskFile, ObjectsOverlappingAtResetAreRefused) {
+  expect_problem(replaced("half_edges = [0.09]", "half_edges = [0.03]"), 18,
+                 {"grid configuration 0: objects 'block' at (0.27, -0.03) and 'basket'", "overlap at reset"}, false);
+}
+
+TEST(TaskFile, AGridOfOtherThan24ConfigurationsIsRefused) {
+  expect_problem(replaced("yaws = [0.0, 0.5]", "yaws = [0.0]"), 18, {"makes 12 configurations", "has 24"});
+}
+
+TEST(TaskFile, PlacingAnObjectThatIsNotHeldIsRefused) {
+  expect_problem(replaced("[[expert.step]]\npick = \"block\"\n", ""), 30, {"not held"});
+}
+
+TEST(TaskFile, EveryProblemOfAFileIsReportedAtOnce) {
+  const std::string text = replaced("mass = 0.05", "mass = \"heavy\"");
+  const auto problems = problems_of(text.substr(0, text.find("[goal]")) + "[goal]\nall = [\"on(x, basket)\"]\n[expert]\n");
+  EXPECT_GE(problems.size(), 3u);  // the mass, the unknown object, the missing strategies
+}
+
+TEST(TaskFile, ATomlSyntaxErrorIsLocated) {
+  expect_problem(replaced("movable = false", "movable = fals"), 16, {"TOML syntax error"});
+}
+
+}  // namespace
+}  // namespace gambench::tabletop
