@@ -85,7 +85,7 @@ grep -q "two_blocks_basket" "$work/check.out" && grep -q "24 configurations" "$w
   > /dev/null 2>&1
 python3 - "$work/eval.json" <<'PY'
 import json, sys
-episodes = json.load(open(sys.argv[1]))["episodes"]
+episodes = json.load(open(sys.argv[1]))["data"]["episodes"]
 assert len(episodes) == 24, len(episodes)
 for e in episodes:
     assert e["stages"] == 2 and 0 <= e["stages_completed"] <= 2, e
