@@ -35,7 +35,7 @@ void print_recorded_status(const host::Experiment& experiment, const host::Plugi
   for (const auto& name : status.missing) std::cout << "  " << name << ": not recorded\n";
 }
 
-// The task, its objects, and every grid configuration's placements.
+// The task, its objects, and every grid configuration's parameters.
 int check_task(const GlobalOptions& options, const CheckOptions& check) {
   const host::PluginRegistry registry = load_plugins(options);
   const host::TaskFileReport report = host::check_task_file(registry, check.file);
@@ -45,15 +45,13 @@ int check_task(const GlobalOptions& options, const CheckOptions& check) {
             << info.observation.objects.size() << " object(s); max_steps " << info.max_steps << " at "
             << info.control_hz << " Hz; " << report.grid.size() << " configurations:\n";
   std::vector<std::string> header = {"INDEX"};
-  for (const auto& object : info.observation.objects) header.push_back(object + " (x, y, yaw)");
+  if (!report.grid.empty()) {
+    for (const auto& p : report.grid.front().parameters) header.push_back(p.name);
+  }
   TextColumns table(header);
   for (const auto& spec : report.grid) {
     std::vector<std::string> row = {std::to_string(spec.index)};
-    for (std::size_t p = 0; p + 2 < spec.parameters.size(); p += 3) {
-      row.push_back(host::format_fixed(spec.parameters[p].value, 3) + ", " +
-                    host::format_fixed(spec.parameters[p + 1].value, 3) + ", " +
-                    host::format_fixed(spec.parameters[p + 2].value, 3));
-    }
+    for (const auto& p : spec.parameters) row.push_back(host::format_fixed(p.value, 3));
     table.add(row);
   }
   std::cout << table.render();

@@ -11,8 +11,6 @@ namespace {
 
 using Keyframe = TabletopExpert::Keyframe;
 
-double wrap_angle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
-
 sim::Transform from_pose(const Pose& pose) {
   return sim::make_transform(Vec3d(pose.position[0], pose.position[1], pose.position[2]),
                              sim::rotation_from_vector(Vec3d(pose.rotation[0], pose.rotation[1], pose.rotation[2])));

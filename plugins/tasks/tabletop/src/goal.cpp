@@ -82,7 +82,6 @@ PredicateState evaluate_predicate(const Predicate& predicate, sim::World& world)
     case PredicateKind::on:
     case PredicateKind::in: return on_or_in(predicate, world);
     case PredicateKind::at: return at_region(predicate, world);
-    case PredicateKind::joint_at_least: break;
   }
   throw std::logic_error("predicate '" + predicate.text + "' has no evaluation");
 }

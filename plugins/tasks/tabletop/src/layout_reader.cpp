@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "readers.hpp"
+#include "tabletop/tabletop_task.hpp"
 
 namespace gambench::tabletop {
 namespace {
@@ -19,18 +20,8 @@ constexpr double kDemoRegionMargin = 0.03;
 
 using Placements = std::map<std::string, Vec3d>;  // object -> x, y, yaw
 
-EpisodeSpec make_spec(const TaskDefinition& task, std::size_t index, const Placements& moved) {
-  EpisodeSpec spec;
-  spec.task = task.name;
-  spec.index = static_cast<std::uint32_t>(index);
-  for (const auto& o : task.objects) {
-    const auto found = moved.find(o.name);
-    const Vec3d p = found != moved.end() ? found->second : o.position.value_or(Vec3d(0, 0, 0));
-    spec.parameters.push_back({o.name + "_x", p.x()});
-    spec.parameters.push_back({o.name + "_y", p.y()});
-    spec.parameters.push_back({o.name + "_yaw", p.z()});
-  }
-  return spec;
+void add_configuration(TaskDefinition& task, const Placements& moved) {
+  task.layout.grid.push_back(placement_episode(task, static_cast<std::uint32_t>(task.layout.grid.size()), moved));
 }
 
 bool known_object(TableReader& reader, const std::string& key, const std::string& name, const TaskDefinition& task) {
@@ -64,7 +55,7 @@ void corner_pairs(TableReader& g, TaskDefinition& task) {
           if (s == t) continue;
           const Placements moved = {{(*objects)[0], Vec3d(corners[s].x(), corners[s].y(), yaw)},
                                     {(*objects)[1], Vec3d(corners[t].x(), corners[t].y(), 0.0)}};
-          task.layout.grid.push_back(make_spec(task, task.layout.grid.size(), moved));
+          add_configuration(task, moved);
         }
       }
     }
@@ -85,7 +76,7 @@ void product(TableReader& g, TaskDefinition& task) {
     for (double x : *dx) {
       for (double y : *dy) {
         const Placements moved = {{*object, Vec3d((*centre)[0] + x, (*centre)[1] + y, yaw)}};
-        task.layout.grid.push_back(make_spec(task, task.layout.grid.size(), moved));
+        add_configuration(task, moved);
       }
     }
   }
@@ -105,7 +96,7 @@ void listed(const toml::array& configurations, TaskDefinition& task, Problems& p
       }
       if (const auto p = c.reals(name, {2, 3})) moved[name] = Vec3d((*p)[0], (*p)[1], p->size() == 3 ? (*p)[2] : 0.0);
     }
-    task.layout.grid.push_back(make_spec(task, task.layout.grid.size(), moved));
+    add_configuration(task, moved);
   }
 }
 
@@ -141,23 +132,16 @@ void read_grid(TableReader& layout, TaskDefinition& task) {
   }
 }
 
-double grid_value(const EpisodeSpec& spec, const std::string& name) {
-  for (const auto& p : spec.parameters) {
-    if (p.name == name) return p.value;
-  }
-  return 0.0;
-}
-
 // The extent of an object's grid positions, grown so demonstrations surround every
 // grid position instead of ending at it; nullopt if the grid never moves it.
 std::optional<Box2d> box_around_grid(const TaskDefinition& task, const std::string& object) {
   double inf = std::numeric_limits<double>::infinity();
   Box2d box(inf, inf, -inf, -inf);
   for (const auto& spec : task.layout.grid) {
-    const double x = grid_value(spec, object + "_x"), y = grid_value(spec, object + "_y");
+    const double x = parameter(spec, object + "_x"), y = parameter(spec, object + "_y");
     box = Box2d(std::min(box[0], x), std::min(box[1], y), std::max(box[2], x), std::max(box[3], y));
   }
-  if (task.layout.grid.empty() || (box[0] == box[2] && box[1] == box[3])) return std::nullopt;
+  if (!moved_by_grid(task, object)) return std::nullopt;
   return box + Box2d(-kDemoRegionMargin, -kDemoRegionMargin, kDemoRegionMargin, kDemoRegionMargin);
 }
 
@@ -221,6 +205,17 @@ void read_random(TableReader& layout, TaskDefinition& task) {
 }
 
 }  // namespace
+
+bool moved_by_grid(const TaskDefinition& task, const std::string& object) {
+  const auto& grid = task.layout.grid;
+  for (const auto& spec : grid) {
+    if (parameter(spec, object + "_x") != parameter(grid.front(), object + "_x") ||
+        parameter(spec, object + "_y") != parameter(grid.front(), object + "_y")) {
+      return true;
+    }
+  }
+  return false;
+}
 
 void read_layout(TableReader& layout, TaskDefinition& task) {
   task.layout.min_separation = layout.bounded("min_separation", task.layout.min_separation, 0.0, 1.0);

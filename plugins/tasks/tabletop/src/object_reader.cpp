@@ -102,7 +102,6 @@ void read_model(TableReader& object, ObjectDefinition& o, const TaskDefinition& 
     std::string error;
     const auto path = resolve_asset(*asset, task.file, error);
     if (!path) return object.problem("asset", object.what() + ": " + error);
-    o.asset = *path;
     try {
       o.model = sim::load_urdf(*path);
     } catch (const std::exception& e) {
@@ -180,27 +179,36 @@ void read_objects(const toml::table& root, TaskDefinition& task, Problems& probl
   }
 }
 
-LocalBounds local_bounds(const sim::UrdfModel& model) {
+LocalBounds shape_bounds(const sim::Shape& shape) {
   LocalBounds b{Vec3d::Constant(1e9), Vec3d::Constant(-1e9)};
-  for (const auto& shape : model.links.at(0).collisions) {
-    std::vector<Vec3d> points;
-    const sim::Geometry& g = shape.geometry;
-    if (g.type == sim::GeometryType::mesh && g.mesh) {
-      points = g.mesh->vertices;
-    } else {
-      const Vec3d half = g.type == sim::GeometryType::box ? Vec3d(0.5 * g.size) : Vec3d(g.size.x(), g.size.y(), g.type == sim::GeometryType::cylinder ? 0.5 * g.size.z() : g.size.z());
-      for (int corner = 0; corner < 8; ++corner) {
-        points.emplace_back((corner & 1 ? 1 : -1) * half.x(), (corner & 2 ? 1 : -1) * half.y(),
-                            (corner & 4 ? 1 : -1) * half.z());
-      }
-    }
-    for (const Vec3d& p : points) {
-      const Vec3d q = shape.origin * p;
-      b.min = b.min.cwiseMin(q);
-      b.max = b.max.cwiseMax(q);
+  std::vector<Vec3d> points;
+  const sim::Geometry& g = shape.geometry;
+  if (g.type == sim::GeometryType::mesh && g.mesh) {
+    points = g.mesh->vertices;
+  } else {
+    const double half_z = g.type == sim::GeometryType::sphere ? g.size.z() : 0.5 * g.size.z();
+    const Vec3d half = g.type == sim::GeometryType::box ? Vec3d(0.5 * g.size) : Vec3d(g.size.x(), g.size.y(), half_z);
+    for (int corner = 0; corner < 8; ++corner) {
+      points.emplace_back((corner & 1 ? 1 : -1) * half.x(), (corner & 2 ? 1 : -1) * half.y(),
+                          (corner & 4 ? 1 : -1) * half.z());
     }
   }
-  if (model.links.at(0).collisions.empty()) b = {Vec3d::Zero(), Vec3d::Zero()};
+  for (const Vec3d& p : points) {
+    const Vec3d q = shape.origin * p;
+    b.min = b.min.cwiseMin(q);
+    b.max = b.max.cwiseMax(q);
+  }
+  return b;
+}
+
+LocalBounds local_bounds(const sim::UrdfModel& model) {
+  const auto& shapes = model.links.at(0).collisions;
+  if (shapes.empty()) return {Vec3d::Zero(), Vec3d::Zero()};
+  LocalBounds b = shape_bounds(shapes.front());
+  for (const auto& shape : shapes) {
+    const LocalBounds s = shape_bounds(shape);
+    b = {b.min.cwiseMin(s.min), b.max.cwiseMax(s.max)};
+  }
   return b;
 }
 

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "readers.hpp"
+#include "tabletop/tabletop_task.hpp"
 #include "tabletop/task_file.hpp"
 
 namespace gambench::tabletop {
@@ -21,13 +22,6 @@ std::string format_xy(double x, double y) {
   out.precision(3);
   out << "(" << x << ", " << y << ")";
   return out.str();
-}
-
-double value_of(const EpisodeSpec& spec, const std::string& name) {
-  for (const auto& p : spec.parameters) {
-    if (p.name == name) return p.value;
-  }
-  return 0.0;
 }
 
 std::string reach_problem(const std::string& object, double x, double y) {
@@ -61,10 +55,7 @@ std::vector<Footprint> footprints(const ObjectDefinition& o, double x, double y,
       f.radius = g.size.x();
       f.centre = at + turn * shape.origin.translation().head<2>();
     } else {
-      sim::UrdfModel single;
-      single.links.push_back(sim::Link{});
-      single.links[0].collisions = {shape};
-      const LocalBounds b = local_bounds(single);
+      const LocalBounds b = shape_bounds(shape);
       f.centre = at + turn * Eigen::Vector2d(0.5 * (b.min + b.max).head<2>());
       f.axis_x = turn * Eigen::Vector2d::UnitX();
       f.axis_y = turn * Eigen::Vector2d::UnitY();
@@ -113,9 +104,9 @@ void check_configuration(const TaskDefinition& task, const EpisodeSpec& spec, Pr
   std::vector<std::vector<Footprint>> feet;
   std::vector<Eigen::Vector2d> at;
   for (const auto& o : task.objects) {
-    const double x = value_of(spec, o.name + "_x"), y = value_of(spec, o.name + "_y");
+    const double x = parameter(spec, o.name + "_x"), y = parameter(spec, o.name + "_y");
     if (const std::string reach = reach_problem(o.name, x, y); !reach.empty()) problems.push_back({where, config + reach});
-    feet.push_back(footprints(o, x, y, value_of(spec, o.name + "_yaw")));
+    feet.push_back(footprints(o, x, y, parameter(spec, o.name + "_yaw")));
     at.emplace_back(x, y);
   }
   for (std::size_t i = 0; i < task.objects.size(); ++i) {
@@ -132,21 +123,12 @@ void check_configuration(const TaskDefinition& task, const EpisodeSpec& spec, Pr
   }
 }
 
-bool placed_by_grid(const TaskDefinition& task, const std::string& object) {
-  const double x0 = value_of(task.layout.grid.front(), object + "_x");
-  const double y0 = value_of(task.layout.grid.front(), object + "_y");
-  for (const auto& spec : task.layout.grid) {
-    if (value_of(spec, object + "_x") != x0 || value_of(spec, object + "_y") != y0) return true;
-  }
-  return false;
-}
-
 }  // namespace
 
 void check_placements(const TaskDefinition& task, Problems& problems) {
   if (task.layout.grid.empty()) return;
   for (const auto& o : task.objects) {
-    if (!o.position && !placed_by_grid(task, o.name)) {
+    if (!o.position && !moved_by_grid(task, o.name)) {
       problems.push_back({o.location, "object '" + o.name + "': the grid does not place it, so give its 'position'"});
     }
   }

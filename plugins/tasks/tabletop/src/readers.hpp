@@ -1,6 +1,8 @@
 // The parts of the task file reader, one section each; all add to one problem list.
 #pragma once
 
+#include <map>
+
 #include "table_reader.hpp"
 #include "tabletop/task_definition.hpp"
 
@@ -18,6 +20,10 @@ struct LocalBounds {
   Vec3d min, max;
 };
 LocalBounds local_bounds(const sim::UrdfModel& model);
+LocalBounds shape_bounds(const sim::Shape& shape);  // one collision shape's, in the link frame
+
+// Whether the evaluation grid puts the object in more than one place.
+bool moved_by_grid(const TaskDefinition& task, const std::string& object);
 
 // "unknown object 'x'; the file's objects: a, b" (with a nearest-name suggestion).
 std::string unknown_object_message(const std::string& name, const TaskDefinition& task);

@@ -12,8 +12,6 @@
 namespace gambench::tabletop {
 namespace {
 
-double wrap_angle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
-
 Pose to_pose(const sim::Transform& t) {
   Pose pose;
   for (int i = 0; i < 3; ++i) pose.position[static_cast<std::size_t>(i)] = t.translation()[i];
@@ -40,6 +38,8 @@ std::vector<std::string> picked_objects(const TaskDefinition& d) {
 }
 
 }  // namespace
+
+double wrap_angle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
 double nearest_equivalent_yaw(double yaw, double period, double reference) {
   if (!(period > 0)) throw std::invalid_argument("nearest_equivalent_yaw: the period must be positive");
@@ -132,19 +132,10 @@ EpisodeSpec TabletopTask::random_episode(std::uint64_t seed) const {
     drawn[i].z() = yaws.at(std::uniform_int_distribution<std::size_t>(0, yaws.size() - 1)(rng)) +
                    uniform(-random[i].yaw_jitter, random[i].yaw_jitter);
   }
-  EpisodeSpec spec;
-  spec.task = definition_.name;
-  spec.index = 1000000;  // not a grid episode
+  std::map<std::string, Vec3d> placed;
+  for (std::size_t i = 0; i < random.size(); ++i) placed[random[i].object] = drawn[i];
+  EpisodeSpec spec = placement_episode(definition_, 1000000, placed);  // index: not a grid episode
   spec.seed = seed;
-  for (const auto& o : definition_.objects) {
-    Vec3d p = o.position.value_or(Vec3d::Zero());
-    for (std::size_t i = 0; i < random.size(); ++i) {
-      if (random[i].object == o.name) p = drawn[i];
-    }
-    spec.parameters.push_back({o.name + "_x", p.x()});
-    spec.parameters.push_back({o.name + "_y", p.y()});
-    spec.parameters.push_back({o.name + "_yaw", p.z()});
-  }
   return spec;
 }
 

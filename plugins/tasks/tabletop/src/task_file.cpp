@@ -88,6 +88,20 @@ int TaskDefinition::object_index(const std::string& object_name) const {
   return -1;
 }
 
+EpisodeSpec placement_episode(const TaskDefinition& task, std::uint32_t index, const std::map<std::string, Vec3d>& placed) {
+  EpisodeSpec spec;
+  spec.task = task.name;
+  spec.index = index;
+  for (const auto& o : task.objects) {
+    const auto found = placed.find(o.name);
+    const Vec3d p = found != placed.end() ? found->second : o.position.value_or(Vec3d::Zero());
+    spec.parameters.push_back({o.name + "_x", p.x()});
+    spec.parameters.push_back({o.name + "_y", p.y()});
+    spec.parameters.push_back({o.name + "_yaw", p.z()});
+  }
+  return spec;
+}
+
 std::string unknown_object_message(const std::string& name, const TaskDefinition& task) {
   std::vector<std::string> names;
   for (const auto& o : task.objects) names.push_back(o.name);

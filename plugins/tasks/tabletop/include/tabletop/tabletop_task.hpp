@@ -64,6 +64,9 @@ class TabletopTask final : public Task {
   bool grasped_ = false;
 };
 
+// An angle in (-pi, pi].
+double wrap_angle(double a);
+
 // Of the yaws `yaw + k * period`, the one nearest `reference`, in (-pi, pi]. A
 // parallel-jaw gripper grasps the same way turned by pi, a cube also turned by pi/2.
 double nearest_equivalent_yaw(double yaw, double period, double reference);

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -21,8 +22,7 @@ using Box2d = Eigen::Vector4d;  // xmin ymin xmax ymax, metres in the robot base
 
 struct ObjectDefinition {
   std::string name;
-  std::filesystem::path asset;  // a URDF; empty for a primitive
-  sim::UrdfModel model;         // loaded from the asset, or built from the primitive
+  sim::UrdfModel model;  // loaded from the asset (model.file), or built from the primitive
   sim::SurfaceMaterial material;
   bool movable = true;           // false: a fixture that never moves
   double rest_z = 0;             // height of the object's frame when it stands on the table
@@ -48,7 +48,7 @@ struct Layout {
   std::string grid_location;
 };
 
-enum class PredicateKind { on, in, at, joint_at_least };
+enum class PredicateKind { on, in, at };
 
 struct Predicate {
   PredicateKind kind = PredicateKind::on;
@@ -57,7 +57,6 @@ struct Predicate {
   Box2d region{0, 0, 0, 0};  // at: where its centre must be (xy)
   double gap_limit = 0.02;   // on/in: its bottom at most this far above the support's top
   bool exclusive = false;    // on/in: touching nothing but the support and the robot
-  double value = 0;          // joint: the threshold
   std::string text;          // as written: "on(spoon, towel)"
 };
 
@@ -112,5 +111,9 @@ struct TaskDefinition {
   const ObjectDefinition& object(const std::string& name) const;
   int object_index(const std::string& name) const;  // -1 if absent
 };
+
+// An episode that places each object where `placed` says (x, y, yaw), else at its
+// `position`: every object's "<name>_x", "<name>_y" and "<name>_yaw", in object order.
+EpisodeSpec placement_episode(const TaskDefinition& task, std::uint32_t index, const std::map<std::string, Vec3d>& placed);
 
 }  // namespace gambench::tabletop
