@@ -62,7 +62,8 @@ target_link_libraries(sim_integration_tests PRIVATE gambench_sim GTest::gtest_ma
 gambench_set_warnings(sim_integration_tests)
 gtest_discover_tests(sim_integration_tests PROPERTIES LABELS integration)
 
-add_executable(tabletop_integration_tests tasks/tabletop/goal_rules_test.cpp tasks/tabletop/task_file_test.cpp)
+add_executable(tabletop_integration_tests tasks/tabletop/goal_rules_test.cpp tasks/tabletop/task_file_test.cpp
+               tasks/tabletop/drawer_test.cpp)
 target_link_libraries(tabletop_integration_tests PRIVATE gambench_tabletop GTest::gtest_main)
 gambench_set_warnings(tabletop_integration_tests)
 gtest_discover_tests(tabletop_integration_tests PROPERTIES LABELS integration)

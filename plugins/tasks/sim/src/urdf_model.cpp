@@ -272,9 +272,9 @@ UrdfModel parse_urdf(const std::string& xml, const fs::path& file, const std::ve
       if (joint->dynamics) {
         j.damping = joint->dynamics->damping;
         j.friction = joint->dynamics->friction;
-        if (j.damping != 0 || j.friction != 0) {
+        if (j.damping != 0) {
           out.warnings.push_back(file.string() + ": " + element +
-                                 ": <dynamics> damping and friction are not simulated (joint motors damp motion)");
+                                 ": <dynamics> damping is not simulated (joint motors damp motion; friction is)");
         }
       }
       if (joint->mimic) j.mimic = Mimic{joint->mimic->joint_name, joint->mimic->multiplier, joint->mimic->offset};

@@ -249,6 +249,13 @@ ArticulatedBody& World::add_articulated(const std::string& name, const UrdfModel
                                                         btScalar(joint.upper));
       world_->addMultiBodyConstraint(limit);
     }
+    // Coulomb friction of the joint: a motor that drives its velocity to zero with at
+    // most the friction force, so a drawer stays where it is left.
+    if (joint.friction > 0) {
+      auto* friction = new btMultiBodyJointMotor(mb, static_cast<int>(g) - 1, 0,
+                                                 btScalar(joint.friction / options_.physics_hz));
+      world_->addMultiBodyConstraint(friction);
+    }
   }
   btAlignedObjectArray<btQuaternion> scratch_q;
   btAlignedObjectArray<btVector3> scratch_m;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <random>
 
 #include "readers.hpp"
@@ -66,10 +67,13 @@ class Planner {
 
   void place(const Primitive& p) {
     const Pose& support = pose_of(observation_, p.support);
-    // The object rests on the support's top (or a container's floor) after a short drop.
+    const std::string& link = task_.definition().object(p.support).moving_link;
+    // The object rests on the support's top (or a container's floor) after a short drop;
+    // a drawer pulled earlier in the plan is that much further out.
     const double z =
-        support_height(task_.world(), p.support, p.into) + held_rest_z_ + held_grasp_height_ + p.release_clearance;
-    const Vec3d at(support.position[0] + held_offset_.x(), support.position[1] + held_offset_.y(), z);
+        support_height(task_.world(), p.support, link, p.into) + held_rest_z_ + held_grasp_height_ + p.release_clearance;
+    const Vec3d moved = moved_by_pulls(p.support);
+    const Vec3d at(support.position[0] + moved.x() + held_offset_.x(), support.position[1] + moved.y() + held_offset_.y(), z);
     const double yaw = last().yaw, lift = strategy_.lift_height;
     add(at + Vec3d(0, 0, lift), yaw, -1, 1.6);
     add(at, yaw, -1, 0.8);
@@ -98,10 +102,33 @@ class Planner {
     add(end + Vec3d(0, 0, 0.06), yaw, -1, 0.6);
   }
 
+  // Grasp the handle from above, the fingers closing along the slide, and move it along
+  // the joint's axis; then let go and rise.
+  void pull(const Primitive& p) {
+    const ObjectDefinition& o = task_.definition().object(p.object);
+    const sim::ArticulatedBody& body = task_.world().articulated(p.object);
+    const Vec3d handle = body.link_pose(p.handle).translation() + moved_by_pulls(p.object);
+    const Vec3d axis = body.link_pose(o.moving_link).linear() * o.model.joint(o.joint).axis;
+    const Vec3d along = p.distance * Vec3d(axis.x(), axis.y(), 0).normalized();
+    const double yaw = nearest_equivalent_yaw(std::atan2(-axis.x(), axis.y()), M_PI, last().yaw);
+    const double lift = strategy_.lift_height;
+    approach(handle + Vec3d(0, 0, lift), yaw);
+    add(handle, yaw, 1, 1.0);
+    add(handle, yaw, -1, 0.6);
+    add(handle + along, yaw, -1, 0.6 + 8.0 * along.norm());
+    add(handle + along, yaw, 1, 0.6);
+    add(handle + along + Vec3d(0, 0, 0.06), yaw, 1, 0.6);
+    moved_[p.object] = moved_by_pulls(p.object) + along;
+  }
+
   std::vector<Keyframe> finish() { return std::move(plan_); }
 
  private:
   const Keyframe& last() const { return plan_.back(); }
+  Vec3d moved_by_pulls(const std::string& fixture) const {
+    const auto found = moved_.find(fixture);
+    return found == moved_.end() ? Vec3d::Zero() : found->second;
+  }
   void add(const Vec3d& p, double yaw, double gripper, double duration) { plan_.push_back({p, yaw, gripper, duration}); }
 
   // Through the strategy's via-point: halfway to `above`, moved sideways, at its height.
@@ -123,6 +150,7 @@ class Planner {
   std::vector<Keyframe> plan_;
   Vec3d held_offset_ = Vec3d::Zero();
   double held_rest_z_ = 0, held_grasp_height_ = 0;
+  std::map<std::string, Vec3d> moved_;  // how far each pulled fixture's moving link has gone
 };
 
 }  // namespace
@@ -156,6 +184,7 @@ void TabletopExpert::build_plan(const Observation& observation) {
       case PrimitiveKind::pick: planner.pick(p); break;
       case PrimitiveKind::place: planner.place(p); break;
       case PrimitiveKind::push: planner.push(p); break;
+      case PrimitiveKind::pull: planner.pull(p); break;
     }
   }
   plan_ = planner.finish();

@@ -1,4 +1,4 @@
-// The scripted demonstrator of a task file: its primitives (pick, place, push) become
+// The scripted demonstrator of a task file: its primitives (pick, place, push, pull) become
 // keyframes planned from the first observation, played back along a random speed scale
 // and a smooth monotone time warp, so the path is the same at any timing. One strategy
 // per episode (via-point side, carry height) applies to every primitive.

@@ -1,5 +1,6 @@
 // [expert]: the scripted demonstrator as a sequence of primitives, with the strategies
 // it draws from (via-point side, carry height) and its speed profile.
+#include <algorithm>
 #include <cmath>
 
 #include "readers.hpp"
@@ -9,7 +10,8 @@ namespace {
 
 const std::vector<std::string> kExpertKeys = {"speed", "warp", "approach_offset", "strategies", "step"};
 const std::vector<std::string> kStrategyKeys = {"name", "side", "lift"};
-const std::vector<std::string> kStepKeys = {"pick",         "place",          "push",          "on",
+const std::vector<std::string> kStepKeys = {"pick",         "place",          "push",          "pull",
+                                            "handle",       "distance",       "on",
                                             "in",           "to",             "grasp_along",   "grasp_height",
                                             "grasp_yaw_offset", "grasp_symmetry", "release_clearance", "push_height"};
 
@@ -58,16 +60,49 @@ void read_push(TableReader& step, Primitive& p, const std::map<std::string, Box2
   p.push_height = step.bounded("push_height", p.push_height, 0.0, 0.1);
 }
 
+// pull = "drawer": hold its handle link and move its joint by `distance` (negative shuts).
+void read_pull(TableReader& step, Primitive& p, const TaskDefinition& task) {
+  p.kind = PrimitiveKind::pull;
+  p.object = *step.text("pull");
+  const auto handle = step.text("handle");
+  const auto distance = step.real("distance");
+  if (!known(step, "pull", p.object, task)) return;
+  const ObjectDefinition& o = task.object(p.object);
+  if (!o.articulated()) {
+    return step.problem("pull", step.what() + ": '" + p.object + "' has no joint to pull (not an articulated asset)");
+  }
+  const auto& links = o.model.links;
+  if (!handle) {
+    step.problem("pull", step.what() + ": pull needs handle = \"link\", the link of '" + p.object + "' the gripper holds");
+  } else if (std::none_of(links.begin(), links.end(), [&](const sim::Link& l) { return l.name == *handle; })) {
+    step.problem("handle", step.what() + ": '" + p.object + "' has no link '" + *handle + "'");
+  }
+  p.handle = handle.value_or("");
+  if (!distance) return step.problem("pull", step.what() + ": pull needs distance = metres (or radians) to move the joint");
+  p.distance = *distance;
+  const sim::Joint& joint = o.model.joint(o.joint);
+  if (joint.type != sim::JointType::prismatic) {
+    return step.problem("pull", step.what() + ": pull slides a prismatic joint; '" + o.joint + "' is revolute");
+  }
+  const double end = o.joint_start + p.distance;
+  if (p.distance == 0 || end < joint.lower - 1e-9 || end > joint.upper + 1e-9) {
+    step.problem("distance", step.what() + ": moving joint '" + o.joint + "' from " + format_number(o.joint_start) +
+                                 " by " + format_number(p.distance) + " leaves its limits [" + format_number(joint.lower) +
+                                 ", " + format_number(joint.upper) + "] (or does not move it)");
+  }
+}
+
 void read_steps(const toml::array& steps, const std::map<std::string, Box2d>& regions, TaskDefinition& task,
                 Problems& problems) {
   std::string held;
   for (const auto& item : steps) {
     TableReader step(*item.as_table(), "expert step " + std::to_string(task.expert.primitives.size() + 1), problems);
-    const int kinds = step.table().contains("pick") + step.table().contains("place") + step.table().contains("push");
+    const int kinds = step.table().contains("pick") + step.table().contains("place") + step.table().contains("push") +
+                      step.table().contains("pull");
     Primitive p;
     if (kinds != 1) {
-      step.problem("pick", step.what() + ": give exactly one of pick = \"a\", place = \"a\", push = \"a\"");
-      step.node("pick"), step.node("place"), step.node("push");
+      step.problem("pick", step.what() + ": give exactly one of pick = \"a\", place = \"a\", push = \"a\", pull = \"a\"");
+      step.node("pick"), step.node("place"), step.node("push"), step.node("pull");
     } else if (step.text("pick")) {
       read_pick(step, p, task);
       if (!held.empty()) step.problem("pick", step.what() + ": picks '" + p.object + "' while holding '" + held + "'");
@@ -79,6 +114,9 @@ void read_steps(const toml::array& steps, const std::map<std::string, Box2d>& re
     } else if (step.text("push")) {
       read_push(step, p, regions, task);
       if (!held.empty()) step.problem("push", step.what() + ": pushes while holding '" + held + "'");
+    } else if (step.text("pull")) {
+      read_pull(step, p, task);
+      if (!held.empty()) step.problem("pull", step.what() + ": pulls while holding '" + held + "'");
     }
     step.finish(kStepKeys);
     task.expert.primitives.push_back(p);

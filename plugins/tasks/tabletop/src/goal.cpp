@@ -31,18 +31,21 @@ double half_diagonal(const btCollisionObject* object) {
 }
 
 // SimplerEnv's rule: within the support's footprint, above it with a small gap (or
-// inside a container), and with `exclusive`, touching nothing but it and the robot.
+// inside a container), and with `exclusive`, touching nothing but it and the robot. A
+// drawer's other links (its cabinet) count as something else.
 PredicateState on_or_in(const Predicate& p, sim::World& world) {
   PredicateState state;
   const btCollisionObject* object = world.object(p.object).collider();
-  const btCollisionObject* support = world.object(p.support).collider();
+  const btCollisionObject* support = scene_collider(world, p.support, p.support_link);
   const Aabb s = world_aabb(object), t = world_aabb(support);
   state.xy_distance = (0.5 * (s.min + s.max) - 0.5 * (t.min + t.max)).head<2>().norm();
   state.gap = s.min.z() - t.max.z();
   bool touching_other = false, touching_support = false;
   std::string other;
   for (const auto& contact : world.contacts(object)) {
-    if (contact.other_body == p.support) touching_support = true;
+    const bool on_support = contact.other_body == p.support && (p.support_link.empty() || contact.other_link == p.support_link);
+    if (on_support) touching_support = true;
+    else if (contact.other_body == p.support) touching_other = true, other = p.support + "'s " + contact.other_link;
     else if (contact.other_body != "robot") touching_other = true, other = contact.other_body;
   }
   const bool inside = state.xy_distance <= half_diagonal(support) + kFootprintSlack;
@@ -70,10 +73,27 @@ PredicateState at_region(const Predicate& p, sim::World& world) {
   return state;
 }
 
+// joint(d) >= v or <= v on the fixture's one joint; at rest when it barely moves.
+PredicateState joint_bound(const Predicate& p, sim::World& world) {
+  const sim::ArticulatedBody& body = world.articulated(p.object);
+  const double q = body.joint_position(p.joint);
+  PredicateState state;
+  const bool at_least = p.kind == PredicateKind::joint_at_least;
+  state.holds = at_least ? q >= p.joint_value : q <= p.joint_value;
+  state.gap = q - p.joint_value;
+  if (!state.holds) state.reason = p.object + " " + (at_least ? "not open enough" : "not closed enough");
+  state.resting = std::abs(body.joint_velocity(p.joint)) < kRestingSpeed;
+  return state;
+}
+
 }  // namespace
 
-double support_height(sim::World& world, const std::string& support, bool into) {
-  const Aabb box = world_aabb(world.object(support).collider());
+const btCollisionObject* scene_collider(sim::World& world, const std::string& body, const std::string& link) {
+  return link.empty() ? world.object(body).collider() : world.articulated(body).collider(link);
+}
+
+double support_height(sim::World& world, const std::string& support, const std::string& support_link, bool into) {
+  const Aabb box = world_aabb(scene_collider(world, support, support_link));
   return into ? box.min.z() + 0.005 : box.max.z();
 }
 
@@ -82,6 +102,8 @@ PredicateState evaluate_predicate(const Predicate& predicate, sim::World& world)
     case PredicateKind::on:
     case PredicateKind::in: return on_or_in(predicate, world);
     case PredicateKind::at: return at_region(predicate, world);
+    case PredicateKind::joint_at_least:
+    case PredicateKind::joint_at_most: return joint_bound(predicate, world);
   }
   throw std::logic_error("predicate '" + predicate.text + "' has no evaluation");
 }

@@ -1,5 +1,5 @@
 // [goal]: predicates written as text, "on(spoon, towel)", "in(eggplant, basket, gap=0.06)",
-// "at(box, left_zone)", grouped into an ordered sequence of stages.
+// "at(box, left_zone)", "joint(drawer) >= 0.08", grouped into an ordered sequence of stages.
 #include <regex>
 
 #include "readers.hpp"
@@ -27,13 +27,44 @@ std::vector<std::string> split_arguments(const std::string& inside) {
   return out;
 }
 
+// joint(d) >= v or joint(d) <= v: a bound on an articulated fixture's joint.
+std::variant<Predicate, std::string> parse_joint_bound(const std::string& text, const TaskDefinition& task) {
+  static const std::regex form(R"(\s*joint\s*\(\s*([^)\s]*)\s*\)\s*(>=|<=)\s*(\S+)\s*)");
+  std::smatch m;
+  if (!std::regex_match(text, m, form)) return "cannot read '" + text + "'; write joint(fixture) >= value or <= value";
+  Predicate p;
+  p.text = text;
+  p.kind = m[2] == ">=" ? PredicateKind::joint_at_least : PredicateKind::joint_at_most;
+  p.object = m[1];
+  const std::string bound = m[3];
+  try {
+    std::size_t used = 0;
+    p.joint_value = std::stod(bound, &used);
+    if (used != bound.size()) throw std::invalid_argument("trailing text");
+  } catch (const std::exception&) {
+    return "in '" + text + "': the bound must be a number (metres or radians), not '" + bound + "'";
+  }
+  if (task.object_index(p.object) < 0) return "in '" + text + "': " + unknown_object_message(p.object, task);
+  const ObjectDefinition& o = task.object(p.object);
+  if (!o.articulated()) return "in '" + text + "': '" + p.object + "' has no joint (it is not an articulated asset)";
+  p.joint = o.joint;
+  const sim::Joint& joint = o.model.joint(o.joint);
+  if (p.joint_value < joint.lower || p.joint_value > joint.upper) {
+    return "in '" + text + "': the bound is outside joint '" + o.joint + "''s limits [" + format_number(joint.lower) +
+           ", " + format_number(joint.upper) + "]";
+  }
+  return p;
+}
+
 // The predicate, or an error message saying what is wrong with the text.
 std::variant<Predicate, std::string> parse_predicate(const std::string& text, const std::map<std::string, Box2d>& regions,
                                                      const TaskDefinition& task) {
+  static const std::regex joint_form(R"(\s*joint\s*\(.*)");
+  if (std::regex_match(text, joint_form)) return parse_joint_bound(text, task);
   static const std::regex form(R"(\s*([a-z_]+)\s*\(([^)]*)\)\s*)");
   std::smatch m;
   if (!std::regex_match(text, m, form)) {
-    return "cannot read predicate '" + text + "'; write on(a, b), in(a, b), at(a, region)";
+    return "cannot read predicate '" + text + "'; write on(a, b), in(a, b), at(a, region), joint(a) >= value";
   }
   Predicate p;
   p.text = text;
@@ -65,15 +96,15 @@ std::variant<Predicate, std::string> parse_predicate(const std::string& text, co
     if (region == regions.end()) return "at(...): unknown region '" + args[1] + "'; define it under [regions]";
     p.support = args[1];
     p.region = region->second;
-  } else if (kind == "joint") {
-    return "joint(...) needs an articulated fixture with a readable joint, which task files cannot declare yet";
   } else {
-    return "unknown predicate '" + kind + "'; predicates: on, in, at";
+    return "unknown predicate '" + kind + "'; predicates: on, in, at, joint";
   }
   for (const std::string& name : {p.object, p.kind == PredicateKind::at ? std::string() : p.support}) {
     if (!name.empty() && task.object_index(name) < 0) return "in '" + text + "': " + unknown_object_message(name, task);
   }
   if (p.object == p.support) return "in '" + text + "': an object cannot rest on itself";
+  if (task.object(p.object).articulated()) return "in '" + text + "': '" + p.object + "' is a fixed articulated fixture";
+  if (p.kind != PredicateKind::at) p.support_link = task.object(p.support).moving_link;
   return p;
 }
 

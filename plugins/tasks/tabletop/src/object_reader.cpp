@@ -10,7 +10,7 @@ namespace {
 
 const std::vector<std::string> kObjectKeys = {"name",     "asset",     "shape",       "size",     "colour",
                                               "mass",     "friction",  "rolling_friction", "spinning_friction",
-                                              "restitution", "movable", "rest_z",     "yaw_noise", "position"};
+                                              "restitution", "movable", "rest_z",     "yaw_noise", "position", "joint_start"};
 
 // A URDF beside the task file first, then one under the asset folders.
 std::optional<std::filesystem::path> resolve_asset(const std::string& asset, const std::filesystem::path& task_file,
@@ -91,6 +91,39 @@ sim::UrdfModel primitive_model(const std::string& name, const sim::Geometry& geo
   return model;
 }
 
+// An asset with one prismatic or revolute joint is an articulated fixture: its base
+// stays where it is placed, and goals read the joint.
+void read_articulation(TableReader& object, ObjectDefinition& o) {
+  std::vector<const sim::Joint*> moving;
+  for (const auto& joint : o.model.joints) {
+    if (joint.type != sim::JointType::fixed) moving.push_back(&joint);
+  }
+  if (moving.empty()) {
+    if (object.table().contains("joint_start")) object.problem("joint_start", object.what() + ": its asset has no joint");
+    return;
+  }
+  if (moving.size() > 1) {
+    return object.problem("asset", object.what() + ": its asset has " + std::to_string(moving.size()) +
+                                       " moving joints; an articulated fixture has exactly one");
+  }
+  const sim::Joint& joint = *moving.front();
+  if (joint.type != sim::JointType::prismatic && joint.type != sim::JointType::revolute) {
+    return object.problem("asset", object.what() + ": joint '" + joint.name +
+                                       "' is continuous; a fixture's joint is prismatic or revolute, with limits");
+  }
+  if (object.table().contains("movable") && o.movable) {
+    object.problem("movable", object.what() + ": an articulated asset is a fixture (its base never moves); "
+                                              "remove movable = true");
+  }
+  if (object.table().contains("mass")) {
+    object.problem("mass", object.what() + ": an articulated fixture's masses are its URDF's");
+  }
+  o.movable = false;
+  o.joint = joint.name;
+  o.moving_link = joint.child;
+  o.joint_start = object.bounded("joint_start", joint.lower, joint.lower, joint.upper);
+}
+
 void read_model(TableReader& object, ObjectDefinition& o, const TaskDefinition& task) {
   const auto asset = object.text("asset");
   const auto shape = object.text("shape");
@@ -109,7 +142,8 @@ void read_model(TableReader& object, ObjectDefinition& o, const TaskDefinition& 
     }
     if (!o.model.warnings.empty()) return object.problem("asset", object.what() + ": " + o.model.warnings.front());
     if (colour) object.problem("colour", object.what() + ": 'colour' is for primitives; an asset has its URDF's");
-    if (mass) {
+    read_articulation(object, o);
+    if (mass && !o.articulated()) {
       if (!(*mass > 0)) return object.problem("mass", object.what() + ": 'mass' must be positive");
       o.model.links.at(0).inertial.diagonal *= *mass / std::max(o.model.links.at(0).inertial.mass, 1e-9);
       o.model.links.at(0).inertial.mass = *mass;
@@ -201,8 +235,22 @@ LocalBounds shape_bounds(const sim::Shape& shape) {
   return b;
 }
 
+std::vector<sim::Shape> collision_shapes(const sim::UrdfModel& model) {
+  // Links come parents first, so each joint's parent frame is known before its child's.
+  std::map<std::string, sim::Transform> frames{{model.links.at(0).name, sim::Transform::Identity()}};
+  for (const auto& joint : model.joints) frames[joint.child] = frames.at(joint.parent) * joint.origin;
+  std::vector<sim::Shape> shapes;
+  for (const auto& link : model.links) {
+    for (auto shape : link.collisions) {
+      shape.origin = frames.at(link.name) * shape.origin;
+      shapes.push_back(std::move(shape));
+    }
+  }
+  return shapes;
+}
+
 LocalBounds local_bounds(const sim::UrdfModel& model) {
-  const auto& shapes = model.links.at(0).collisions;
+  const auto shapes = collision_shapes(model);
   if (shapes.empty()) return {Vec3d::Zero(), Vec3d::Zero()};
   LocalBounds b = shape_bounds(shapes.front());
   for (const auto& shape : shapes) {

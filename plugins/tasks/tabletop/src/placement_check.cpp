@@ -17,12 +17,7 @@ namespace {
 // plate's rim in four of SimplerEnv's configurations, and settles at reset.
 constexpr double kOverlapTolerance = 0.01;
 
-std::string format_xy(double x, double y) {
-  std::ostringstream out;
-  out.precision(3);
-  out << "(" << x << ", " << y << ")";
-  return out.str();
-}
+std::string format_xy(double x, double y) { return "(" + format_number(x) + ", " + format_number(y) + ")"; }
 
 std::string reach_problem(const std::string& object, double x, double y) {
   const double r = std::hypot(x, y);
@@ -46,7 +41,7 @@ std::vector<Footprint> footprints(const ObjectDefinition& o, double x, double y,
   const Eigen::Rotation2Dd turn(yaw);
   const Eigen::Vector2d at(x, y);
   std::vector<Footprint> out;
-  for (const auto& shape : o.model.links.at(0).collisions) {
+  for (const auto& shape : collision_shapes(o.model)) {
     const sim::Geometry& g = shape.geometry;
     const bool upright = std::abs(shape.origin.linear()(2, 2)) > 0.99;
     Footprint f;
@@ -124,6 +119,13 @@ void check_configuration(const TaskDefinition& task, const EpisodeSpec& spec, Pr
 }
 
 }  // namespace
+
+std::string format_number(double value) {
+  std::ostringstream out;
+  out.precision(3);
+  out << value;
+  return out.str();
+}
 
 void check_placements(const TaskDefinition& task, Problems& problems) {
   if (task.layout.grid.empty()) return;

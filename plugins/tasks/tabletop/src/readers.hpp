@@ -15,15 +15,20 @@ void read_expert(TableReader& expert, const std::map<std::string, Box2d>& region
 // Reach of every placement (grid, fixed positions, random regions) and overlap at reset.
 void check_placements(const TaskDefinition& task, Problems& problems);
 
-// The object's collision geometry bounds in its own frame (link 0).
+// The collision geometry bounds in the object's frame: every link, its joints at zero.
 struct LocalBounds {
   Vec3d min, max;
 };
 LocalBounds local_bounds(const sim::UrdfModel& model);
+// Every link's collision shapes in the object's frame, its joints at zero.
+std::vector<sim::Shape> collision_shapes(const sim::UrdfModel& model);
 LocalBounds shape_bounds(const sim::Shape& shape);  // one collision shape's, in the link frame
 
 // Whether the evaluation grid puts the object in more than one place.
 bool moved_by_grid(const TaskDefinition& task, const std::string& object);
+
+// A number for messages, to 3 significant digits: "0.13".
+std::string format_number(double value);
 
 // "unknown object 'x'; the file's objects: a, b" (with a nearest-name suggestion).
 std::string unknown_object_message(const std::string& name, const TaskDefinition& task);

@@ -27,10 +27,12 @@ std::mt19937_64 episode_rng(const EpisodeSpec& spec, std::uint64_t stream) {
   return std::mt19937_64(seq);
 }
 
+// What the expert grasps: picked objects and pulled handles.
 std::vector<std::string> picked_objects(const TaskDefinition& d) {
   std::vector<std::string> picked;
   for (const auto& p : d.expert.primitives) {
-    if (p.kind == PrimitiveKind::pick && std::find(picked.begin(), picked.end(), p.object) == picked.end()) {
+    const bool grasps = p.kind == PrimitiveKind::pick || p.kind == PrimitiveKind::pull;
+    if (grasps && std::find(picked.begin(), picked.end(), p.object) == picked.end()) {
       picked.push_back(p.object);
     }
   }
@@ -216,6 +218,10 @@ Observation TabletopTask::reset(const EpisodeSpec& episode) {
     const auto& o = definition_.objects[i];
     const sim::Transform pose = sim::make_transform(
         Vec3d(places[i].x(), places[i].y(), o.rest_z), Eigen::AngleAxisd(places[i].z(), Vec3d::UnitZ()).toRotationMatrix());
+    if (o.articulated()) {
+      world_->add_articulated(o.name, o.model, pose, true, materials[i]).set_joint_positions({{o.joint, o.joint_start}});
+      continue;
+    }
     auto& object = world_->add_object(o.name, o.model, pose, materials[i], !o.movable);
     if (mass_scales[i] > 0) object.set_mass(object.mass() * mass_scales[i]);
   }
@@ -233,7 +239,12 @@ Observation TabletopTask::observe() {
   observation.proprio.end_effector = to_pose(tool);
   observation.proprio.gripper = controller_->gripper_state();
   observation.proprio.joint_positions = controller_->all_joint_positions();
-  for (const auto& o : definition_.objects) observation.objects.push_back({o.name, to_pose(world_->object(o.name).pose())});
+  // An articulated fixture is observed by its moving link, whose pose shows the joint.
+  for (const auto& o : definition_.objects) {
+    const sim::Transform pose =
+        o.articulated() ? world_->articulated(o.name).link_pose(o.moving_link) : world_->object(o.name).pose();
+    observation.objects.push_back({o.name, to_pose(pose)});
+  }
   if (image_size_ > 0) observation.rgb = render(image_size_, image_size_);
   // The robot stands at the world origin, so its base frame is the world's.
   if (wrist_camera_) observation.wrist_rgb = render_from(sim::wrist_camera(tool, image_size_, image_size_));

@@ -129,12 +129,19 @@ TEST_F(TempAssets, MovingLinkWithoutMassIsRefused) {
   EXPECT_NE(error.find("joint 'j': moves link 'b', which has no <inertial> mass"), std::string::npos) << error;
 }
 
-TEST_F(TempAssets, JointDynamicsAreReportedAsNotSimulated) {
+TEST_F(TempAssets, JointDampingIsReportedAsNotSimulated) {
   const UrdfModel model = load_urdf(write_urdf(R"(<link name="a"/><link name="b"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
     <joint name="j" type="continuous"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/><dynamics damping="0.5"/></joint>)"));
   ASSERT_EQ(model.warnings.size(), 1u);
-  EXPECT_NE(model.warnings[0].find("joint 'j': <dynamics> damping and friction are not simulated"), std::string::npos)
+  EXPECT_NE(model.warnings[0].find("joint 'j': <dynamics> damping is not simulated"), std::string::npos)
       << model.warnings[0];
+}
+
+TEST_F(TempAssets, JointFrictionIsReadAndSimulated) {
+  const UrdfModel model = load_urdf(write_urdf(R"(<link name="a"/><link name="b"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+    <joint name="j" type="prismatic"><parent link="a"/><child link="b"/><axis xyz="1 0 0"/><limit lower="0" upper="0.1" effort="1" velocity="1"/><dynamics friction="2.5"/></joint>)"));
+  EXPECT_TRUE(model.warnings.empty()) << model.warnings.front();
+  EXPECT_DOUBLE_EQ(model.joint("j").friction, 2.5);
 }
 
 TEST_F(TempAssets, ElementsForOtherSimulatorsAreReportedNotSilentlyDropped) {

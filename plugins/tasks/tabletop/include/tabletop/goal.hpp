@@ -21,8 +21,11 @@ struct PredicateState {
   double xy_distance = 0, gap = 0;
 };
 
+// The collider of a rigid object (link empty) or of one link of an articulated fixture.
+const btCollisionObject* scene_collider(sim::World& world, const std::string& body, const std::string& link);
+
 // Where an object placed on (top) or in (floor) a support comes to rest.
-double support_height(sim::World& world, const std::string& support, bool into);
+double support_height(sim::World& world, const std::string& support, const std::string& support_link, bool into);
 
 PredicateState evaluate_predicate(const Predicate& predicate, sim::World& world);
 

@@ -29,6 +29,12 @@ struct ObjectDefinition {
   double yaw_noise = 0;          // uniform noise added to its yaw at every reset (radians)
   std::optional<Vec3d> position; // x, y, yaw where neither the grid nor a random draw places it
   std::string location;          // file:line:column of its table, for messages
+  // An articulated fixture (an asset with one prismatic or revolute joint): the joint
+  // goals read, the link it moves (what is observed, and what on/in judge), where the
+  // joint starts at reset.
+  std::string joint, moving_link;
+  double joint_start = 0;
+  bool articulated() const { return !joint.empty(); }
 };
 
 // Where random (demonstration) episodes put one object.
@@ -48,15 +54,18 @@ struct Layout {
   std::string grid_location;
 };
 
-enum class PredicateKind { on, in, at };
+enum class PredicateKind { on, in, at, joint_at_least, joint_at_most };
 
 struct Predicate {
   PredicateKind kind = PredicateKind::on;
   std::string object;   // what must be on, in or at
   std::string support;  // on/in: the object it rests on or in
+  std::string support_link;  // on/in with an articulated support: its moving link (a drawer)
   Box2d region{0, 0, 0, 0};  // at: where its centre must be (xy)
   double gap_limit = 0.02;   // on/in: its bottom at most this far above the support's top
   bool exclusive = false;    // on/in: touching nothing but the support and the robot
+  std::string joint;         // joint_at_least/most: the fixture's joint
+  double joint_value = 0;    // and its bound (m or rad)
   std::string text;          // as written: "on(spoon, towel)"
 };
 
@@ -65,7 +74,7 @@ struct Goal {
   std::vector<std::vector<Predicate>> stages;
 };
 
-enum class PrimitiveKind { pick, place, push };
+enum class PrimitiveKind { pick, place, push, pull };
 
 struct Primitive {
   PrimitiveKind kind = PrimitiveKind::pick;
@@ -82,6 +91,9 @@ struct Primitive {
   // push: to the centre of a region, the fingers closed at push_height above the table.
   Box2d region{0, 0, 0, 0};
   double push_height = 0.02;
+  // pull: an articulated fixture's joint moved this far, holding `handle` (a link).
+  std::string handle;
+  double distance = 0;
 };
 
 struct Strategy {
