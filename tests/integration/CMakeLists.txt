@@ -57,7 +57,7 @@ if(TARGET gambench-saf)
   add_dependencies(host_integration_tests gambench-saf)
 endif()
 
-add_executable(sim_integration_tests tasks/sim/arm_control_test.cpp tasks/sim/renderer_test.cpp)
+add_executable(sim_integration_tests tasks/sim/arm_control_test.cpp tasks/sim/renderer_test.cpp tasks/sim/world_test.cpp)
 target_link_libraries(sim_integration_tests PRIVATE gambench_sim GTest::gtest_main)
 gambench_set_warnings(sim_integration_tests)
 gtest_discover_tests(sim_integration_tests PROPERTIES LABELS integration)

@@ -127,8 +127,10 @@ btCollisionShape* World::make_shape(const std::vector<std::pair<Transform, const
         // concave static prop should be split into several collision elements.
         auto hull = std::make_unique<btConvexHullShape>();
         for (const auto& v : g.mesh->vertices) hull->addPoint(to_bt(v), false);
-        hull->recalcLocalAabb();
         hull->optimizeConvexHull();
+        // The cached bounds include the margin: set ours (not Bullet's 4 cm default) first.
+        hull->setMargin(margin);
+        hull->recalcLocalAabb();
         child = std::move(hull);
         break;
       }

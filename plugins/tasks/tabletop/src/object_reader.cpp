@@ -10,7 +10,7 @@ namespace {
 
 const std::vector<std::string> kObjectKeys = {"name",     "asset",     "shape",       "size",     "colour",
                                               "mass",     "friction",  "rolling_friction", "spinning_friction",
-                                              "restitution", "movable", "rest_z",     "yaw_noise", "position", "joint_start"};
+                                              "restitution", "movable", "rest_z",     "yaw_noise", "position", "joint_start", "stands_on"};
 
 // A URDF beside the task file first, then one under the asset folders.
 std::optional<std::filesystem::path> resolve_asset(const std::string& asset, const std::filesystem::path& task_file,
@@ -181,6 +181,7 @@ ObjectDefinition read_object(TableReader& object, const TaskDefinition& task) {
   if (const auto position = object.reals("position", {2, 3})) {
     o.position = Vec3d((*position)[0], (*position)[1], position->size() == 3 ? (*position)[2] : 0.0);
   }
+  o.stands_on = object.text("stands_on").value_or("");
   const bool has_rest = object.table().contains("rest_z");
   o.rest_z = object.bounded("rest_z", 0.0, -0.5, 0.5);
   if (!has_rest && !o.model.links.empty()) o.rest_z = -local_bounds(o.model).min.z();
@@ -188,7 +189,28 @@ ObjectDefinition read_object(TableReader& object, const TaskDefinition& task) {
   return o;
 }
 
+// stands_on names an earlier fixture with a top, and only a movable object stands on one.
+void check_stands_on(const ObjectDefinition& o, const TaskDefinition& task, Problems& problems) {
+  if (o.stands_on.empty()) return;
+  const int support = task.object_index(o.stands_on);
+  if (support < 0) return problems.push_back({o.location, "object '" + o.name + "': stands_on " +
+                                                              unknown_object_message(o.stands_on, task)});
+  const ObjectDefinition& s = task.objects[static_cast<std::size_t>(support)];
+  if (s.movable || !s.stands_on.empty()) {
+    problems.push_back({o.location, "object '" + o.name + "': stands_on '" + o.stands_on +
+                                        "', which is not a fixture on the table (movable = false)"});
+  }
+  if (!o.movable) problems.push_back({o.location, "object '" + o.name + "': a fixture stands on the table, not on '" +
+                                                      o.stands_on + "'"});
+}
+
 }  // namespace
+
+double start_height(const TaskDefinition& task, const ObjectDefinition& o) {
+  if (o.stands_on.empty()) return o.rest_z;
+  const ObjectDefinition& support = task.object(o.stands_on);
+  return support.rest_z + local_bounds(support.model).max.z() + o.rest_z;
+}
 
 void read_objects(const toml::table& root, TaskDefinition& task, Problems& problems) {
   const toml::node* node = root.get("object");
@@ -211,6 +233,7 @@ void read_objects(const toml::table& root, TaskDefinition& task, Problems& probl
     }
     task.objects.push_back(std::move(o));
   }
+  for (const auto& o : task.objects) check_stands_on(o, task, problems);
 }
 
 LocalBounds shape_bounds(const sim::Shape& shape) {

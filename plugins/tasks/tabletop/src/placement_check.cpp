@@ -106,6 +106,9 @@ void check_configuration(const TaskDefinition& task, const EpisodeSpec& spec, Pr
   }
   for (std::size_t i = 0; i < task.objects.size(); ++i) {
     for (std::size_t j = i + 1; j < task.objects.size(); ++j) {
+      const auto& a = task.objects[i];
+      const auto& b = task.objects[j];
+      if (a.stands_on == b.name || b.stands_on == a.name) continue;  // one stands on the other
       const double depth = overlap_depth(feet[i], feet[j]);
       if (depth <= kOverlapTolerance) continue;
       std::ostringstream by;

@@ -27,6 +27,9 @@ LocalBounds shape_bounds(const sim::Shape& shape);  // one collision shape's, in
 // Whether the evaluation grid puts the object in more than one place.
 bool moved_by_grid(const TaskDefinition& task, const std::string& object);
 
+// Where an object's frame stands at reset: its rest_z on the table, or on its fixture's top.
+double start_height(const TaskDefinition& task, const ObjectDefinition& o);
+
 // A number for messages, to 3 significant digits: "0.13".
 std::string format_number(double value);
 

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "expert.hpp"
+#include "readers.hpp"
 #include "sim/widowx.hpp"
 #include "sim/wrist_camera.hpp"
 
@@ -58,6 +59,7 @@ double parameter(const EpisodeSpec& spec, const std::string& name) {
 
 TabletopTask::TabletopTask(TaskDefinition definition)
     : definition_(std::move(definition)), picked_(picked_objects(definition_)), goal_(definition_.goal) {
+  for (const auto& o : definition_.objects) heights_.push_back(start_height(definition_, o));
   max_steps_ = definition_.max_steps;
   control_hz_ = definition_.control_hz;
 }
@@ -217,7 +219,7 @@ Observation TabletopTask::reset(const EpisodeSpec& episode) {
   for (std::size_t i = 0; i < definition_.objects.size(); ++i) {
     const auto& o = definition_.objects[i];
     const sim::Transform pose = sim::make_transform(
-        Vec3d(places[i].x(), places[i].y(), o.rest_z), Eigen::AngleAxisd(places[i].z(), Vec3d::UnitZ()).toRotationMatrix());
+        Vec3d(places[i].x(), places[i].y(), heights_[i]), Eigen::AngleAxisd(places[i].z(), Vec3d::UnitZ()).toRotationMatrix());
     if (o.articulated()) {
       world_->add_articulated(o.name, o.model, pose, true, materials[i]).set_joint_positions({{o.joint, o.joint_start}});
       continue;

@@ -93,6 +93,78 @@ TEST(TaskFile, AValidFileGivesItsGridAndRandomEpisodes) {
   EXPECT_GE(std::hypot(dx, dy), d.layout.min_separation);
 }
 
+// A bowl that starts on a box fixture (LIBERO's "the bowl on the cookie box").
+const std::string kBowlOnBox = R"toml([task]
+name = "bowl_on_box"
+instruction = "pick up the black bowl on the cookie box and place it on the plate"
+
+[[object]]
+name = "bowl"
+asset = "objects/black_bowl.urdf"
+stands_on = "cookie_box"
+
+[[object]]
+name = "cookie_box"
+shape = "box"
+size = [0.08, 0.12, 0.03]
+movable = false
+position = [0.32, 0.0]
+
+[[object]]
+name = "plate"
+shape = "cylinder"
+size = [0.06, 0.012]
+movable = false
+position = [0.22, -0.16]
+
+[layout.grid.product]
+object = "bowl"
+centre = [0.32, 0.0]
+x_offsets = [-0.01, 0.01]
+y_offsets = [-0.015, -0.005, 0.005, 0.015]
+yaws = [0.0, 0.26, 0.52]
+
+[goal]
+all = ["on(bowl, plate)"]
+
+[expert]
+strategies = [{ name = "left", side = 1, lift = 0.1 }]
+[[expert.step]]
+pick = "bowl"
+[[expert.step]]
+place = "bowl"
+on = "plate"
+)toml";
+
+TEST(TaskFile, AnObjectStandingOnAFixtureStartsOnItsTop) {
+  TabletopTask task(parse_task_text(kBowlOnBox, "bowl_on_box.toml"));
+  Config config;
+  config.set("control_hz", 5.0, "test");
+  config.set("physics_hz", 500.0, "test");
+  config.set("max_steps", std::int64_t{60}, "test");
+  config.set("image_size", std::int64_t{0}, "test");
+  config.set("wrist_camera", false, "test");
+  task.configure(config);
+  const Observation start = task.reset(task.episodes()[5]);
+  EXPECT_NEAR(start.objects[0].pose.position[2], 0.03, 0.002);  // on the 3 cm box, not in it
+}
+
+TEST(TaskFile, StandingOnAnUnknownOrMovableObjectIsRefused) {
+  const auto unknown = kBowlOnBox.find("stands_on = \"cookie_box\"");
+  std::string text = kBowlOnBox;
+  text.replace(unknown, 24, "stands_on = \"cookie_bx\"");
+  const auto problems = problems_of(text);
+  ASSERT_FALSE(problems.empty());
+  EXPECT_NE(problems[0].message.find("unknown object 'cookie_bx'"), std::string::npos) << problems[0].message;
+  EXPECT_NE(problems[0].message.find("did you mean 'cookie_box'"), std::string::npos) << problems[0].message;
+  std::string movable = kBowlOnBox;
+  movable.replace(movable.find("movable = false\nposition = [0.32"), 15, "movable = true");
+  const auto refused = problems_of(movable);
+  ASSERT_FALSE(refused.empty());
+  EXPECT_NE(refused[0].message.find("stands_on 'cookie_box', which is not a fixture"), std::string::npos)
+      << refused[0].message;
+}
+
 TEST(TaskFile, ATypoedKeyIsRefusedWithTheNearestKey) {
   expect_problem(replaced("yaw_noise = 0.05", "yaw_nosie = 0.05"), 11,
                      {"object 'block'", "unknown key 'yaw_nosie'", "did you mean 'yaw_noise'"});

@@ -45,6 +45,7 @@ class TabletopTask final : public Task {
 
   TaskDefinition definition_;
   std::vector<std::string> picked_;  // objects the expert picks: grasps count for these
+  std::vector<double> heights_;      // each object's frame height at reset
   double control_hz_ = 5, physics_hz_ = 500;
   int max_steps_ = 60;
   int image_size_ = 0;

@@ -34,6 +34,8 @@ struct ObjectDefinition {
   // joint starts at reset.
   std::string joint, moving_link;
   double joint_start = 0;
+  // A movable object that starts on a fixture's top (a bowl on a box), not on the table.
+  std::string stands_on;
   bool articulated() const { return !joint.empty(); }
 };
 
