@@ -8,6 +8,7 @@
 
 #include "tabletop/tabletop_task.hpp"
 #include "tabletop/task_file.hpp"
+#include "state_config.hpp"
 
 namespace gambench::tabletop {
 namespace {
@@ -64,16 +65,6 @@ std::string replaced(const std::string& text, const std::string& from, const std
   return text.substr(0, at) + to + text.substr(at + from.size());
 }
 
-Config task_config() {
-  Config config;
-  config.set("control_hz", 5.0, "test");
-  config.set("physics_hz", 500.0, "test");
-  config.set("max_steps", std::int64_t{100}, "test");
-  config.set("image_size", std::int64_t{0}, "test");
-  config.set("wrist_camera", false, "test");
-  return config;
-}
-
 // The first problem of a broken text: at `line` of broken.toml, with `fragment`.
 void expect_problem(const std::string& text, int line, const std::string& fragment) {
   try {
@@ -92,7 +83,7 @@ class Drawer : public ::testing::Test {
  protected:
   explicit Drawer(const std::string& goal = kTwoStages)
       : task_(parse_task_text(drawer_scene(goal), "drawer_test.toml")) {
-    task_.configure(task_config());
+    task_.configure(test::state_config(5.0, 100));
     task_.reset(task_.episodes()[0]);
   }
   double slide() { return task_.world().articulated("drawer").joint_position("slide"); }

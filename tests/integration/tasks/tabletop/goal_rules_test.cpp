@@ -5,6 +5,7 @@
 
 #include "tabletop/tabletop_task.hpp"
 #include "tabletop/task_file.hpp"
+#include "state_config.hpp"
 
 namespace gambench::tabletop {
 namespace {
@@ -61,22 +62,11 @@ release_clearance = 0.0
 )";
 }
 
-// The task's config keys, state only.
-Config task_config(double control_hz) {
-  Config config;
-  config.set("control_hz", control_hz, "test");
-  config.set("physics_hz", 500.0, "test");
-  config.set("max_steps", std::int64_t{60}, "test");
-  config.set("image_size", std::int64_t{0}, "test");
-  config.set("wrist_camera", false, "test");
-  return config;
-}
-
 class GoalRules : public ::testing::Test {
  protected:
   explicit GoalRules(const std::string& goal = "all = [\"on(green, yellow, exclusive)\"]")
       : task_(parse_task_text(scene(goal), "goal_rules_test.toml")) {
-    task_.configure(task_config(5.0));
+    task_.configure(test::state_config(5.0));
   }
   // Holds the arm still (at its home pose, gripper open) for n control steps.
   StepResult idle(int n) {
@@ -220,7 +210,7 @@ TEST_F(GoalRules, EpisodesAreReproducibleFromTheirFields) {
 
 TEST_F(GoalRules, ConfigRefusesAPhysicsRateThatIsNotAMultipleOfTheControlRate) {
   try {
-    task_.configure(task_config(3.0));
+    task_.configure(test::state_config(3.0));
     FAIL() << "expected ConfigError";
   } catch (const ConfigError& e) {
     EXPECT_EQ(e.key(), "physics_hz");

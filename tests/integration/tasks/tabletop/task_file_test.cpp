@@ -6,6 +6,7 @@
 
 #include "tabletop/tabletop_task.hpp"
 #include "tabletop/task_file.hpp"
+#include "state_config.hpp"
 
 namespace gambench::tabletop {
 namespace {
@@ -138,13 +139,7 @@ on = "plate"
 
 TEST(TaskFile, AnObjectStandingOnAFixtureStartsOnItsTop) {
   TabletopTask task(parse_task_text(kBowlOnBox, "bowl_on_box.toml"));
-  Config config;
-  config.set("control_hz", 5.0, "test");
-  config.set("physics_hz", 500.0, "test");
-  config.set("max_steps", std::int64_t{60}, "test");
-  config.set("image_size", std::int64_t{0}, "test");
-  config.set("wrist_camera", false, "test");
-  task.configure(config);
+  task.configure(test::state_config());
   const Observation start = task.reset(task.episodes()[5]);
   EXPECT_NEAR(start.objects[0].pose.position[2], 0.03, 0.002);  // on the 3 cm box, not in it
 }
