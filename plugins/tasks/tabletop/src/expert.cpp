@@ -66,14 +66,16 @@ class Planner {
   }
 
   void place(const Primitive& p) {
-    const Pose& support = pose_of(observation_, p.support);
-    const std::string& link = task_.definition().object(p.support).moving_link;
+    const ObjectDefinition& support = task_.definition().object(p.support);
+    const std::string link = support_link(support, p.into);
     // The object rests on the support's top (or a container's floor) after a short drop;
-    // a drawer pulled earlier in the plan is that much further out.
+    // a support pushed, or a drawer pulled, earlier in the plan is where that left it.
     const double z =
         support_height(task_.world(), p.support, link, p.into) + held_rest_z_ + held_grasp_height_ + p.release_clearance;
-    const Vec3d moved = moved_by_pulls(p.support);
-    const Vec3d at(support.position[0] + moved.x() + held_offset_.x(), support.position[1] + moved.y() + held_offset_.y(), z);
+    const bool moves = link.empty() || p.into;  // a pull moves the drawer, not the cabinet's top
+    const Vec3d centre = support_position(support, link) + (moves ? moved_by_plan(p.support) : Vec3d::Zero());
+    const Vec3d offset = support_rotation(support, link) * Vec3d(p.place_offset.x(), p.place_offset.y(), 0);
+    const Vec3d at(centre.x() + offset.x() + held_offset_.x(), centre.y() + offset.y() + held_offset_.y(), z);
     const double yaw = last().yaw, lift = strategy_.lift_height;
     add(at + Vec3d(0, 0, lift), yaw, -1, 1.6);
     add(at, yaw, -1, 0.8);
@@ -82,10 +84,10 @@ class Planner {
   }
 
   // From behind the object, fingers closed, through to where its centre reaches the
-  // region's centre; the fingers' flat side faces the push.
+  // region's centre; the fingers' flat side faces the push. Then up, and open.
   void push(const Primitive& p) {
     const Pose& object = pose_of(observation_, p.object);
-    const Vec3d from(object.position[0], object.position[1], 0);
+    const Vec3d from = Vec3d(object.position[0], object.position[1], 0) + moved_by_plan(p.object);
     const Vec3d to(0.5 * (p.region[0] + p.region[2]), 0.5 * (p.region[1] + p.region[3]), 0);
     Vec3d direction = to - from;
     if (direction.norm() < 1e-6) direction = Vec3d(1, 0, 0);
@@ -95,11 +97,13 @@ class Planner {
     const double yaw = nearest_equivalent_yaw(std::atan2(direction.y(), direction.x()), M_PI, last().yaw);
     const Vec3d behind = from - standoff * direction + Vec3d(0, 0, p.push_height);
     const Vec3d end = to - standoff * direction + Vec3d(0, 0, p.push_height);
+    moved_[p.object] = moved_by_plan(p.object) + (to - from);
     approach(behind + Vec3d(0, 0, strategy_.lift_height), yaw);
     add(behind + Vec3d(0, 0, strategy_.lift_height), yaw, -1, 0.4);
     add(behind, yaw, -1, 0.8);
     add(end, yaw, -1, 0.4 + 8.0 * (end - behind).norm());
     add(end + Vec3d(0, 0, 0.06), yaw, -1, 0.6);
+    add(end + Vec3d(0, 0, 0.06), yaw, 1, 0.4);  // open again, as after every other step
   }
 
   // Grasp the handle from above, the fingers closing along the slide, and move it along
@@ -107,7 +111,7 @@ class Planner {
   void pull(const Primitive& p) {
     const ObjectDefinition& o = task_.definition().object(p.object);
     const sim::ArticulatedBody& body = task_.world().articulated(p.object);
-    const Vec3d handle = body.link_pose(p.handle).translation() + moved_by_pulls(p.object);
+    const Vec3d handle = body.link_pose(p.handle).translation() + moved_by_plan(p.object);
     const Vec3d axis = body.link_pose(o.moving_link).linear() * o.model.joint(o.joint).axis;
     const Vec3d along = p.distance * Vec3d(axis.x(), axis.y(), 0).normalized();
     const double yaw = nearest_equivalent_yaw(std::atan2(-axis.x(), axis.y()), M_PI, last().yaw);
@@ -118,14 +122,27 @@ class Planner {
     add(handle + along, yaw, -1, 0.6 + 8.0 * along.norm());
     add(handle + along, yaw, 1, 0.6);
     add(handle + along + Vec3d(0, 0, 0.06), yaw, 1, 0.6);
-    moved_[p.object] = moved_by_pulls(p.object) + along;
+    moved_[p.object] = moved_by_plan(p.object) + along;
   }
 
   std::vector<Keyframe> finish() { return std::move(plan_); }
 
  private:
   const Keyframe& last() const { return plan_.back(); }
-  Vec3d moved_by_pulls(const std::string& fixture) const {
+  // Where a support stands at the start: a rigid object's observed pose, or the frame of
+  // the fixture's link that holds things (at the start both coincide with the observed one).
+  Vec3d support_position(const ObjectDefinition& support, const std::string& link) const {
+    if (link.empty()) {
+      const Pose& pose = pose_of(observation_, support.name);
+      return Vec3d(pose.position[0], pose.position[1], pose.position[2]);
+    }
+    return task_.world().articulated(support.name).link_pose(link).translation();
+  }
+  sim::Mat3d support_rotation(const ObjectDefinition& support, const std::string& link) const {
+    if (link.empty()) return from_pose(pose_of(observation_, support.name)).linear();
+    return task_.world().articulated(support.name).link_pose(link).linear();
+  }
+  Vec3d moved_by_plan(const std::string& fixture) const {
     const auto found = moved_.find(fixture);
     return found == moved_.end() ? Vec3d::Zero() : found->second;
   }
@@ -150,7 +167,7 @@ class Planner {
   std::vector<Keyframe> plan_;
   Vec3d held_offset_ = Vec3d::Zero();
   double held_rest_z_ = 0, held_grasp_height_ = 0;
-  std::map<std::string, Vec3d> moved_;  // how far each pulled fixture's moving link has gone
+  std::map<std::string, Vec3d> moved_;  // how far each pushed object or pulled drawer has gone
 };
 
 }  // namespace

@@ -11,7 +11,7 @@ namespace {
 const std::vector<std::string> kExpertKeys = {"speed", "warp", "approach_offset", "strategies", "step"};
 const std::vector<std::string> kStrategyKeys = {"name", "side", "lift"};
 const std::vector<std::string> kStepKeys = {"pick",         "place",          "push",          "pull",
-                                            "handle",       "distance",       "on",
+                                            "handle",       "distance",       "offset",        "on",
                                             "in",           "to",             "grasp_along",   "grasp_height",
                                             "grasp_yaw_offset", "grasp_symmetry", "release_clearance", "push_height"};
 
@@ -45,6 +45,12 @@ void read_place(TableReader& step, Primitive& p, const TaskDefinition& task) {
   known(step, "place", p.object, task);
   known(step, on ? "on" : "in", p.support, task);
   p.release_clearance = step.bounded("release_clearance", p.release_clearance, 0.0, 0.1);
+  if (const auto offset = step.reals("offset", {2})) {
+    if (std::abs((*offset)[0]) > 0.2 || std::abs((*offset)[1]) > 0.2) {
+      step.problem("offset", step.what() + ": 'offset' is [dx, dy] within 0.2 m of the support's centre");
+    }
+    p.place_offset = Eigen::Vector2d((*offset)[0], (*offset)[1]);
+  }
 }
 
 void read_push(TableReader& step, Primitive& p, const std::map<std::string, Box2d>& regions, const TaskDefinition& task) {

@@ -104,7 +104,8 @@ std::variant<Predicate, std::string> parse_predicate(const std::string& text, co
   }
   if (p.object == p.support) return "in '" + text + "': an object cannot rest on itself";
   if (task.object(p.object).articulated()) return "in '" + text + "': '" + p.object + "' is a fixed articulated fixture";
-  if (p.kind != PredicateKind::at) p.support_link = task.object(p.support).moving_link;
+  // On a cabinet means on its top (the base link), in it means in its drawer.
+  if (p.kind != PredicateKind::at) p.support_link = support_link(task.object(p.support), p.kind == PredicateKind::in);
   return p;
 }
 

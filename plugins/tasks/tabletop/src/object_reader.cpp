@@ -258,10 +258,16 @@ LocalBounds shape_bounds(const sim::Shape& shape) {
   return b;
 }
 
-std::vector<sim::Shape> collision_shapes(const sim::UrdfModel& model) {
+std::vector<sim::Shape> collision_shapes(const sim::UrdfModel& model, const std::map<std::string, double>& joints) {
   // Links come parents first, so each joint's parent frame is known before its child's.
   std::map<std::string, sim::Transform> frames{{model.links.at(0).name, sim::Transform::Identity()}};
-  for (const auto& joint : model.joints) frames[joint.child] = frames.at(joint.parent) * joint.origin;
+  for (const auto& joint : model.joints) {
+    const auto q = joints.find(joint.name);
+    sim::Transform motion = sim::Transform::Identity();
+    if (q != joints.end() && joint.type == sim::JointType::prismatic) motion.translation() = q->second * joint.axis;
+    if (q != joints.end() && joint.type == sim::JointType::revolute) motion.linear() = Eigen::AngleAxisd(q->second, joint.axis).toRotationMatrix();
+    frames[joint.child] = frames.at(joint.parent) * joint.origin * motion;
+  }
   std::vector<sim::Shape> shapes;
   for (const auto& link : model.links) {
     for (auto shape : link.collisions) {

@@ -41,7 +41,10 @@ std::vector<Footprint> footprints(const ObjectDefinition& o, double x, double y,
   const Eigen::Rotation2Dd turn(yaw);
   const Eigen::Vector2d at(x, y);
   std::vector<Footprint> out;
-  for (const auto& shape : collision_shapes(o.model)) {
+  // Where it stands at reset: a drawer that starts open takes its open footprint.
+  std::map<std::string, double> joints;
+  if (o.articulated()) joints[o.joint] = o.joint_start;
+  for (const auto& shape : collision_shapes(o.model, joints)) {
     const sim::Geometry& g = shape.geometry;
     const bool upright = std::abs(shape.origin.linear()(2, 2)) > 0.99;
     Footprint f;

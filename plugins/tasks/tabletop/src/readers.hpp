@@ -20,8 +20,9 @@ struct LocalBounds {
   Vec3d min, max;
 };
 LocalBounds local_bounds(const sim::UrdfModel& model);
-// Every link's collision shapes in the object's frame, its joints at zero.
-std::vector<sim::Shape> collision_shapes(const sim::UrdfModel& model);
+// Every link's collision shapes in the object's frame, its joints at zero unless `joints`
+// gives their positions.
+std::vector<sim::Shape> collision_shapes(const sim::UrdfModel& model, const std::map<std::string, double>& joints = {});
 LocalBounds shape_bounds(const sim::Shape& shape);  // one collision shape's, in the link frame
 
 // Whether the evaluation grid puts the object in more than one place.

@@ -88,6 +88,11 @@ int TaskDefinition::object_index(const std::string& object_name) const {
   return -1;
 }
 
+std::string support_link(const ObjectDefinition& support, bool into) {
+  if (!support.articulated()) return "";
+  return into ? support.moving_link : support.model.links.at(0).name;
+}
+
 EpisodeSpec placement_episode(const TaskDefinition& task, std::uint32_t index, const std::map<std::string, Vec3d>& placed) {
   EpisodeSpec spec;
   spec.task = task.name;

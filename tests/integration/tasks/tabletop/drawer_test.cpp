@@ -176,6 +176,13 @@ TEST_F(Drawer, TheExpertOpensTheDrawerAndPutsTheBlockInIt) {
   }
 }
 
+TEST(DrawerFile, AnObjectInTheWayOfADrawerThatStartsOpenIsRefused) {
+  const std::string in_front = replaced(drawer_scene(), "centre = [0.26, -0.12]", "centre = [0.20, 0.10]");
+  EXPECT_NO_THROW(parse_task_text(in_front, "shut.toml"));  // clear of the shut drawer
+  const std::string open = replaced(in_front, "position = [0.42, 0.10]", "position = [0.42, 0.10]\njoint_start = 0.12");
+  expect_problem(replaced(open, "distance = 0.12", "distance = -0.12"), 19, "and 'drawer' at (0.42, 0.1) overlap");
+}
+
 TEST(DrawerFile, AJointGoalOnARigidObjectIsRefused) {
   expect_problem(drawer_scene(R"g(all = ["joint(block) >= 0.05"])g"), 26, "'block' has no joint");
 }

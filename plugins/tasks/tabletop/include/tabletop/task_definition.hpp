@@ -90,6 +90,7 @@ struct Primitive {
   std::string support;
   bool into = false;
   double release_clearance = 0.012;
+  Eigen::Vector2d place_offset{0, 0};  // from the support's centre, in its frame (two things in one basket)
   // push: to the centre of a region, the fingers closed at push_height above the table.
   Box2d region{0, 0, 0, 0};
   double push_height = 0.02;
@@ -125,6 +126,10 @@ struct TaskDefinition {
   const ObjectDefinition& object(const std::string& name) const;
   int object_index(const std::string& name) const;  // -1 if absent
 };
+
+// The link of `support` that holds what is put on it (a fixture's base) or in it (its
+// moving link, the drawer); empty for a rigid object.
+std::string support_link(const ObjectDefinition& support, bool into);
 
 // An episode that places each object where `placed` says (x, y, yaw), else at its
 // `position`: every object's "<name>_x", "<name>_y" and "<name>_yaw", in object order.
