@@ -68,6 +68,13 @@ target_link_libraries(tabletop_integration_tests PRIVATE gambench_tabletop GTest
 gambench_set_warnings(tabletop_integration_tests)
 gtest_discover_tests(tabletop_integration_tests PROPERTIES LABELS integration)
 
+# One test per shipped task file, found at discovery time.
+add_executable(every_task_tests tasks/tabletop/every_task_test.cpp)
+target_link_libraries(every_task_tests PRIVATE gambench_tabletop GTest::gtest_main)
+target_compile_definitions(every_task_tests PRIVATE GAMBENCH_SOURCE_TASK_DIR="${PROJECT_SOURCE_DIR}/plugins/tasks")
+gambench_set_warnings(every_task_tests)
+gtest_discover_tests(every_task_tests PROPERTIES LABELS integration)
+
 # A task written as a file only, through check, expert, collect, train and eval.
 add_test(NAME task_file_runs_through_the_cli
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/task_file_cli.sh" "$<TARGET_FILE:gambench>")
