@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <limits>
+#include <map>
+#include <regex>
 #include <cmath>
 #include <sstream>
 
@@ -124,6 +126,31 @@ void check_configuration(const TaskDefinition& task, const EpisodeSpec& spec, Pr
   }
 }
 
+// One line for a problem that recurs unchanged across configurations (two fixtures
+// the grid never moves overlap in all 24): the first, with how many more repeat it.
+void merge_repeats(Problems& problems, std::size_t from) {
+  static const std::regex prefix("grid configuration [0-9]+: ");
+  std::vector<TaskFileProblem> merged;
+  std::vector<int> repeats;
+  std::map<std::string, std::size_t> seen;
+  for (std::size_t k = from; k < problems.size(); ++k) {
+    const std::string key = problems[k].location + "|" + std::regex_replace(problems[k].message, prefix, "");
+    const auto found = seen.find(key);
+    if (found != seen.end()) {
+      ++repeats[found->second];
+      continue;
+    }
+    seen.emplace(key, merged.size());
+    merged.push_back(problems[k]);
+    repeats.push_back(0);
+  }
+  for (std::size_t k = 0; k < merged.size(); ++k) {
+    if (repeats[k] > 0) merged[k].message += " (and in " + std::to_string(repeats[k]) + " more configurations)";
+  }
+  problems.resize(from);
+  problems.insert(problems.end(), merged.begin(), merged.end());
+}
+
 }  // namespace
 
 std::string format_number(double value) {
@@ -141,7 +168,9 @@ void check_placements(const TaskDefinition& task, Problems& problems) {
     }
   }
   if (!problems.empty()) return;
+  const std::size_t before = problems.size();
   for (const auto& spec : task.layout.grid) check_configuration(task, spec, problems);
+  merge_repeats(problems, before);
   for (const auto& r : task.layout.random) {
     const std::array<std::array<double, 2>, 4> corners = {{{r.region[0], r.region[1]}, {r.region[0], r.region[3]},
                                                            {r.region[2], r.region[1]}, {r.region[2], r.region[3]}}};

@@ -144,6 +144,16 @@ TEST(TaskFile, AnObjectStandingOnAFixtureStartsOnItsTop) {
   EXPECT_NEAR(start.objects[0].pose.position[2], 0.03, 0.002);  // on the 3 cm box, not in it
 }
 
+TEST(TaskFile, TwoFixturesOverlappingInEveryConfigurationAreReportedOnce) {
+  std::string text = kBowlOnBox;
+  text.replace(text.find("position = [0.22, -0.16]"), 24, "position = [0.32, 0.105]");
+  const auto problems = problems_of(text);
+  ASSERT_EQ(problems.size(), 1u) << problems.back().message;
+  EXPECT_NE(problems[0].message.find("grid configuration 0: objects 'cookie_box' at (0.32, 0) and 'plate' at (0.32, 0.105)"),
+            std::string::npos) << problems[0].message;
+  EXPECT_NE(problems[0].message.find("(and in 23 more configurations)"), std::string::npos) << problems[0].message;
+}
+
 TEST(TaskFile, StandingOnAnUnknownOrMovableObjectIsRefused) {
   const auto unknown = kBowlOnBox.find("stands_on = \"cookie_box\"");
   std::string text = kBowlOnBox;
