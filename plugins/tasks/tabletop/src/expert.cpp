@@ -73,8 +73,9 @@ class Planner {
     const double z =
         support_height(task_.world(), p.support, link, p.into) + held_rest_z_ + held_grasp_height_ + p.release_clearance;
     const bool moves = link.empty() || p.into;  // a pull moves the drawer, not the cabinet's top
-    const Vec3d centre = support_position(support, link) + (moves ? moved_by_plan(p.support) : Vec3d::Zero());
-    const Vec3d offset = support_rotation(support, link) * Vec3d(p.place_offset.x(), p.place_offset.y(), 0);
+    const sim::Transform frame = support_frame(support, link);
+    const Vec3d centre = frame.translation() + (moves ? moved_by_plan(p.support) : Vec3d::Zero());
+    const Vec3d offset = frame.linear() * Vec3d(p.place_offset.x(), p.place_offset.y(), 0);
     const Vec3d at(centre.x() + offset.x() + held_offset_.x(), centre.y() + offset.y() + held_offset_.y(), z);
     const double yaw = last().yaw, lift = strategy_.lift_height;
     add(at + Vec3d(0, 0, lift), yaw, -1, 1.6);
@@ -131,16 +132,9 @@ class Planner {
   const Keyframe& last() const { return plan_.back(); }
   // Where a support stands at the start: a rigid object's observed pose, or the frame of
   // the fixture's link that holds things (at the start both coincide with the observed one).
-  Vec3d support_position(const ObjectDefinition& support, const std::string& link) const {
-    if (link.empty()) {
-      const Pose& pose = pose_of(observation_, support.name);
-      return Vec3d(pose.position[0], pose.position[1], pose.position[2]);
-    }
-    return task_.world().articulated(support.name).link_pose(link).translation();
-  }
-  sim::Mat3d support_rotation(const ObjectDefinition& support, const std::string& link) const {
-    if (link.empty()) return from_pose(pose_of(observation_, support.name)).linear();
-    return task_.world().articulated(support.name).link_pose(link).linear();
+  sim::Transform support_frame(const ObjectDefinition& support, const std::string& link) const {
+    if (link.empty()) return from_pose(pose_of(observation_, support.name));
+    return task_.world().articulated(support.name).link_pose(link);
   }
   Vec3d moved_by_plan(const std::string& fixture) const {
     const auto found = moved_.find(fixture);

@@ -8,6 +8,7 @@
 
 #include "tabletop/tabletop_task.hpp"
 #include "tabletop/task_file.hpp"
+#include "broken_file.hpp"
 #include "state_config.hpp"
 
 namespace gambench::tabletop {
@@ -59,24 +60,11 @@ in = "drawer"
 )toml";
 }
 
-std::string replaced(const std::string& text, const std::string& from, const std::string& to) {
-  const auto at = text.find(from);
-  if (at == std::string::npos) throw std::logic_error("test text has no '" + from + "'");
-  return text.substr(0, at) + to + text.substr(at + from.size());
-}
+using test::replaced;
 
 // The first problem of a broken text: at `line` of broken.toml, with `fragment`.
 void expect_problem(const std::string& text, int line, const std::string& fragment) {
-  try {
-    parse_task_text(text, "broken.toml");
-    ADD_FAILURE() << "the broken file was accepted";
-  } catch (const TaskFileError& e) {
-    ASSERT_FALSE(e.problems().empty());
-    const auto& first = e.problems().front();
-    EXPECT_TRUE(std::regex_match(first.location, std::regex("broken\\.toml:" + std::to_string(line) + ":[0-9]+")))
-        << first.location << ": " << first.message;
-    EXPECT_NE(first.message.find(fragment), std::string::npos) << "'" << fragment << "' not in: " << first.message;
-  }
+  test::expect_problem(text, line, {fragment}, false);
 }
 
 class Drawer : public ::testing::Test {

@@ -6,6 +6,7 @@
 
 #include "tabletop/tabletop_task.hpp"
 #include "tabletop/task_file.hpp"
+#include "broken_file.hpp"
 #include "state_config.hpp"
 
 namespace gambench::tabletop {
@@ -47,37 +48,11 @@ place = "block"
 in = "basket"
 )toml";
 
-std::string replaced(const std::string& from, const std::string& to) {
-  const auto at = kValid.find(from);
-  if (at == std::string::npos) throw std::logic_error("test text has no '" + from + "'");
-  return kValid.substr(0, at) + to + kValid.substr(at + from.size());
-}
+// kValid with one line swapped.
+std::string replaced(const std::string& from, const std::string& to) { return test::replaced(kValid, from, to); }
 
-// The problems of a text, or a failure if it was accepted.
-std::vector<TaskFileProblem> problems_of(const std::string& text) {
-  try {
-    parse_task_text(text, "broken.toml");
-  } catch (const TaskFileError& e) {
-    return e.problems();
-  }
-  ADD_FAILURE() << "the broken file was accepted";
-  return {};
-}
-
-// The first problem is at `line` of broken.toml and its message has every fragment;
-// with `only`, it is the only one.
-void expect_problem(const std::string& text, int line, const std::vector<std::string>& fragments, bool only = true) {
-  const auto problems = problems_of(text);
-  ASSERT_FALSE(problems.empty());
-  if (only) {
-    EXPECT_EQ(problems.size(), 1u) << problems[0].message << " / " << problems.back().message;
-  }
-  EXPECT_TRUE(std::regex_match(problems[0].location, std::regex("broken\\.toml:" + std::to_string(line) + ":[0-9]+")))
-      << problems[0].location;
-  for (const auto& fragment : fragments) {
-    EXPECT_NE(problems[0].message.find(fragment), std::string::npos) << "'" << fragment << "' not in: " << problems[0].message;
-  }
-}
+using test::expect_problem;
+using test::problems_of;
 
 TEST(TaskFile, AValidFileGivesItsGridAndRandomEpisodes) {
   const TaskDefinition d = parse_task_text(kValid, "valid.toml");
@@ -145,9 +120,7 @@ TEST(TaskFile, AnObjectStandingOnAFixtureStartsOnItsTop) {
 }
 
 TEST(TaskFile, TwoFixturesOverlappingInEveryConfigurationAreReportedOnce) {
-  std::string text = kBowlOnBox;
-  text.replace(text.find("position = [0.22, -0.16]"), 24, "position = [0.32, 0.105]");
-  const auto problems = problems_of(text);
+  const auto problems = problems_of(test::replaced(kBowlOnBox, "position = [0.22, -0.16]", "position = [0.32, 0.105]"));
   ASSERT_EQ(problems.size(), 1u) << problems.back().message;
   EXPECT_NE(problems[0].message.find("grid configuration 0: objects 'cookie_box' at (0.32, 0) and 'plate' at (0.32, 0.105)"),
             std::string::npos) << problems[0].message;
@@ -155,16 +128,11 @@ TEST(TaskFile, TwoFixturesOverlappingInEveryConfigurationAreReportedOnce) {
 }
 
 TEST(TaskFile, StandingOnAnUnknownOrMovableObjectIsRefused) {
-  const auto unknown = kBowlOnBox.find("stands_on = \"cookie_box\"");
-  std::string text = kBowlOnBox;
-  text.replace(unknown, 24, "stands_on = \"cookie_bx\"");
-  const auto problems = problems_of(text);
+  const auto problems = problems_of(test::replaced(kBowlOnBox, "stands_on = \"cookie_box\"", "stands_on = \"cookie_bx\""));
   ASSERT_FALSE(problems.empty());
   EXPECT_NE(problems[0].message.find("unknown object 'cookie_bx'"), std::string::npos) << problems[0].message;
   EXPECT_NE(problems[0].message.find("did you mean 'cookie_box'"), std::string::npos) << problems[0].message;
-  std::string movable = kBowlOnBox;
-  movable.replace(movable.find("movable = false\nposition = [0.32"), 15, "movable = true");
-  const auto refused = problems_of(movable);
+  const auto refused = problems_of(test::replaced(kBowlOnBox, "movable = false\nposition = [0.32", "movable = true\nposition = [0.32"));
   ASSERT_FALSE(refused.empty());
   EXPECT_NE(refused[0].message.find("stands_on 'cookie_box', which is not a fixture"), std::string::npos)
       << refused[0].message;
