@@ -10,6 +10,8 @@ endfunction()
 
 gambench_test_plugin(fixture_policy "${GAMBENCH_TEST_FIXTURE_PLUGIN_DIR}" fixture_policy.cpp)
 gambench_test_plugin(fixture_task "${GAMBENCH_TEST_FIXTURE_PLUGIN_DIR}" fixture_task.cpp)
+gambench_test_plugin(fixture_task_b "${GAMBENCH_TEST_FIXTURE_PLUGIN_DIR}" fixture_task.cpp)
+target_compile_definitions(fixture_task_b PRIVATE FIXTURE_TASK_NAME="fixture_task_b")
 
 gambench_test_plugin(broken_missing_manifest "${GAMBENCH_TEST_BROKEN_PLUGIN_DIR}" missing_manifest.cpp)
 gambench_test_plugin(broken_wrong_abi_version "${GAMBENCH_TEST_BROKEN_PLUGIN_DIR}" wrong_abi_version.cpp)

@@ -109,4 +109,8 @@ gambench::Action FixtureExpert::act(const gambench::Observation&) {
 
 }  // namespace
 
-GAMBENCH_REGISTER_TASK(FixtureTask, "fixture_task", "test fixture: a point moves to a goal")
+// Built twice: a second task (another name) gives experiments with suites two tasks.
+#ifndef FIXTURE_TASK_NAME
+#define FIXTURE_TASK_NAME "fixture_task"
+#endif
+GAMBENCH_REGISTER_TASK(FixtureTask, FIXTURE_TASK_NAME, "test fixture: a point moves to a goal")

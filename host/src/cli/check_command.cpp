@@ -1,6 +1,7 @@
 // gambench check: validate an experiment file against the loaded plugins and show
 // the cells it expands to, or a task file and the grid it defines, without running
 // anything.
+#include <algorithm>
 #include <iostream>
 
 #include "cli/command.hpp"
@@ -66,9 +67,11 @@ int check_experiment(const GlobalOptions& options, const CheckOptions& check) {
   if (host::looks_like_task_file(check.file)) return check_task(options, check);
   const host::PluginRegistry registry = load_plugins(options);
   const host::Experiment experiment = host::load_experiment(check.file, registry, check.smoke, check.overrides);
-  const std::size_t cells = experiment.variants.size() * experiment.training_seeds.size();
+  const std::size_t suites = std::max<std::size_t>(1, experiment.suites.size());
+  const std::size_t cells = experiment.variants.size() * suites * experiment.training_seeds.size();
   std::cout << check.file.string() << ": ok" << (experiment.smoke ? " (smoke scale)" : "") << "\n"
             << "experiment '" << experiment.name << "': " << experiment.variants.size() << " variant(s) x "
+            << (experiment.suites.empty() ? "" : std::to_string(suites) + " suite(s) x ")
             << experiment.training_seeds.size() << " training seed(s) = " << cells << " cell(s); "
             << experiment.tasks.size() << " task(s); " << experiment.noise_seeds.size()
             << " noise seed(s) per task grid; " << experiment.demos_per_task << " demos per task (+"
@@ -86,6 +89,10 @@ int check_experiment(const GlobalOptions& options, const CheckOptions& check) {
                changed.empty() ? "-" : changed});
   }
   std::cout << table.render() << "* reference row\n";
+  for (const auto& suite : experiment.suites) {
+    std::cout << "suite " << suite.id << " (" << suite.label << "): one policy per variant and seed trains on "
+              << suite.tasks.size() << " task(s)\n";
+  }
   if (const auto& r = experiment.representation; !r.variants.empty()) {
     std::string variants;
     for (const auto& v : r.variants) variants += (variants.empty() ? "" : ", ") + v;

@@ -32,6 +32,7 @@ struct PipelineOptions {
   fs::path results = "results";
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::string variant;
+  std::string suite;  // gambench cell --suite, in an experiment with [[suite]] tables
   std::int64_t training_seed = 0;
   // Scale overrides (0 / empty: the file's): a run that cannot afford the full size
   // says so in its tables, which print the demos and seeds used.
@@ -165,7 +166,7 @@ int list_cells(const GlobalOptions& global, const PipelineOptions& options) {
   const std::vector<fs::path> recorded_folders = host::recorded_cell_folders(plan);
   const std::vector<fs::path> finished_files = host::finished_cell_files(plan, recorded_folders);
   for (const auto& cell : plan.cells) {
-    std::cout << cell.variant << " " << cell.training_seed << " ";
+    std::cout << cell.variant << " " << (cell.suite.empty() ? "" : cell.suite + " ") << cell.training_seed << " ";
     if (host::cached_cell_finished(cell)) {
       std::cout << "finished\n";
     } else if (const auto recorded = host::recorded_copy(recorded_folders, cell)) {
@@ -188,13 +189,14 @@ int run_single_cell(const GlobalOptions& global, const PipelineOptions& options)
   const host::PipelinePlan plan = plan_of(global, options, registry);
   const host::CellPlan* cell = nullptr;
   try {
-    cell = &host::find_cell(plan, options.variant, options.training_seed);
+    cell = &host::find_cell(plan, options.variant, options.suite, options.training_seed);
   } catch (const std::invalid_argument& e) {
     throw host::ConfigErrors({host::ConfigDiagnostic{"--variant " + options.variant, e.what()}});
   }
   const host::CellRunOutcome outcome =
       host::run_cell(plan, *cell, registry,
-                     command_line(options, "cell") + " --variant " + options.variant + " --training-seed " +
+                     command_line(options, "cell") + " --variant " + options.variant +
+                         (options.suite.empty() ? "" : " --suite " + options.suite) + " --training-seed " +
                          std::to_string(options.training_seed));
   std::cout << (outcome == host::CellRunOutcome::computed            ? "wrote "
                 : outcome == host::CellRunOutcome::finished_before  ? "already finished: "
@@ -282,10 +284,11 @@ void add_pipeline_commands(CLI::App& app, const GlobalOptions& options, Runner& 
   auto* cell_command = app.add_subcommand("cell", "run one cell of an experiment (what 'run' starts per cell)");
   add_pipeline_options(cell_command, *cell_options);
   cell_command->add_option("--variant", cell_options->variant, "variant id");
+  cell_command->add_option("--suite", cell_options->suite, "suite id of the cell (experiments with [[suite]] tables)");
   cell_command->add_option("--training-seed", cell_options->training_seed, "training seed of the cell")
       ->each([cell_options](const std::string&) { cell_options->training_seed_given = true; });
   cell_command->add_flag("--list", cell_options->list,
-                         "print the experiment's cells, one per line: variant, training seed, and finished, recorded PATH, "
+                         "print the experiment's cells, one per line: variant, suite (if any), training seed, and finished, recorded PATH, "
                          "same-as PATH or missing (the unit any scheduler can run)");
   cell_command->callback([&options, &run, cell_options] {
     run = [&options, cell_options] { return run_single_cell(options, *cell_options); };

@@ -15,7 +15,8 @@ ConfigSchema experiment_schema() {
   schema.add({"name", ValueKind::string, std::nullopt, {}, {}, {}, "experiment name, used for results/<name>/"});
   schema.string("title", "", "table caption");
   schema.string("question", "", "what the table asks, in one sentence (for the results summary)");
-  schema.add({"tasks", ValueKind::string_list, std::nullopt, {}, {}, {}, "task plugins, the table's columns"});
+  schema.add({"tasks", ValueKind::string_list, ConfigValue{std::vector<std::string>{}}, {}, {}, {},
+              "task plugins, the table's columns (or [[suite]] tables instead)"});
   schema.add({"reference", ValueKind::string, std::nullopt, {}, {}, {}, "variant id the other rows are tested against"});
   schema.choice("observation", "state", {"rgb", "state"}, "what policies observe");
   schema.add({"training_seeds", ValueKind::integer_list, ConfigValue{std::vector<std::int64_t>{0, 1, 2}}, 0.0, {}, {},
@@ -50,6 +51,7 @@ ConfigSchema smoke_schema() {
   schema.integer("held_out_demos_per_task", 1, 0.0, {}, "held-out demonstrations per task at --smoke");
   schema.add({"set", ValueKind::string_list, ConfigValue{std::vector<std::string>{}}, {}, {}, {},
               "key=value overrides applied to every variant at --smoke"});
+  schema.integer("tasks_per_suite", 0, 0.0, {}, "at --smoke, each [[suite]] keeps its first this many tasks (0: all)");
   return schema;
 }
 
@@ -61,6 +63,16 @@ ConfigSchema variant_schema() {
   schema.string("reference", "",
                 "variant id this row is tested against, so that it differs in one factor (default: [experiment] "
                 "reference)");
+  schema.add({"paper", ValueKind::real_list, ConfigValue{std::vector<double>{}}, 0.0, 100.0, {},
+              "the paper's success rate (%) of this row, one per column, shown beside ours"});
+  return schema;
+}
+
+ConfigSchema suite_schema() {
+  ConfigSchema schema;
+  schema.add({"id", ValueKind::string, std::nullopt, {}, {}, {}, "suite key, part of its cells' names"});
+  schema.string("label", "", "column header (default: the id)");
+  schema.add({"tasks", ValueKind::string_list, std::nullopt, {}, {}, {}, "task plugins one policy trains on together"});
   return schema;
 }
 
@@ -69,6 +81,7 @@ ConfigSchema claim_schema() {
   schema.add({"text", ValueKind::string, std::nullopt, {}, {}, {}, "the paper's claim, in words"});
   schema.add({"better", ValueKind::string, std::nullopt, {}, {}, {}, "variant id the claim says solves more episodes"});
   schema.add({"worse", ValueKind::string, std::nullopt, {}, {}, {}, "variant id it is compared with"});
+  schema.string("suite", "", "judge the claim on this [[suite]]'s episodes only (default: every column)");
   return schema;
 }
 
@@ -102,7 +115,7 @@ ConfigSchema slurm_schema() {
 }
 
 const std::vector<std::string> kTopLevelKeys = {"experiment", "data",    "smoke", "limits",
-                                                "slurm",      "variant", "claim", "representation"};
+                                                "slurm",      "variant", "claim", "representation", "suite"};
 
 std::vector<std::string> names_of(const PluginRegistry& plugins, PluginKind kind) {
   std::vector<std::string> names;
@@ -139,6 +152,47 @@ const toml::table& section(const toml::table& root, const std::string& key, std:
     return empty;
   }
   return *node->as_table();
+}
+
+void check_task_names(const std::vector<std::string>& tasks, const toml::node* list, const PluginRegistry& plugins,
+                      std::vector<ConfigDiagnostic>& diagnostics) {
+  for (std::size_t i = 0; i < tasks.size(); ++i) {
+    if (plugins.find(PluginKind::task, tasks[i]) == nullptr) {
+      diagnostics.push_back({location_of(*list->as_array()->get(i)), unknown_plugin(PluginKind::task, tasks[i], plugins)});
+    }
+  }
+}
+
+// The [[suite]] tables: ids unique, each task known and in one suite only.
+std::vector<ExperimentSuite> read_suites(const toml::node& node, const PluginRegistry& plugins,
+                                         std::vector<ConfigDiagnostic>& diagnostics) {
+  const toml::array* tables = node.as_array();
+  if (tables == nullptr || tables->empty() || !tables->is_array_of_tables()) {
+    diagnostics.push_back({location_of(node), "expected one or more [[suite]] tables"});
+    return {};
+  }
+  std::vector<ExperimentSuite> suites;
+  std::set<std::string> ids, tasks;
+  for (const toml::node& element : *tables) {
+    const toml::table& table = *element.as_table();
+    const Config fields = validate_table(table, suite_schema(), location_of(table), "[[suite]]", diagnostics);
+    if (!fields.contains("id") || !fields.contains("tasks")) continue;
+    ExperimentSuite suite{fields.string("id"), fields.string("label"), fields.string_list("tasks")};
+    if (suite.label.empty()) suite.label = suite.id;
+    if (!ids.insert(suite.id).second) {
+      diagnostics.push_back({location_of(*table.get("id")), "duplicate suite id '" + suite.id + "'"});
+    }
+    if (suite.tasks.empty()) diagnostics.push_back({location_of(*table.get("tasks")), "suite '" + suite.id + "' lists no task"});
+    check_task_names(suite.tasks, table.get("tasks"), plugins, diagnostics);
+    for (std::size_t i = 0; i < suite.tasks.size(); ++i) {
+      if (!tasks.insert(suite.tasks[i]).second) {
+        diagnostics.push_back({location_of(*table.get("tasks")->as_array()->get(i)),
+                               "task '" + suite.tasks[i] + "' is in more than one suite"});
+      }
+    }
+    suites.push_back(std::move(suite));
+  }
+  return suites;
 }
 
 }  // namespace
@@ -184,13 +238,29 @@ Experiment load_experiment(const std::filesystem::path& path, const PluginRegist
   if (slurm.contains("mem")) experiment.slurm.mem = slurm.string("mem");
   if (slurm.contains("sbatch_args")) experiment.slurm.sbatch_args = slurm.string_list("sbatch_args");
   // A key that failed validation is reported and absent; the rest is still checked.
-  if (!meta.contains("name") || !meta.contains("tasks") || !meta.contains("reference")) {
+  const toml::node* suites_node = root.get("suite");
+  const toml::node* tasks_node = root.at_path("experiment.tasks").node();
+  if (suites_node != nullptr) experiment.suites = read_suites(*suites_node, plugins, diagnostics);
+  if (smoke && smoke_config.contains("tasks_per_suite") && smoke_config.integer("tasks_per_suite") > 0) {
+    const auto keep = static_cast<std::size_t>(smoke_config.integer("tasks_per_suite"));
+    for (auto& suite : experiment.suites) suite.tasks.resize(std::min(keep, suite.tasks.size()));
+  }
+  if (suites_node != nullptr && tasks_node != nullptr) {
+    diagnostics.push_back({location_of(*tasks_node), "give either [experiment] tasks or [[suite]] tables, not both"});
+  }
+  if (suites_node == nullptr && tasks_node == nullptr) {
+    diagnostics.push_back({file_location, "[experiment] needs 'tasks' (or [[suite]] tables)"});
+  }
+  if (!meta.contains("name") || !meta.contains("reference") || (suites_node == nullptr && tasks_node == nullptr)) {
     throw_if_any(std::move(diagnostics));
   }
   experiment.name = meta.string("name");
   experiment.title = meta.string("title");
   experiment.question = meta.string("question");
-  experiment.tasks = meta.string_list("tasks");
+  if (tasks_node != nullptr && meta.contains("tasks")) experiment.tasks = meta.string_list("tasks");
+  for (const auto& suite : experiment.suites) {
+    experiment.tasks.insert(experiment.tasks.end(), suite.tasks.begin(), suite.tasks.end());
+  }
   experiment.reference = meta.string("reference");
   if (meta.contains("observation")) experiment.observation = meta.string("observation");
   if (meta.contains("training_seeds")) experiment.training_seeds = meta.integer_list("training_seeds");
@@ -227,15 +297,11 @@ Experiment load_experiment(const std::filesystem::path& path, const PluginRegist
     }
   }
 
-  const toml::node* tasks_node = root.at_path("experiment.tasks").node();
-  if (experiment.tasks.empty()) {
-    diagnostics.push_back({location_of(*tasks_node), "'tasks' lists no task"});
-  }
-  for (std::size_t i = 0; i < experiment.tasks.size(); ++i) {
-    if (plugins.find(PluginKind::task, experiment.tasks[i]) == nullptr) {
-      diagnostics.push_back({location_of(*tasks_node->as_array()->get(i)),
-                             unknown_plugin(PluginKind::task, experiment.tasks[i], plugins)});
+  if (tasks_node != nullptr) {
+    if (meta.contains("tasks") && experiment.tasks.empty()) {
+      diagnostics.push_back({location_of(*tasks_node), "'tasks' lists no task"});
     }
+    check_task_names(experiment.tasks, tasks_node, plugins, diagnostics);
   }
   if (meta.contains("training_seeds") && experiment.training_seeds.empty()) {
     diagnostics.push_back({file_location, "no training seed"});
@@ -269,6 +335,14 @@ Experiment load_experiment(const std::filesystem::path& path, const PluginRegist
     variant.label = fields.string("label").empty() ? variant.id : fields.string("label");
     variant.policy = fields.string("policy");
     variant.reference = fields.string("reference");
+    variant.paper = fields.real_list("paper");
+    const std::size_t columns = experiment.suites.empty() ? experiment.tasks.size() * experiment.shifts.size()
+                                                          : experiment.suites.size();
+    if (!variant.paper.empty() && variant.paper.size() != columns) {
+      diagnostics.push_back({location_of(*table.get("paper")), "'paper' gives " + std::to_string(variant.paper.size()) +
+                                                                   " rate(s); the table has " + std::to_string(columns) +
+                                                                   " column(s)"});
+    }
     if (!variant.reference.empty()) reference_nodes.push_back({variant.id, variant.reference, table.get("reference")});
     if (!ids.insert(variant.id).second) {
       diagnostics.push_back({location_of(*table.get("id")), "duplicate variant id '" + variant.id + "'"});
@@ -333,7 +407,13 @@ Experiment load_experiment(const std::filesystem::path& path, const PluginRegist
         const toml::table& table = *element.as_table();
         const Config fields = validate_table(table, claim_schema(), location_of(table), "[[claim]]", diagnostics);
         if (!fields.contains("text") || !fields.contains("better") || !fields.contains("worse")) continue;
-        ExperimentClaim claim{fields.string("text"), fields.string("better"), fields.string("worse")};
+        ExperimentClaim claim{fields.string("text"), fields.string("better"), fields.string("worse"),
+                              fields.string("suite")};
+        if (!claim.suite.empty() && std::none_of(experiment.suites.begin(), experiment.suites.end(),
+                                                 [&](const ExperimentSuite& s) { return s.id == claim.suite; })) {
+          diagnostics.push_back({location_of(*table.get("suite")), "[[claim]] suite '" + claim.suite +
+                                                                       "' is not a [[suite]] id of this experiment"});
+        }
         check_variant_id(claim.better, *table.get("better"), "[[claim]] better");
         check_variant_id(claim.worse, *table.get("worse"), "[[claim]] worse");
         if (claim.better == claim.worse) {
@@ -350,6 +430,11 @@ Experiment load_experiment(const std::filesystem::path& path, const PluginRegist
     for (std::size_t i = 0; i < experiment.representation.variants.size(); ++i) {
       check_variant_id(experiment.representation.variants[i], *listed->get(i), "[representation] variant");
     }
+  }
+  if (!experiment.representation.variants.empty() && !experiment.suites.empty()) {
+    diagnostics.push_back({location_of(*root.at_path("representation.variants").node()),
+                           "[representation] analyses one checkpoint per variant; an experiment with [[suite]] "
+                           "tables has one per suite (not supported)"});
   }
   if (representation.contains("noise_seeds")) experiment.representation.noise_seeds = representation.integer("noise_seeds");
   // At smoke scale the analysis follows the smoke's seeds.

@@ -22,6 +22,17 @@ struct ExperimentVariant {
   // The row this one is tested against: its own `reference`, else the experiment's;
   // empty for the experiment's reference row unless it names one.
   std::string reference;
+  // The paper's success rate (%) of this row per column of the table, in column
+  // order, shown beside ours; empty when the paper has no such row.
+  std::vector<double> paper;
+};
+
+// [[suite]]: a group of tasks one policy trains on together, and evaluates on; the
+// table's columns are then the suites, not the tasks (LIBERO trains once per suite).
+struct ExperimentSuite {
+  std::string id;     // part of the cell's name, e.g. "spatial"
+  std::string label;  // column header, e.g. "Spatial"
+  std::vector<std::string> tasks;
 };
 
 // How cells are submitted to Slurm ([slurm]; the --slurm-* options win). Empty or 0:
@@ -39,6 +50,7 @@ struct SlurmSettings {
 struct ExperimentClaim {
   std::string text;  // as the paper states it, e.g. "SAF and ALP together beat neither"
   std::string better, worse;  // variant ids
+  std::string suite;  // only the episodes of this suite's tasks; empty: every column
 };
 
 // [representation]: after the tables, `gambench analyze` on the checkpoints of these
@@ -56,7 +68,10 @@ struct Experiment {
   std::string title;
   std::string question;  // what the table asks, for the results summary
   std::vector<ExperimentClaim> claims;  // [[claim]]
-  std::vector<std::string> tasks;
+  std::vector<std::string> tasks;  // every suite's tasks, in suite order, when suites are given
+  // Empty: one policy per variant and seed trains on every task, and the columns are
+  // the tasks. Otherwise one cell per variant, suite and seed.
+  std::vector<ExperimentSuite> suites;
   std::string reference;    // variant id the rows are compared with unless they name their own
   std::string observation;  // "rgb" or "state"
   std::vector<std::int64_t> training_seeds;

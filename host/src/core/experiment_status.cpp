@@ -1,5 +1,7 @@
 #include "core/experiment_status.hpp"
 
+#include "core/cell_name.hpp"
+
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -20,9 +22,10 @@ struct RecordedCell {
   json config;
 };
 
-// The recorded cells by (variant, training seed); unreadable files are left out.
-std::map<std::pair<std::string, std::int64_t>, RecordedCell> recorded_cells(const fs::path& folder) {
-  std::map<std::pair<std::string, std::int64_t>, RecordedCell> cells;
+// The recorded cells by name (variant, suite, training seed); unreadable files are
+// left out.
+std::map<std::string, RecordedCell> recorded_cells(const fs::path& folder) {
+  std::map<std::string, RecordedCell> cells;
   std::error_code ec;
   if (!fs::is_directory(folder, ec)) return cells;
   for (const auto& entry : fs::directory_iterator(folder, ec)) {
@@ -33,7 +36,7 @@ std::map<std::pair<std::string, std::int64_t>, RecordedCell> recorded_cells(cons
     const json& cell = result["data"]["cell"];
     const json& context = result.value("context", json::object());
     if (!cell.contains("variant") || !cell.contains("training_seed") || !cell.contains("cell_key")) continue;
-    cells[{cell["variant"].get<std::string>(), cell["training_seed"].get<std::int64_t>()}] =
+    cells[cell_name(cell["variant"].get<std::string>(), cell.value("suite", ""), cell["training_seed"].get<std::int64_t>())] =
         RecordedCell{cell["cell_key"].get<std::string>(), cell.value("policy", ""),
                      context.value("build_fingerprint", ""), context.value("config", json::object())};
   }
@@ -101,7 +104,7 @@ ExperimentStatus experiment_status(const PipelinePlan& plan, const fs::path& rec
   const SharedParts shared = shared_parts(plan, description);
   const auto cells = recorded_cells(recorded / "cells");
   for (const auto& cell : plan.cells) {
-    const auto found = cells.find({cell.variant, cell.training_seed});
+    const auto found = cells.find(cell.name());
     if (found == cells.end()) {
       status.missing.push_back(cell.name());
     } else if (found->second.cell_key == cell.cell_key) {

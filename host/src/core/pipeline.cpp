@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <algorithm>
 #include <map>
 
 #include <gambench/atomic_write.hpp>
@@ -42,7 +43,7 @@ PipelinePlan plan_pipeline(const Experiment& experiment, const PluginRegistry& p
   plan.experiment = experiment;
   plan.cache = cache;
   plan.results = results_root / (experiment.name + (experiment.smoke ? "-smoke" : ""));
-  nlohmann::json data_keys = nlohmann::json::array();
+  std::map<std::string, std::string> data_key_of;  // task -> its demo set's key
   for (const auto& task : experiment.tasks) {
     const PluginRecord* record = plugins.find(PluginKind::task, task);
     DemoSet demos;
@@ -57,49 +58,60 @@ PipelinePlan plan_pipeline(const Experiment& experiment, const PluginRegistry& p
                          {"wrist_camera", experiment.wrist_camera}};
     demos.key = content_key(demos.description);
     demos.path = cache / "demos" / (task + "-" + demos.key + ".hdf5");
-    data_keys.push_back(demos.key);
+    data_key_of[task] = demos.key;
     plan.demos.push_back(std::move(demos));
   }
-  const nlohmann::json evaluation = {{"tasks", experiment.tasks},
-                                     {"noise_seeds", experiment.noise_seeds},
-                                     {"shifts", experiment.shifts}};
+  // Without suites, one implicit suite of every task; its keys are those of the
+  // tables recorded before suites existed.
+  std::vector<ExperimentSuite> suites = experiment.suites;
+  if (suites.empty()) suites.push_back({"", "", experiment.tasks});
   for (const auto& variant : experiment.variants) {
     const PluginRecord* record = plugins.find(PluginKind::policy, variant.policy);
     const std::string library = library_key(*record);
-    for (std::int64_t seed : experiment.training_seeds) {
-      CellPlan cell;
-      cell.variant = variant.id;
-      cell.label = variant.label;
-      cell.policy = variant.policy;
-      cell.training_seed = seed;
-      cell.fingerprint = record->fingerprint;
-      cell.config = variant.config;
-      if (record->schema.find("train.seed") != nullptr) cell.config.set("train.seed", seed, "training seed of the cell");
-      cell.checkpoint_key = content_key({{"policy", variant.policy},
-                                         {"fingerprint", cell.fingerprint},
-                                         {"library", library},
-                                         {"training_seed", seed},
-                                         {"config", to_json(cell.config)},
-                                         {"data", data_keys}});
-      cell.cell_key = content_key({{"checkpoint", cell.checkpoint_key}, {"evaluation", evaluation}});
-      const std::string stem = variant.id + "-s" + std::to_string(seed) + "-" + cell.cell_key;
-      cell.checkpoint = cache / "checkpoints" / (variant.policy + "-" + cell.checkpoint_key);
-      cell.result = cache / "cells" / (stem + ".json");
-      cell.log = cache / "logs" / (stem + ".log");
-      plan.cells.push_back(std::move(cell));
+    for (const auto& suite : suites) {
+      nlohmann::json data_keys = nlohmann::json::array();
+      for (const auto& task : suite.tasks) data_keys.push_back(data_key_of.at(task));
+      const nlohmann::json evaluation = {
+          {"tasks", suite.tasks}, {"noise_seeds", experiment.noise_seeds}, {"shifts", experiment.shifts}};
+      for (std::int64_t seed : experiment.training_seeds) {
+        CellPlan cell;
+        cell.variant = variant.id;
+        cell.label = variant.label;
+        cell.policy = variant.policy;
+        cell.suite = suite.id;
+        cell.tasks = suite.tasks;
+        cell.training_seed = seed;
+        cell.fingerprint = record->fingerprint;
+        cell.config = variant.config;
+        if (record->schema.find("train.seed") != nullptr) cell.config.set("train.seed", seed, "training seed of the cell");
+        cell.checkpoint_key = content_key({{"policy", variant.policy},
+                                           {"fingerprint", cell.fingerprint},
+                                           {"library", library},
+                                           {"training_seed", seed},
+                                           {"config", to_json(cell.config)},
+                                           {"data", data_keys}});
+        cell.cell_key = content_key({{"checkpoint", cell.checkpoint_key}, {"evaluation", evaluation}});
+        const std::string stem =
+            variant.id + (suite.id.empty() ? "" : "-" + suite.id) + "-s" + std::to_string(seed) + "-" + cell.cell_key;
+        cell.checkpoint = cache / "checkpoints" / (variant.policy + "-" + cell.checkpoint_key);
+        cell.result = cache / "cells" / (stem + ".json");
+        cell.log = cache / "logs" / (stem + ".log");
+        plan.cells.push_back(std::move(cell));
+      }
     }
   }
   return plan;
 }
 
-const CellPlan& find_cell(const PipelinePlan& plan, const std::string& variant, std::int64_t training_seed) {
+const CellPlan& find_cell(const PipelinePlan& plan, const std::string& variant, const std::string& suite,
+                          std::int64_t training_seed) {
   std::string known;
   for (const auto& cell : plan.cells) {
-    if (cell.variant == variant && cell.training_seed == training_seed) return cell;
+    if (cell.variant == variant && cell.suite == suite && cell.training_seed == training_seed) return cell;
     known += (known.empty() ? "" : ", ") + cell.name();
   }
-  throw std::invalid_argument("experiment '" + plan.experiment.name + "' has no cell " + variant + "/seed" +
-                              std::to_string(training_seed) + " (cells: " + known + ")");
+  throw std::invalid_argument("experiment '" + plan.experiment.name + "' has no cell " +
+                              cell_name(variant, suite, training_seed) + " (cells: " + known + ")");
 }
 
 std::string cell_result_problem(const nlohmann::json& result, const std::string& cell_key) {
@@ -143,6 +155,7 @@ CellRunOutcome run_cell(const PipelinePlan& plan, const CellPlan& cell, const Pl
   context.seeds = {{"training", cell.training_seed}, {"noise", plan.experiment.noise_seeds}};
   std::vector<std::filesystem::path> files;
   for (const auto& demos : plan.demos) {
+    if (std::find(cell.tasks.begin(), cell.tasks.end(), demos.task) == cell.tasks.end()) continue;
     if (!std::filesystem::exists(demos.path)) {
       throw std::runtime_error("cell " + cell.name() + ": demo set " + demos.path.string() +
                                " does not exist; 'gambench run' collects it first");
@@ -186,7 +199,7 @@ CellRunOutcome run_cell(const PipelinePlan& plan, const CellPlan& cell, const Pl
     throw std::runtime_error("policy '" + cell.policy + "' load() of " + cell.checkpoint.string() + ": " + e.what());
   }
   EvaluationRequest request;
-  request.tasks = plan.experiment.tasks;
+  request.tasks = cell.tasks;
   request.noise_seeds = plan.experiment.noise_seeds;
   request.shifts.clear();
   for (const auto& shift : plan.experiment.shifts) request.shifts.push_back(parse_shift(shift));
@@ -215,6 +228,7 @@ CellRunOutcome run_cell(const PipelinePlan& plan, const CellPlan& cell, const Pl
                       {{"variant", cell.variant},
                        {"label", cell.label},
                        {"policy", cell.policy},
+                       {"suite", cell.suite},
                        {"training_seed", cell.training_seed},
                        {"cell_key", cell.cell_key}}},
                      {"train", train},
@@ -232,11 +246,15 @@ nlohmann::json experiment_description(const PipelinePlan& plan) {
                     {"label", v.label},
                     {"policy", v.policy},
                     {"reference", v.reference},
-                    {"config", to_json(v.config)}});
+                    {"config", to_json(v.config)},
+                    {"paper", v.paper}});
   }
+  nlohmann::json suites = nlohmann::json::array();
+  for (const auto& s : e.suites) suites.push_back({{"id", s.id}, {"label", s.label}, {"tasks", s.tasks}});
   nlohmann::json cells = nlohmann::json::array();
   for (const auto& c : plan.cells) {
     cells.push_back({{"variant", c.variant},
+                     {"suite", c.suite},
                      {"training_seed", c.training_seed},
                      {"cell_key", c.cell_key},
                      {"file", "cells/" + c.result.filename().string()},
@@ -245,7 +263,9 @@ nlohmann::json experiment_description(const PipelinePlan& plan) {
   nlohmann::json demos = nlohmann::json::array();
   for (const auto& d : plan.demos) demos.push_back({{"key", d.key}, {"description", d.description}});
   nlohmann::json claims = nlohmann::json::array();
-  for (const auto& c : e.claims) claims.push_back({{"text", c.text}, {"better", c.better}, {"worse", c.worse}});
+  for (const auto& c : e.claims) {
+    claims.push_back({{"text", c.text}, {"better", c.better}, {"worse", c.worse}, {"suite", c.suite}});
+  }
   return {{"name", e.name},
           {"key_scheme", kContentKeyScheme},
           {"title", e.title},
@@ -254,6 +274,7 @@ nlohmann::json experiment_description(const PipelinePlan& plan) {
           {"source", e.source.string()},
           {"smoke", e.smoke},
           {"tasks", e.tasks},
+          {"suites", suites},
           {"shifts", e.shifts},
           {"reference", e.reference},
           {"observation", e.observation},

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/cell_name.hpp"
 #include "core/experiment.hpp"
 #include "core/plugin_registry.hpp"
 
@@ -40,14 +41,16 @@ struct CellPlan {
   std::string variant;  // variant id
   std::string label;
   std::string policy;
+  std::string suite;  // [[suite]] id; empty when the experiment has no suites
+  std::vector<std::string> tasks;  // trained on and evaluated on: the suite's, or every task
   std::int64_t training_seed = 0;
   Config config;  // the variant's config with train.seed = training_seed
   std::string fingerprint;  // the policy plugin's build fingerprint, part of both keys
   std::string checkpoint_key, cell_key;
   std::filesystem::path checkpoint;  // <cache>/checkpoints/<policy>-<key>/
-  std::filesystem::path result;      // <cache>/cells/<variant>-s<seed>-<key>.json
-  std::filesystem::path log;         // <cache>/logs/<variant>-s<seed>-<key>.log
-  std::string name() const { return variant + "/seed" + std::to_string(training_seed); }
+  std::filesystem::path result;      // <cache>/cells/<variant>[-<suite>]-s<seed>-<key>.json
+  std::filesystem::path log;         // <cache>/logs/<variant>[-<suite>]-s<seed>-<key>.log
+  std::string name() const { return cell_name(variant, suite, training_seed); }
 };
 
 struct PipelinePlan {
@@ -61,8 +64,10 @@ struct PipelinePlan {
 PipelinePlan plan_pipeline(const Experiment& experiment, const PluginRegistry& plugins,
                            const std::filesystem::path& cache, const std::filesystem::path& results_root);
 
-// Throws std::invalid_argument naming the known cells when none matches.
-const CellPlan& find_cell(const PipelinePlan& plan, const std::string& variant, std::int64_t training_seed);
+// Throws std::invalid_argument naming the known cells when none matches. `suite` is
+// empty in an experiment without suites.
+const CellPlan& find_cell(const PipelinePlan& plan, const std::string& variant, const std::string& suite,
+                          std::int64_t training_seed);
 
 // Whether the cache holds the cell's finished result: the file exists, parses, and
 // carries the cell's own key. A file that does not (truncated by a full disk or a
@@ -76,7 +81,7 @@ std::string cell_result_problem(const nlohmann::json& result, const std::string&
 enum class CellRunOutcome { computed, finished_before, finished_by_another_process };
 
 // One cell in this process: trains (or reuses) the checkpoint, evaluates it on every
-// task x shift x noise seed, and writes the cell result JSON atomically. The cell is
+// task (of its suite) x shift x noise seed, and writes the cell result JSON atomically. The cell is
 // computed under its lock: a process that finds another computing it waits, then
 // uses its result. Every demo set must exist. Throws with the failing step named.
 CellRunOutcome run_cell(const PipelinePlan& plan, const CellPlan& cell, const PluginRegistry& plugins,

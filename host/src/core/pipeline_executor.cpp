@@ -190,6 +190,10 @@ std::vector<std::string> ChildInvocation::cell_argv(const PipelinePlan& plan, co
                                std::string("--cache"), plan.cache.string()}) {
     argv.push_back(a);
   }
+  if (!cell.suite.empty()) {
+    argv.push_back("--suite");
+    argv.push_back(cell.suite);
+  }
   argv.insert(argv.end(), scale_arguments.begin(), scale_arguments.end());
   return argv;
 }

@@ -12,6 +12,7 @@
 #include <tuple>
 
 #include <gambench/atomic_write.hpp>
+#include "core/cell_name.hpp"
 #include "core/result_tables.hpp"
 #include "core/run_metadata.hpp"
 #include "core/statistics.hpp"
@@ -22,15 +23,18 @@ namespace {
 using nlohmann::json;
 namespace fs = std::filesystem;
 
+// A column of the tables: one task (or, in an experiment with suites, one suite's
+// tasks) under one shift.
 struct Column {
-  std::string task, shift, header;
+  std::string name, shift, header;  // name: the task, or the suite id
 };
 
 struct Counts {
   std::int64_t n = 0, success = 0, grasp = 0, strict = 0;
 };
 
-// The same episode in two rows: training seed, column, noise seed and grid index.
+// The same episode in two rows: training seed, stratum (task and shift), noise seed and
+// grid index.
 using EpisodeKey = std::tuple<std::int64_t, std::size_t, std::uint64_t, std::uint64_t>;
 
 // Training metrics of a policy on its held-out demos (and on its training samples,
@@ -52,6 +56,7 @@ constexpr std::size_t kHeldOutMetricCount = std::size(kHeldOutMetrics);
 
 struct Row {
   std::string id, label;
+  std::vector<double> paper;  // the paper's rate per column; empty for none
   std::string reference;  // the row it is tested against; empty for none
   std::vector<Counts> counts;  // per column
   std::map<EpisodeKey, bool> success;
@@ -122,13 +127,18 @@ TextTable rate_table(const std::vector<Row>& rows, const std::vector<Column>& co
   return table;
 }
 
-// The outcomes of `row` in `columns` (every column when empty), for the bootstrap.
-std::vector<GroupedOutcome> grouped_outcomes(const Row& row, const std::vector<std::size_t>& columns) {
+// The column of each stratum (a task under a shift).
+using ColumnOfStratum = std::vector<std::size_t>;
+
+// The outcomes of `row` in `columns` (every column when empty), for the bootstrap,
+// grouped by stratum.
+std::vector<GroupedOutcome> grouped_outcomes(const Row& row, const ColumnOfStratum& column_of,
+                                             const std::vector<std::size_t>& columns) {
   std::vector<GroupedOutcome> out;
   for (const auto& [key, solved] : row.success) {
-    const auto [seed, column, noise_seed, index] = key;
-    if (!columns.empty() && std::find(columns.begin(), columns.end(), column) == columns.end()) continue;
-    out.push_back({static_cast<std::int64_t>(column), seed, static_cast<std::int64_t>(index), solved});
+    const auto [seed, stratum, noise_seed, index] = key;
+    if (!columns.empty() && std::find(columns.begin(), columns.end(), column_of[stratum]) == columns.end()) continue;
+    out.push_back({static_cast<std::int64_t>(stratum), seed, static_cast<std::int64_t>(index), solved});
   }
   return out;
 }
@@ -139,9 +149,9 @@ struct SeedSpread {
   json record;
 };
 
-SeedSpread seed_spread(const Row& row, const std::vector<std::size_t>& columns) {
+SeedSpread seed_spread(const Row& row, const ColumnOfStratum& column_of, const std::vector<std::size_t>& columns) {
   SeedSpread spread;
-  const auto outcomes = grouped_outcomes(row, columns);
+  const auto outcomes = grouped_outcomes(row, column_of, columns);
   if (outcomes.empty()) return spread;
   std::map<std::int64_t, std::pair<std::int64_t, std::int64_t>> by_seed;  // successes, episodes
   for (const auto& o : outcomes) {
@@ -161,13 +171,71 @@ SeedSpread seed_spread(const Row& row, const std::vector<std::size_t>& columns) 
 
 // Every row's spread per column, then over all columns (the Average), computed once:
 // each is a 2,000-replicate bootstrap, and the Markdown, CSV and JSON all show them.
-std::vector<std::vector<SeedSpread>> seed_spreads(const std::vector<Row>& rows, std::size_t columns) {
+std::vector<std::vector<SeedSpread>> seed_spreads(const std::vector<Row>& rows, const ColumnOfStratum& column_of,
+                                                  std::size_t columns) {
   std::vector<std::vector<SeedSpread>> out(rows.size());
   for (std::size_t r = 0; r < rows.size(); ++r) {
-    for (std::size_t c = 0; c < columns; ++c) out[r].push_back(seed_spread(rows[r], {c}));
-    out[r].push_back(seed_spread(rows[r], {}));
+    for (std::size_t c = 0; c < columns; ++c) out[r].push_back(seed_spread(rows[r], column_of, {c}));
+    out[r].push_back(seed_spread(rows[r], column_of, {}));
   }
   return out;
+}
+
+// Our success beside the paper's, per column and averaged, for the rows that give the
+// paper's numbers; no rows where none does.
+TextTable paper_table(const std::vector<Row>& rows, const std::vector<Column>& columns) {
+  TextTable table;
+  table.header.push_back("Variant");
+  for (const auto& c : columns) table.header.push_back(c.header);
+  table.header.push_back("Average");
+  for (const auto& row : rows) {
+    if (row.paper.size() != columns.size()) continue;
+    std::vector<std::string> line{row.label};
+    Counts all;
+    double paper_sum = 0;
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+      const Counts& k = row.counts[c];
+      all.n += k.n;
+      all.success += k.success;
+      paper_sum += row.paper[c];
+      line.push_back((k.n ? format_fixed(100.0 * k.success / k.n, 1) : "missing") + " / " + format_fixed(row.paper[c], 1));
+    }
+    line.push_back((all.n ? format_fixed(100.0 * all.success / all.n, 1) : "missing") + " / " +
+                   format_fixed(paper_sum / static_cast<double>(columns.size()), 1));
+    table.rows.push_back(line);
+  }
+  return table;
+}
+
+// The table's columns: each task (or suite) under each shift; and each stratum's
+// (task and shift's) column, strata numbered in column order.
+struct ColumnLayout {
+  std::vector<Column> columns;
+  std::vector<std::pair<std::string, std::string>> strata;  // task, shift
+  ColumnOfStratum column_of;
+};
+
+ColumnLayout column_layout(const json& experiment) {
+  const std::vector<std::string> shifts = experiment.at("shifts");
+  const bool nominal_only = shifts.size() == 1 && shifts[0] == "none";
+  std::vector<std::pair<std::string, std::vector<std::string>>> groups;  // name, tasks
+  for (const auto& suite : experiment.value("suites", json::array())) {
+    groups.emplace_back(suite.at("label"), suite.at("tasks").get<std::vector<std::string>>());
+  }
+  if (groups.empty()) {
+    for (const std::string task : experiment.at("tasks")) groups.push_back({task, {task}});
+  }
+  ColumnLayout layout;
+  for (const auto& [name, tasks] : groups) {
+    for (const auto& shift : shifts) {
+      layout.columns.push_back({name, shift, nominal_only ? name : name + " (" + (shift == "none" ? "nominal" : shift) + ")"});
+      for (const auto& task : tasks) {
+        layout.strata.emplace_back(task, shift);
+        layout.column_of.push_back(layout.columns.size() - 1);
+      }
+    }
+  }
+  return layout;
 }
 
 // Each row's success per training seed and the bootstrap interval over seeds and
@@ -196,20 +264,13 @@ ReportSummary write_report(const fs::path& results_dir, const std::string& comma
   RunContext context;
   context.command = command;
   const json experiment = read_json_file(results_dir / "experiment.json");
-  const std::vector<std::string> tasks = experiment.at("tasks");
-  const std::vector<std::string> shifts = experiment.at("shifts");
-  const bool nominal_only = shifts.size() == 1 && shifts[0] == "none";
-  std::vector<Column> columns;
-  for (const auto& task : tasks) {
-    for (const auto& shift : shifts) {
-      columns.push_back({task, shift, nominal_only ? task : task + " (" + (shift == "none" ? "nominal" : shift) + ")"});
+  const ColumnLayout layout = column_layout(experiment);
+  const std::vector<Column>& columns = layout.columns;
+  auto stratum_of = [&](const std::string& task, const std::string& shift) -> std::size_t {
+    for (std::size_t s = 0; s < layout.strata.size(); ++s) {
+      if (layout.strata[s].first == task && layout.strata[s].second == shift) return s;
     }
-  }
-  auto column_of = [&](const std::string& task, const std::string& shift) -> std::size_t {
-    for (std::size_t c = 0; c < columns.size(); ++c) {
-      if (columns[c].task == task && columns[c].shift == shift) return c;
-    }
-    throw std::runtime_error("episode of task '" + task + "' under shift '" + shift + "' is not a column of " +
+    throw std::runtime_error("episode of task '" + task + "' under shift '" + shift + "' is not in a column of " +
                              (results_dir / "experiment.json").string());
   };
 
@@ -223,7 +284,8 @@ ReportSummary write_report(const fs::path& results_dir, const std::string& comma
     const std::string reference = r.contains("reference") ? r.at("reference").get<std::string>()
                                   : id == default_reference ? ""
                                                             : default_reference;
-    rows.push_back({id, r.at("label"), reference, std::vector<Counts>(columns.size()), {}, 0, 0, 0, {}});
+    rows.push_back({id, r.at("label"), r.value("paper", std::vector<double>{}), reference,
+                    std::vector<Counts>(columns.size()), {}, 0, 0, 0, {}});
   }
   std::string episodes_text;
   std::vector<std::string> missing;
@@ -233,7 +295,8 @@ ReportSummary write_report(const fs::path& results_dir, const std::string& comma
   for (const auto& cell : experiment.at("cells")) {
     ++summary.cells_expected;
     const fs::path file = results_dir / cell.at("file").get<std::string>();
-    const std::string name = cell.at("variant").get<std::string>() + "/seed" + std::to_string(cell.at("training_seed").get<std::int64_t>());
+    const std::string name =
+        cell_name(cell.at("variant"), cell.value("suite", ""), cell.at("training_seed").get<std::int64_t>());
     if (!fs::exists(file)) {
       missing.push_back(name);
       continue;
@@ -258,13 +321,13 @@ ReportSummary write_report(const fs::path& results_dir, const std::string& comma
                               {"evaluation_seconds", data.value("evaluation_seconds", 0.0)},
                               {"context", result.at("context")}});
     for (const auto& episode : data.at("episodes")) {
-      const std::size_t c = column_of(episode.at("task"), episode.at("shift"));
-      Counts& k = row.counts[c];
+      const std::size_t stratum = stratum_of(episode.at("task"), episode.at("shift"));
+      Counts& k = row.counts[layout.column_of[stratum]];
       ++k.n;
       k.success += episode.at("success").get<bool>();
       k.grasp += episode.at("grasped").get<bool>();
       k.strict += episode.at("success_strict").get<bool>();
-      row.success[{seed, c, episode.at("seed").get<std::uint64_t>(), episode.at("index").get<std::uint64_t>()}] =
+      row.success[{seed, stratum, episode.at("seed").get<std::uint64_t>(), episode.at("index").get<std::uint64_t>()}] =
           episode.at("success").get<bool>();
       json line = episode;
       line["variant"] = row.id;
@@ -286,7 +349,7 @@ ReportSummary write_report(const fs::path& results_dir, const std::string& comma
     for (std::size_t c = 0; c < columns.size(); ++c) {
       std::int64_t only_row = 0, only_ref = 0, pairs = 0;
       for (const auto& [key, solved] : rows[r].success) {
-        if (std::get<1>(key) != c) continue;
+        if (layout.column_of[std::get<1>(key)] != c) continue;
         const auto other = ref.success.find(key);
         if (other == ref.success.end()) continue;
         ++pairs;
@@ -316,7 +379,7 @@ ReportSummary write_report(const fs::path& results_dir, const std::string& comma
                            row.cells ? format_fixed(row.eval_seconds / row.cells, 0) : "-"});
   }
 
-  const auto spreads = seed_spreads(rows, columns.size());
+  const auto spreads = seed_spreads(rows, layout.column_of, columns.size());
 
   std::ostringstream md;
   const bool smoke = experiment.at("smoke");
@@ -344,6 +407,13 @@ ReportSummary write_report(const fs::path& results_dir, const std::string& comma
         "configuration under different noise seeds are correlated and training seeds differ, so those intervals "
         "are too narrow; this one accounts for both. With one training seed it resamples configurations only.\n\n"
      << render_markdown(seed_table(rows, columns, spreads)) << "\n";
+  const TextTable against_paper = paper_table(rows, columns);
+  if (!against_paper.rows.empty()) {
+    md << "## Against the paper\n\n"
+       << "Our success in % / the paper's, per column; the Average is ours over every episode and the paper's "
+          "mean over its columns. The paper's numbers come from its own robot, scenes, data and model.\n\n"
+       << render_markdown(against_paper) << "\n";
+  }
   md << "## Grasp rate\n\n" << render_markdown(rate_table(rows, columns, &Counts::grasp)) << "\n";
   md << "## Strict success (released and resting on the target)\n\n"
      << render_markdown(rate_table(rows, columns, &Counts::strict)) << "\n";
@@ -390,7 +460,7 @@ ReportSummary write_report(const fs::path& results_dir, const std::string& comma
       const Counts& k = rows[r].counts[c];
       const Interval w = wilson_interval(k.success, k.n);
       const SeedSpread& spread = spreads[r][c];
-      csv.rows.push_back({rows[r].id, rows[r].label, columns[c].task, columns[c].shift, std::to_string(k.n),
+      csv.rows.push_back({rows[r].id, rows[r].label, columns[c].name, columns[c].shift, std::to_string(k.n),
                           std::to_string(k.success), k.n ? format_fixed(100.0 * k.success / k.n, 2) : "",
                           k.n ? format_fixed(100.0 * w.low, 2) : "", k.n ? format_fixed(100.0 * w.high, 2) : "",
                           std::to_string(k.grasp), k.n ? format_fixed(100.0 * k.grasp / k.n, 2) : "",
@@ -407,7 +477,7 @@ ReportSummary write_report(const fs::path& results_dir, const std::string& comma
   for (std::size_t r = 0; r < rows.size(); ++r) {
     for (std::size_t c = 0; c < columns.size(); ++c) {
       const Counts& k = rows[r].counts[c];
-      counts.push_back({{"variant", rows[r].id}, {"task", columns[c].task}, {"shift", columns[c].shift}, {"n", k.n},
+      counts.push_back({{"variant", rows[r].id}, {"task", columns[c].name}, {"shift", columns[c].shift}, {"n", k.n},
                         {"success", k.success}, {"grasp", k.grasp}, {"strict", k.strict},
                         {"mcnemar", p_values[r][c]}, {"seeds", spreads[r][c].record}});
     }

@@ -104,6 +104,25 @@ struct ClaimResult {
   bool measured = false;
 };
 
+// The row's episodes of the tasks of suite `suite_id` (all of them when it is empty).
+RowEpisodes restricted_to_suite(const RowEpisodes& row, const json& description, const std::string& suite_id) {
+  if (suite_id.empty()) return row;
+  std::set<std::string> tasks;
+  for (const auto& suite : description.value("suites", json::array())) {
+    if (suite.at("id") == suite_id) tasks = suite.at("tasks").get<std::set<std::string>>();
+  }
+  RowEpisodes out;
+  std::map<std::string, std::int64_t> strata;
+  for (const auto& [key, solved] : row.success) {
+    const auto& [seed, task, shift, noise_seed, index] = key;
+    if (!tasks.contains(task)) continue;
+    out.success[key] = solved;
+    const auto stratum = strata.emplace(task + "\n" + shift, static_cast<std::int64_t>(strata.size())).first->second;
+    out.outcomes.push_back({stratum, seed, static_cast<std::int64_t>(index), solved});
+  }
+  return out;
+}
+
 ClaimResult judge_claim(const RecordedExperiment& e, const json& claim) {
   const std::string better = claim.at("better"), worse = claim.at("worse");
   ClaimResult result;
@@ -114,19 +133,29 @@ ClaimResult judge_claim(const RecordedExperiment& e, const json& claim) {
                   " | not measured |";
     return result;
   }
-  std::int64_t only_better = 0, only_worse = 0;
-  for (const auto& [key, solved] : b->second.success) {
-    const auto other = w->second.success.find(key);
-    if (other == w->second.success.end()) continue;
+  const std::string suite = claim.value("suite", "");
+  const RowEpisodes better_row = restricted_to_suite(b->second, e.description, suite);
+  const RowEpisodes worse_row = restricted_to_suite(w->second, e.description, suite);
+  std::int64_t only_better = 0, only_worse = 0, pairs = 0;
+  for (const auto& [key, solved] : better_row.success) {
+    const auto other = worse_row.success.find(key);
+    if (other == worse_row.success.end()) continue;
+    ++pairs;
     only_better += solved && !other->second;
     only_worse += !solved && other->second;
   }
+  if (pairs == 0) {
+    result.line = "| " + claim.at("text").get<std::string>() + " | " + label_of(e.description, better) + " | " +
+                  label_of(e.description, worse) + " | no paired episodes" + (suite.empty() ? "" : " in " + suite) +
+                  " | not measured |";
+    return result;
+  }
   const double p = mcnemar_exact_p(only_better, only_worse);
   result.measured = true;
-  result.verdict = claim_verdict(rate_of(b->second), rate_of(w->second), p);
+  result.verdict = claim_verdict(rate_of(better_row), rate_of(worse_row), p);
   result.line = "| " + claim.at("text").get<std::string>() + " | " + label_of(e.description, better) + ": " +
-                rate_with_interval(b->second) + " | " + label_of(e.description, worse) + ": " +
-                rate_with_interval(w->second) + " | " + format_p_value(p) + " (" + std::to_string(only_better) + "/" +
+                rate_with_interval(better_row) + " | " + label_of(e.description, worse) + ": " +
+                rate_with_interval(worse_row) + " | " + format_p_value(p) + " (" + std::to_string(only_better) + "/" +
                 std::to_string(only_worse) + ") | " + to_string(result.verdict) + " |";
   return result;
 }

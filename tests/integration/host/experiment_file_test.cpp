@@ -247,6 +247,56 @@ TEST_F(ExperimentFile, LimitsTableSetsTheTimeLimits) {
             "F:11:16: key 'call_seconds' for [limits] must be >= 0.001");
 }
 
+// kValid with two [[suite]] tables instead of [experiment] tasks.
+std::string with_suites() {
+  std::string text = kValid;
+  text.replace(text.find("tasks = [\"fixture_task\"]\n"), 24, "");
+  return text + R"(
+[[suite]]
+id = "one"
+label = "One"
+tasks = ["fixture_task"]
+
+[[suite]]
+id = "two"
+tasks = ["fixture_task_b"]
+)";
+}
+
+TEST_F(ExperimentFile, SuitesGroupTasksAndMakeTheColumns) {
+  const Experiment e = load_experiment(write(with_suites()), registry_, false, {});
+  ASSERT_EQ(e.suites.size(), 2u);
+  EXPECT_EQ(e.suites[0].label, "One");
+  EXPECT_EQ(e.suites[1].label, "two");  // defaults to the id
+  EXPECT_EQ(e.tasks, (std::vector<std::string>{"fixture_task", "fixture_task_b"}));
+}
+
+TEST_F(ExperimentFile, SuiteErrorsAreLocated) {
+  EXPECT_EQ(errors_of(replace(with_suites(), "name = \"fixture_ablation\"",
+                              "name = \"fixture_ablation\"\ntasks = [\"fixture_task\"]")),
+            "F:3:9: give either [experiment] tasks or [[suite]] tables, not both");
+  EXPECT_EQ(errors_of(replace(with_suites(), "tasks = [\"fixture_task_b\"]", "tasks = [\"fixture_task\"]")),
+            "F:34:10: task 'fixture_task' is in more than one suite");
+  EXPECT_EQ(errors_of(replace(with_suites(), "id = \"two\"", "id = \"one\"")), "F:33:6: duplicate suite id 'one'");
+  EXPECT_EQ(errors_of(replace(with_suites(), "tasks = [\"fixture_task_b\"]", "tasks = []")),
+            "F:34:9: suite 'two' lists no task");
+  EXPECT_EQ(errors_of(std::string(kValid).substr(0, std::string(kValid).find("tasks")) +
+                      std::string(kValid).substr(std::string(kValid).find("reference"))),
+            "F:1:1: [experiment] needs 'tasks' (or [[suite]] tables)");
+}
+
+TEST_F(ExperimentFile, PaperRatesNeedOnePerColumnAndClaimsMayNameASuite) {
+  const std::string claim = "\n[[claim]]\ntext = \"helps on two\"\nbetter = \"full\"\nworse = \"no_vel\"\nsuite = \"two\"\n";
+  const std::string paper = "label = \"Full\"\npaper = [90.0, 80.5]";
+  const Experiment e = load_experiment(write(replace(with_suites() + claim, "label = \"Full\"", paper)), registry_, false, {});
+  EXPECT_EQ(e.variants[0].paper, (std::vector<double>{90.0, 80.5}));
+  EXPECT_EQ(e.claims.at(0).suite, "two");
+  EXPECT_EQ(errors_of(replace(with_suites(), "label = \"Full\"", "label = \"Full\"\npaper = [90.0]")),
+            "F:17:9: 'paper' gives 1 rate(s); the table has 2 column(s)");
+  EXPECT_EQ(errors_of(with_suites() + replace(claim, "suite = \"two\"", "suite = \"three\"")),
+            "F:40:9: [[claim]] suite 'three' is not a [[suite]] id of this experiment");
+}
+
 TEST_F(ExperimentFile, MissingVariantsAreReported) {
   const std::string text = std::string(kValid).substr(0, std::string(kValid).find("[[variant]]"));
   EXPECT_EQ(errors_of(text), "F:1:1: expected one or more [[variant]] tables");

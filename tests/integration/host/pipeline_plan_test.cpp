@@ -2,6 +2,7 @@
 // where what they determine changes.
 #include "core/pipeline.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -93,10 +94,45 @@ TEST_F(PipelinePlanning, MoreNoiseSeedsReevaluateButReuseCheckpointsAndDemos) {
   EXPECT_NE(base.cells[0].cell_key, more.cells[0].cell_key);
 }
 
+// Without suites a cell's key hashes the checkpoint and the evaluation of every task
+// alone: the keys of tables recorded before suites existed stay what they were.
+TEST_F(PipelinePlanning, WithoutSuitesTheCellKeyIsTheCheckpointAndEveryTasksEvaluation) {
+  const PipelinePlan p = plan("");
+  EXPECT_EQ(p.cells[0].suite, "");
+  EXPECT_EQ(p.cells[0].tasks, (std::vector<std::string>{"fixture_task"}));
+  const nlohmann::json evaluation = {{"tasks", {"fixture_task"}}, {"noise_seeds", {0}}, {"shifts", {"none"}}};
+  EXPECT_EQ(p.cells[0].cell_key, content_key({{"checkpoint", p.cells[0].checkpoint_key}, {"evaluation", evaluation}}));
+  EXPECT_EQ(p.cells[0].result.filename().string(), "a-s0-" + p.cells[0].cell_key + ".json");
+}
+
+// With suites, one cell per variant, suite and seed: it trains on its suite's demo
+// sets only, and its child is told the suite.
+TEST_F(PipelinePlanning, SuitesExpandToACellPerVariantSuiteAndSeed) {
+  std::string text = experiment_text("", "[0]");
+  text.replace(text.find("tasks = [\"fixture_task\"]\n"), 24, "");
+  text += "\n[[suite]]\nid = \"one\"\ntasks = [\"fixture_task\"]\n\n[[suite]]\nid = \"two\"\ntasks = [\"fixture_task_b\"]\n";
+  const fs::path file = fs::temp_directory_path() / "gambench_pipeline_suites.toml";
+  std::ofstream(file) << text;
+  const PipelinePlan p = plan_pipeline(load_experiment(file, registry_, false, {}), registry_, "/cache", "/results");
+  ASSERT_EQ(p.cells.size(), 8u);  // 2 variants x 2 suites x 2 seeds
+  ASSERT_EQ(p.demos.size(), 2u);
+  EXPECT_EQ(p.cells[1].name(), "a/one/seed1");
+  EXPECT_EQ(p.cells[2].name(), "a/two/seed0");
+  EXPECT_EQ(p.cells[2].tasks, (std::vector<std::string>{"fixture_task_b"}));
+  EXPECT_NE(p.cells[0].checkpoint_key, p.cells[2].checkpoint_key);
+  EXPECT_EQ(p.cells[2].result.filename().string(), "a-two-s0-" + p.cells[2].cell_key + ".json");
+  EXPECT_EQ(find_cell(p, "b", "two", 1).name(), "b/two/seed1");
+  const ChildInvocation invocation{"/bin/gambench", {}, {}, file, {}};
+  const auto argv = invocation.cell_argv(p, p.cells[2]);
+  const auto suite = std::find(argv.begin(), argv.end(), "--suite");
+  ASSERT_NE(suite, argv.end());
+  EXPECT_EQ(*(suite + 1), "two");
+}
+
 TEST_F(PipelinePlanning, UnknownCellIsNamedWithTheKnownOnes) {
   const PipelinePlan p = plan("");
   try {
-    find_cell(p, "c", 0);
+    find_cell(p, "c", "", 0);
     FAIL() << "expected an error";
   } catch (const std::invalid_argument& e) {
     EXPECT_EQ(std::string(e.what()),

@@ -176,6 +176,54 @@ TEST_F(Report, WithoutHeldOutMetricsThereIsNoHeldOutSection) {
   EXPECT_EQ(write_report(dir_, "test").markdown.find("Held-out"), std::string::npos);
 }
 
+// A cell of an experiment with suites: task "a" all solved (or none), task "b" the
+// opposite.
+json suite_cell(const std::string& variant, const std::vector<std::string>& tasks, bool first_solved) {
+  json c = cell(variant, 0, 0);
+  for (std::size_t t = 0; t < tasks.size(); ++t) {
+    for (int i = 0; i < 24; ++i) {
+      c["data"]["episodes"].push_back({{"task", tasks[t]}, {"shift", "none"}, {"seed", 0}, {"index", i},
+                                       {"success", (t == 0) == first_solved}, {"grasped", true},
+                                       {"success_strict", false}});
+    }
+  }
+  return c;
+}
+
+// Two suites: columns are suites, each pooling its tasks, while McNemar pairs the
+// same grid index of each task separately (one task's episode is not another's).
+TEST_F(Report, SuiteColumnsPoolTheirTasksAndPairEachTasksEpisodes) {
+  json e = experiment(false);
+  e["tasks"] = {"a", "b", "c"};
+  e["suites"] = {{{"id", "one"}, {"label", "One"}, {"tasks", {"a", "b"}}}, {{"id", "two"}, {"label", "Two"}, {"tasks", {"c"}}}};
+  e["rows"] = {{{"id", "ref"}, {"label", "Reference"}, {"paper", {90.0, 80.0}}}, {{"id", "weak"}, {"label", "Weak"}}};
+  e["cells"] = json::array();
+  for (const std::string variant : {"ref", "weak"}) {
+    for (const std::string suite : {"one", "two"}) {
+      e["cells"].push_back({{"variant", variant}, {"suite", suite}, {"training_seed", 0}, {"cell_key", "k"},
+                            {"file", "cells/" + variant + "-" + suite + ".json"}});
+    }
+  }
+  write("experiment.json", e);
+  write("cells/ref-one.json", suite_cell("ref", {"a", "b"}, true));
+  write("cells/weak-one.json", suite_cell("weak", {"a", "b"}, false));
+  write("cells/ref-two.json", suite_cell("ref", {"c"}, true));
+  write("cells/weak-two.json", suite_cell("weak", {"c"}, false));
+  const ReportSummary summary = write_report(dir_, "test");
+  EXPECT_NE(summary.markdown.find("| Variant | One | Two | Average |"), std::string::npos) << summary.markdown;
+  EXPECT_NE(summary.markdown.find("| Reference | 50.0 [36.4, 63.6] (48) | **100.0 [86.2, 100.0] (24)** |"),
+            std::string::npos) << summary.markdown;
+  char p[32];
+  std::snprintf(p, sizeof(p), "%.3f", mcnemar_exact_p(24, 24));
+  EXPECT_NE(summary.markdown.find("| Weak | Reference | " + std::string(p) + " (24/24) |"), std::string::npos)
+      << summary.markdown;
+  EXPECT_NE(summary.markdown.find("## Against the paper"), std::string::npos) << summary.markdown;
+  EXPECT_NE(summary.markdown.find("| Reference | 50.0 / 90.0 | 100.0 / 80.0 | 66.7 / 85.0 |"), std::string::npos)
+      << summary.markdown;
+  std::ifstream in(dir_ / "report.json");
+  EXPECT_EQ(json::parse(in).at("data").at("cells").at(0).at("cell"), "ref/one/seed0");
+}
+
 TEST_F(Report, MissingExperimentFileIsNamed) {
   try {
     write_report(dir_, "test");

@@ -93,6 +93,39 @@ TEST_F(ResultsSummaryTest, EachExperimentsClaimIsJudgedFromItsEpisodes) {
   EXPECT_LT(md.find("## contradicting"), md.find("## tied"));
 }
 
+// Strong solves suite one's task and none of suite two's, weak the opposite: a claim on
+// one suite is judged on its episodes only; pooled, the two rows tie.
+TEST_F(ResultsSummaryTest, AClaimOnASuiteIsJudgedOnThatSuitesEpisodes) {
+  const fs::path dir = root_ / "suites";
+  fs::create_directories(dir);
+  json claims = json::array({{{"text", "strong wins on one"}, {"better", "strong"}, {"worse", "weak"}, {"suite", "one"}},
+                             {{"text", "strong wins on two"}, {"better", "strong"}, {"worse", "weak"}, {"suite", "two"}},
+                             {{"text", "strong wins"}, {"better", "strong"}, {"worse", "weak"}}});
+  json description = {{"name", "suites"}, {"claims", claims}, {"smoke", false}, {"training_seeds", {0}},
+                      {"noise_seeds", {0}}, {"demos_per_task", 50},
+                      {"suites", {{{"id", "one"}, {"tasks", {"a"}}}, {{"id", "two"}, {"tasks", {"b"}}}}},
+                      {"rows", {{{"id", "strong"}}, {{"id", "weak"}}}}, {"cells", json::array()}};
+  std::ofstream(dir / "experiment.json") << description.dump();
+  std::ofstream episodes(dir / "episodes.jsonl");
+  for (const std::string variant : {"strong", "weak"}) {
+    for (const std::string task : {"a", "b"}) {
+      for (int index = 0; index < 24; ++index) {
+        episodes << json{{"variant", variant}, {"training_seed", 0}, {"task", task}, {"shift", "none"}, {"seed", 0},
+                         {"index", index}, {"success", (variant == "strong") == (task == "a")}}.dump()
+                 << "\n";
+      }
+    }
+  }
+  episodes.close();
+  const std::string md =
+      write_results_summary(root_, "x", [](const fs::path&) { return "current"; }).markdown;
+  EXPECT_NE(md.find("| strong wins on one | strong: 100.0 [100.0, 100.0] | weak: 0.0 [0.0, 0.0] |"), std::string::npos)
+      << md;
+  EXPECT_NE(md.find("(24/0) | agrees |"), std::string::npos) << md;
+  EXPECT_NE(md.find("(0/24) | contradicts |"), std::string::npos) << md;
+  EXPECT_NE(md.find("(24/24) | not resolved (p >= 0.05) |"), std::string::npos) << md;
+}
+
 TEST_F(ResultsSummaryTest, AFolderWithoutExperimentsIsAnErrorNamingIt) {
   try {
     write_results_summary(root_, "x", [](const fs::path&) { return "current"; });
