@@ -57,9 +57,7 @@ pid_t start(const Job& job) {
 
 }  // namespace
 
-std::vector<JobResult> run_jobs(const std::vector<Job>& jobs, int parallel,
-                                const std::function<void(const std::vector<JobResult>&,
-                                                         const std::vector<std::string>&)>& status) {
+std::vector<JobResult> run_jobs(const std::vector<Job>& jobs, int parallel, const JobStatus& status) {
   std::deque<const Job*> waiting;
   for (const auto& job : jobs) waiting.push_back(&job);
   struct Running {

@@ -27,13 +27,14 @@ struct JobResult {
 // "exit 3", "killed by SIGSEGV", "exceeded its time limit of 60 s and was killed".
 std::string describe_failure(const JobResult& result, const Job& job);
 
+using JobStatus =
+    std::function<void(const std::vector<JobResult>& finished, const std::vector<std::string>& running)>;
+
 // Runs every job with at most `parallel` at once. Children die with the pool's
 // process, even by SIGKILL (PR_SET_PDEATHSIG), so no job outlives the run that
 // started it. `status` is called whenever a job starts or ends and every few seconds,
 // with the finished results and running names.
-std::vector<JobResult> run_jobs(const std::vector<Job>& jobs, int parallel,
-                                const std::function<void(const std::vector<JobResult>& finished,
-                                                         const std::vector<std::string>& running)>& status);
+std::vector<JobResult> run_jobs(const std::vector<Job>& jobs, int parallel, const JobStatus& status);
 
 // Where a running job is, from the last line of its log when that line is a progress
 // report ("policy 1400/3000 cls 3.9 ... | 72 samples/s, eta 1463 s"): "policy

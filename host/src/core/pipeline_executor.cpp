@@ -210,6 +210,36 @@ std::vector<std::string> ChildInvocation::analyze_argv(const PipelinePlan& plan,
   return argv;
 }
 
+namespace {
+
+// One line per change (rewritten in place on a terminal): how many are done, what
+// runs with its own progress, and when the rest should be done.
+JobStatus progress_printer(const std::string& noun, std::size_t total, std::size_t finished_before,
+                           const std::vector<Job>& jobs, int parallel, bool tty) {
+  return [=, &jobs](const std::vector<JobResult>& done, const std::vector<std::string>& running) {
+    double busy = 0;
+    for (const auto& r : done) busy += r.seconds;
+    const std::size_t remaining = jobs.size() - done.size();
+    std::string line = noun + " " + std::to_string(finished_before + done.size()) + "/" + std::to_string(total) + " done";
+    if (!running.empty()) {
+      line += ", running:";
+      for (const auto& name : running) {
+        line += " " + name;
+        const auto job = std::find_if(jobs.begin(), jobs.end(), [&](const Job& j) { return j.name == name; });
+        const std::string progress = job == jobs.end() ? "" : progress_of(job->log);
+        if (!progress.empty()) line += " (" + progress + ")";
+      }
+    }
+    if (!done.empty() && remaining > 0) {
+      line += ", eta " + format_minutes(busy / static_cast<double>(done.size()) * static_cast<double>(remaining) /
+                                        std::max(parallel, 1));
+    }
+    std::cerr << (tty ? "\r" : "") << line << (tty ? "\033[K" : "\n") << std::flush;
+  };
+}
+
+}  // namespace
+
 ExecutionResult LocalExecutor::collect_demos(const PipelinePlan& plan, const std::vector<const DemoSet*>& demos) {
   // This process holds each set's lock while its child collects, so a second run
   // waits instead of collecting it again.
@@ -227,7 +257,11 @@ ExecutionResult LocalExecutor::collect_demos(const PipelinePlan& plan, const std
   if (jobs.empty()) return result;
   fs::create_directories(plan.cache / "demos");
   std::cerr << "collecting " << jobs.size() << " demo set(s) of " << plan.experiment.demos_per_task << " demos\n";
-  for (const auto& done : run_jobs(jobs, jobs_, {})) {
+  const bool tty = isatty(STDERR_FILENO);
+  const std::vector<JobResult> results =
+      run_jobs(jobs, jobs_, progress_printer("demo sets", jobs.size(), 0, jobs, jobs_, tty));
+  if (tty) std::cerr << "\n";
+  for (const auto& done : results) {
     if (done.ok()) continue;
     for (const auto& job : jobs) {
       if (job.name == done.name) result.failed.push_back({done.name, describe_failure(done, job), job.log});
@@ -241,30 +275,9 @@ ExecutionResult LocalExecutor::run_cells(const PipelinePlan& plan, const std::ve
   for (const CellPlan* cell : cells) {
     jobs.push_back({cell->name(), invocation_.cell_argv(plan, *cell), cell->log, plan.experiment.limits.cell_seconds});
   }
-  const std::size_t finished_before = plan.cells.size() - cells.size();
   const bool tty = isatty(STDERR_FILENO);
   const std::vector<JobResult> results =
-      run_jobs(jobs, jobs_, [&](const std::vector<JobResult>& done, const std::vector<std::string>& running) {
-        double busy = 0;
-        for (const auto& r : done) busy += r.seconds;
-        const std::size_t remaining = jobs.size() - done.size();
-        std::string line = "cells " + std::to_string(finished_before + done.size()) + "/" +
-                           std::to_string(plan.cells.size()) + " done";
-        if (!running.empty()) {
-          line += ", running:";
-          for (const auto& name : running) {
-            line += " " + name;
-            const auto job = std::find_if(jobs.begin(), jobs.end(), [&](const Job& j) { return j.name == name; });
-            const std::string progress = job == jobs.end() ? "" : progress_of(job->log);
-            if (!progress.empty()) line += " (" + progress + ")";
-          }
-        }
-        if (!done.empty() && remaining > 0) {
-          line += ", eta " + format_minutes(busy / static_cast<double>(done.size()) * static_cast<double>(remaining) /
-                                     std::max(jobs_, 1));
-        }
-        std::cerr << (tty ? "\r" : "") << line << (tty ? "\033[K" : "\n") << std::flush;
-      });
+      run_jobs(jobs, jobs_, progress_printer("cells", plan.cells.size(), plan.cells.size() - cells.size(), jobs, jobs_, tty));
   if (tty) std::cerr << "\n";
   ExecutionResult result;
   for (const auto& done : results) {
