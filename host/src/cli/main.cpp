@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "cli/command.hpp"
+#include "core/demo_file.hpp"
 #include "core/config_loader.hpp"
 
 namespace gambench::cli {
@@ -76,6 +77,9 @@ int main(int argc, char** argv) {
     return run();
   } catch (const gambench::host::ConfigErrors& e) {
     std::cerr << e.what() << "\n";
+    return kExitUsage;
+  } catch (const gambench::host::DemoFileError& e) {
+    std::cerr << "gambench: " << e.what() << "\n";  // bad input, as a bad option or file is
     return kExitUsage;
   } catch (const std::exception& e) {
     std::cerr << "gambench: " << e.what() << "\n";

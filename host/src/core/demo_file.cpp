@@ -4,10 +4,17 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iostream>
 #include <optional>
 #include <set>
 #include <sstream>
+#include <sys/wait.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <csignal>
+#include <cstring>
+#include <functional>
 
 #include <gambench/atomic_write.hpp>
 
@@ -79,8 +86,16 @@ Image frame_at(const Frames& frames, std::size_t i, bool upside_down) {
 struct Reader {
   std::filesystem::path path;
   H5::H5File file;
+  // Told each dataset or attribute before it is read (the child that reads a file
+  // first passes it on, so a crash inside libhdf5 can be named).
+  std::function<void(const std::string&)> on_read;
+  mutable std::string reading;
 
   [[noreturn]] void fail(const std::string& what) const { throw DemoFileError(path.string() + ": " + what); }
+  void note(const std::string& item) const {
+    reading = item;
+    if (on_read) on_read(item);
+  }
 
   bool exists(const std::string& name) const {
     // nameExists fails on a missing intermediate group; walk the path.
@@ -98,6 +113,7 @@ struct Reader {
   // A dataset as doubles, with its dimensions; a missing one is named.
   Matrix read(const std::string& name, std::vector<hsize_t>& dims) const {
     if (!exists(name)) fail("missing dataset " + name);
+    note("dataset " + name);
     H5::DataSet set = file.openDataSet(name);
     H5::DataSpace space = set.getSpace();
     dims.assign(static_cast<std::size_t>(space.getSimpleExtentNdims()), 0);
@@ -141,6 +157,7 @@ struct Reader {
 
   std::optional<std::string> string_attribute(const H5::H5Object& object, const std::string& name) const {
     if (!object.attrExists(name)) return std::nullopt;
+    note("attribute '" + name + "' of " + object.getObjName());
     H5::Attribute attribute = object.openAttribute(name);
     std::string value;
     attribute.read(attribute.getStrType(), value);
@@ -149,6 +166,7 @@ struct Reader {
 
   // A 1-D dataset of strings, fixed-length (numpy's "S") or variable-length.
   std::vector<std::string> string_list(const std::string& name) const {
+    note("dataset " + name);
     H5::DataSet set = file.openDataSet(name);
     H5::DataSpace space = set.getSpace();
     if (set.getTypeClass() != H5T_STRING || space.getSimpleExtentNdims() != 1) {
@@ -177,6 +195,7 @@ struct Reader {
 
   std::optional<double> number_attribute(const H5::H5Object& object, const std::string& name) const {
     if (!object.attrExists(name)) return std::nullopt;
+    note("attribute '" + name + "' of " + object.getObjName());
     double value = 0;
     object.openAttribute(name).read(H5::PredType::NATIVE_DOUBLE, &value);
     return value;
@@ -287,10 +306,12 @@ void write_demo_file(const std::filesystem::path& path, const DemoFileInfo& info
   rename_into_place(temporary, path);
 }
 
-Dataset read_demo_file(const std::filesystem::path& path) {
+namespace {
+
+Dataset read_demo_file_here(const std::filesystem::path& path, const std::function<void(const std::string&)>& on_read) {
   H5::Exception::dontPrint();
   if (!std::filesystem::is_regular_file(path)) throw DemoFileError(path.string() + ": no such file");
-  Reader reader{path, {}};
+  Reader reader{path, {}, on_read, {}};
   try {
     if (!H5::H5File::isHdf5(path.string())) throw DemoFileError(path.string() + ": not an HDF5 file");
     reader.file.openFile(path.string(), H5F_ACC_RDONLY);
@@ -436,8 +457,70 @@ Dataset read_demo_file(const std::filesystem::path& path) {
     }
     return dataset;
   } catch (const H5::Exception& e) {
-    reader.fail("HDF5 error while reading (truncated?): " + e.getDetailMsg());
+    reader.fail("HDF5 error while reading " + reader.reading + " (truncated?): " + e.getDetailMsg());
+  } catch (const nlohmann::json::exception& e) {
+    reader.fail(reader.reading + " is not valid JSON (" + e.what() + ")");
   }
+}
+
+void write_all(int fd, const std::string& text) {
+  for (std::size_t done = 0; done < text.size();) {
+    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return;
+    done += static_cast<std::size_t>(n);
+  }
+}
+
+// Reads the file once in a forked child, which names on a pipe what it reads: a
+// corrupt global heap (a variable-length string) crashes libhdf5 instead of failing,
+// and a file from outside must fail as a named error, not kill the command. Returns
+// without a word when the child could not be started (the read then runs here).
+void read_in_child_first(const std::filesystem::path& path) {
+  int fds[2];
+  if (::pipe(fds) != 0) return;
+  std::cout.flush();
+  std::cerr.flush();
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    return;
+  }
+  if (pid == 0) {
+    ::close(fds[0]);
+    try {
+      read_demo_file_here(path, [&](const std::string& item) { write_all(fds[1], item + "\n"); });
+    } catch (...) {
+      // The read in the parent reports the same error.
+    }
+    ::_exit(0);
+  }
+  ::close(fds[1]);
+  std::string said;
+  char buffer[4096];
+  for (;;) {
+    const ssize_t n = ::read(fds[0], buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    said.append(buffer, static_cast<std::size_t>(n));
+  }
+  ::close(fds[0]);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (!WIFSIGNALED(status)) return;
+  if (!said.empty() && said.back() == '\n') said.pop_back();
+  const std::string last = said.substr(said.find_last_of('\n') == std::string::npos ? 0 : said.find_last_of('\n') + 1);
+  throw DemoFileError(path.string() + ": corrupt: libhdf5 crashed (" + ::strsignal(WTERMSIG(status)) + ") reading " +
+                      (last.empty() ? "the file's header" : last));
+}
+
+}  // namespace
+
+Dataset read_demo_file(const std::filesystem::path& path) {
+  read_in_child_first(path);
+  return read_demo_file_here(path, {});
 }
 
 }  // namespace gambench::host
