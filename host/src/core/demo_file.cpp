@@ -472,54 +472,103 @@ void write_all(int fd, const std::string& text) {
   }
 }
 
-// Reads the file once in a forked child, which names on a pipe what it reads: a
-// corrupt global heap (a variable-length string) crashes libhdf5 instead of failing,
-// and a file from outside must fail as a named error, not kill the command. Returns
-// without a word when the child could not be started (the read then runs here).
-void read_in_child_first(const std::filesystem::path& path) {
+// What a child that reads a file says on its pipe: "r <item>" lines as it reads, then
+// "e <message>" if the read failed.
+struct ChildReport {
+  std::string last_item, error;
+};
+
+ChildReport parse_report(const std::string& said) {
+  ChildReport report;
+  std::size_t at = 0;
+  while (at < said.size()) {
+    if (said.compare(at, 2, "e ") == 0) {
+      report.error = said.substr(at + 2);
+      break;
+    }
+    const std::size_t end = said.find('\n', at);
+    if (said.compare(at, 2, "r ") == 0) report.last_item = said.substr(at + 2, end == std::string::npos ? end : end - at - 2);
+    if (end == std::string::npos) break;
+    at = end + 1;
+  }
+  return report;
+}
+
+std::string read_to_end(int fd) {
+  std::string said;
+  char buffer[4096];
+  for (;;) {
+    const ssize_t n = ::read(fd, buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    said.append(buffer, static_cast<std::size_t>(n));
+  }
+  return said;
+}
+
+// A forked child reads the file and writes what it read as a file of our own writer,
+// which this process then reads: a corrupt global heap (a variable-length string)
+// makes libhdf5 crash or corrupt memory instead of failing, and a file from outside
+// must fail as a named error, not kill the command. The child names on a pipe what it
+// reads, so a crash is located. Empty when the child could not be started.
+std::optional<Dataset> read_through_child(const std::filesystem::path& path) {
+  static int reads = 0;
+  const std::filesystem::path copy = std::filesystem::temp_directory_path() /
+                                     ("gambench-demo-read-" + std::to_string(::getpid()) + "-" + std::to_string(++reads) + ".hdf5");
   int fds[2];
-  if (::pipe(fds) != 0) return;
+  if (::pipe(fds) != 0) return std::nullopt;
   std::cout.flush();
   std::cerr.flush();
   const pid_t pid = ::fork();
   if (pid < 0) {
     ::close(fds[0]);
     ::close(fds[1]);
-    return;
+    return std::nullopt;
   }
   if (pid == 0) {
     ::close(fds[0]);
+    int code = 0;
     try {
-      read_demo_file_here(path, [&](const std::string& item) { write_all(fds[1], item + "\n"); });
-    } catch (...) {
-      // The read in the parent reports the same error.
+      const Dataset dataset = read_demo_file_here(path, [&](const std::string& item) { write_all(fds[1], "r " + item + "\n"); });
+      const Demo* first = dataset.demos.empty() ? nullptr : &dataset.demos.front();
+      write_demo_file(copy, {first ? first->task : "", first ? first->instruction : "", {}, {}}, dataset);
+    } catch (const std::exception& e) {
+      write_all(fds[1], std::string("e ") + e.what());
+      code = 3;
     }
-    ::_exit(0);
+    ::_exit(code);
   }
   ::close(fds[1]);
-  std::string said;
-  char buffer[4096];
-  for (;;) {
-    const ssize_t n = ::read(fds[0], buffer, sizeof buffer);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) break;
-    said.append(buffer, static_cast<std::size_t>(n));
-  }
+  const ChildReport report = parse_report(read_to_end(fds[0]));
   ::close(fds[0]);
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
-  if (!WIFSIGNALED(status)) return;
-  if (!said.empty() && said.back() == '\n') said.pop_back();
-  const std::string last = said.substr(said.find_last_of('\n') == std::string::npos ? 0 : said.find_last_of('\n') + 1);
-  throw DemoFileError(path.string() + ": corrupt: libhdf5 crashed (" + ::strsignal(WTERMSIG(status)) + ") reading " +
-                      (last.empty() ? "the file's header" : last));
+  struct RemoveCopy {
+    const std::filesystem::path& file;
+    ~RemoveCopy() {
+      std::error_code ec;
+      std::filesystem::remove(file, ec);
+    }
+  } remove_copy{copy};
+  if (WIFSIGNALED(status)) {
+    throw DemoFileError(path.string() + ": corrupt: libhdf5 crashed (" + ::strsignal(WTERMSIG(status)) + ") reading " +
+                        (report.last_item.empty() ? "the file's header" : report.last_item));
+  }
+  if (!report.error.empty()) throw DemoFileError(report.error);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    throw DemoFileError(path.string() + ": the child reading it ended with status " + std::to_string(status));
+  }
+  Dataset dataset = read_demo_file_here(copy, {});
+  // The copy's demos are renumbered and its strings are ours; what a caller sees of
+  // each demo is the same as a direct read.
+  return dataset;
 }
 
 }  // namespace
 
 Dataset read_demo_file(const std::filesystem::path& path) {
-  read_in_child_first(path);
+  if (auto dataset = read_through_child(path)) return std::move(*dataset);
   return read_demo_file_here(path, {});
 }
 

@@ -33,8 +33,9 @@ struct DemoFileInfo {
 void write_demo_file(const std::filesystem::path& path, const DemoFileInfo& info, const Dataset& dataset);
 
 // Throws DemoFileError naming the file and the missing or malformed dataset. A forked
-// child reads the file first: where libhdf5 crashes on a corrupt file, the error
-// names the dataset or attribute it was reading, and this process lives on.
+// child reads the file and hands this process a clean copy: where libhdf5 crashes on a
+// corrupt file, the error names the dataset or attribute it was reading, and this
+// process lives on.
 Dataset read_demo_file(const std::filesystem::path& path);
 
 std::string to_json(const EpisodeSpec& spec);

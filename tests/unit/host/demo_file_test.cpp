@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <gtest/gtest.h>
 
 namespace gambench::host {
@@ -150,6 +151,41 @@ TEST_F(DemoFile, TruncatedFileIsRefusedNamingIt) {
   EXPECT_FALSE(error.empty());
 }
 
+// Bits flipped in the file's global heap (its variable-length strings), 40 ways: this
+// crashed libhdf5 (H5HG_read) in about one file in four. Each file now reads, or fails
+// with an error naming it; none kills the process, and a crash names what it read.
+TEST_F(DemoFile, FlippedBitsInTheGlobalHeapNeverKillTheReader) {
+  write_demo_file(dir_ / "d.hdf5", {"stack_block", "stack the green block", {}, {}}, synthetic(false));
+  std::string bytes;
+  {
+    std::ifstream in(dir_ / "d.hdf5", std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const std::size_t heap = bytes.find("GCOL");
+  ASSERT_NE(heap, std::string::npos) << "the file has no global heap";
+  int crashes = 0;
+  for (unsigned seed = 0; seed < 40; ++seed) {
+    std::string corrupt = bytes;
+    std::uint32_t state = 2654435761u * (seed + 1);
+    for (int flip = 0; flip < 8; ++flip) {
+      state = state * 1664525u + 1013904223u;
+      const std::size_t at = heap + (state >> 8) % 600;
+      if (at < corrupt.size()) corrupt[at] = static_cast<char>(corrupt[at] ^ (1 << (state % 8)));
+    }
+    const fs::path file = dir_ / ("flipped" + std::to_string(seed) + ".hdf5");
+    std::ofstream(file, std::ios::binary) << corrupt;
+    const std::string error = error_reading(file);
+    if (error.empty()) continue;  // the flips hit nothing that is read
+    EXPECT_EQ(error.rfind(file.string() + ": ", 0), 0u) << error;
+    if (error.find("libhdf5 crashed") != std::string::npos) {
+      ++crashes;
+      EXPECT_NE(error.find(" reading "), std::string::npos) << error;
+    }
+  }
+  RecordProperty("crashes_caught", crashes);
+  EXPECT_GT(crashes, 0) << "no flip crashed libhdf5 any more: the test no longer reaches the crash path";
+}
+
 TEST_F(DemoFile, TextFileIsNotAnHdf5File) {
   std::ofstream(dir_ / "notes.hdf5") << "hello";
   EXPECT_EQ(error_reading(dir_ / "notes.hdf5"), (dir_ / "notes.hdf5").string() + ": not an HDF5 file");
@@ -205,8 +241,9 @@ TEST_F(DemoFile, LiberoDeltaFileBecomesAbsoluteWaypointsWithBothCamerasUpright) 
   EXPECT_EQ(demo.instruction, "open the drawer");
   EXPECT_DOUBLE_EQ(demo.control_hz, 20.0);
   ASSERT_EQ(demo.actions.size(), 3u);
-  EXPECT_DOUBLE_EQ(demo.actions[0].position[0], 0.51);  // the next observed pose
-  EXPECT_DOUBLE_EQ(demo.actions[2].position[0], 0.52);  // the last step holds
+  // Values come through our own file's float32 datasets (what every policy trains on).
+  EXPECT_FLOAT_EQ(demo.actions[0].position[0], 0.51f);  // the next observed pose
+  EXPECT_FLOAT_EQ(demo.actions[2].position[0], 0.52f);  // the last step holds
   EXPECT_DOUBLE_EQ(demo.actions[0].gripper, 1.0);       // robosuite -1 (open) is our +1
   EXPECT_DOUBLE_EQ(demo.actions[1].gripper, -1.0);
   EXPECT_EQ(demo.observations[0].rgb.rgb[0], 0);    // flipped upright: top row first
