@@ -10,6 +10,7 @@
 
 #include "core/config_loader.hpp"
 #include "core/rollout.hpp"
+#include "../tests/plugins/silent_progress.hpp"
 
 namespace {
 
@@ -46,10 +47,6 @@ Fixture& fixture() {
 
 constexpr int kImageSize = 96;
 
-struct Silent final : Progress {
-  void report(const ProgressUpdate&) override {}
-  bool stop_requested() const override { return false; }
-};
 
 // `overrides` come last, so they may also change the thread count.
 std::shared_ptr<Policy> trained(const std::string& policy, const std::string& observation, double* seconds,
@@ -62,7 +59,7 @@ std::shared_ptr<Policy> trained(const std::string& policy, const std::string& ob
   settings.insert(settings.end(), overrides.begin(), overrides.end());
   const Config config = host::build_config(record->schema, {}, settings, "bench", policy);
   auto p = std::move(f.registry.create_policy(policy)).value();
-  Silent progress;
+  test::SilentProgress progress;
   const TrainSummary summary = p->train(f.data(image_size), config, progress);
   for (const auto& m : summary.metrics) {
     if (m.name == "train_seconds" && seconds != nullptr) *seconds = m.value;

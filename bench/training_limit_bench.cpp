@@ -15,6 +15,7 @@
 
 #include "core/config_loader.hpp"
 #include "core/rollout.hpp"
+#include "../tests/plugins/silent_progress.hpp"
 
 namespace {
 
@@ -73,10 +74,6 @@ struct Fixture {
   }
 };
 
-struct Silent final : Progress {
-  void report(const ProgressUpdate&) override {}
-  bool stop_requested() const override { return false; }
-};
 
 double metric(const TrainSummary& summary, const std::string& name) {
   for (const auto& m : summary.metrics) {
@@ -107,7 +104,7 @@ double training_flops(Fixture& fixture, const std::string& policy, std::int64_t 
   using namespace torch::autograd::profiler;
   const Config config = training_config(*fixture.registry.find(PluginKind::policy, policy), policy, steps);
   auto trained = std::move(fixture.registry.create_policy(policy)).value();
-  Silent progress;
+  test::SilentProgress progress;
   enableProfilerLegacy(ProfilerConfig(ProfilerState::CPU, /*report_input_shapes=*/true, false, false,
                                       /*with_flops=*/true));
   trained->train(fixture.data, config, progress);
@@ -125,7 +122,7 @@ void BM_TrainingStep(benchmark::State& state, const std::string& policy) {
       static_cast<double>(kTrainSteps - kTrainSteps / 2);
   for (auto _ : state) {
     auto trained = std::move(fixture.registry.create_policy(policy)).value();
-    Silent progress;
+    test::SilentProgress progress;
     const TrainSummary summary = trained->train(fixture.data, config, progress);
     const double stage_two = metric(summary, "train_seconds");
     state.SetIterationTime(stage_two);

@@ -14,7 +14,9 @@ add_dependencies(host_integration_tests gambench fixture_policy fixture_task tab
   broken_missing_manifest broken_wrong_abi_version broken_wrong_struct_size broken_fingerprint_mismatch
   broken_throwing_create broken_duplicate_a broken_duplicate_b broken_unresolved_symbol)
 gambench_set_warnings(host_integration_tests)
-gtest_discover_tests(host_integration_tests PROPERTIES LABELS integration)
+# Discovery runs each test binary at build time; a torch-linked one on a loaded 2-core
+# machine took longer than the default 5 s to list its tests and failed the build.
+gtest_discover_tests(host_integration_tests DISCOVERY_TIMEOUT 120 PROPERTIES LABELS integration)
 
 # The SDK installed to a scratch prefix, the example plugin built against it with
 # find_package(gambench), and loaded by the installed host.
@@ -60,20 +62,20 @@ endif()
 add_executable(sim_integration_tests tasks/sim/arm_control_test.cpp tasks/sim/renderer_test.cpp tasks/sim/world_test.cpp)
 target_link_libraries(sim_integration_tests PRIVATE gambench_sim GTest::gtest_main)
 gambench_set_warnings(sim_integration_tests)
-gtest_discover_tests(sim_integration_tests PROPERTIES LABELS integration)
+gtest_discover_tests(sim_integration_tests DISCOVERY_TIMEOUT 120 PROPERTIES LABELS integration)
 
 add_executable(tabletop_integration_tests tasks/tabletop/goal_rules_test.cpp tasks/tabletop/task_file_test.cpp
                tasks/tabletop/drawer_test.cpp)
 target_link_libraries(tabletop_integration_tests PRIVATE gambench_tabletop GTest::gtest_main)
 gambench_set_warnings(tabletop_integration_tests)
-gtest_discover_tests(tabletop_integration_tests PROPERTIES LABELS integration)
+gtest_discover_tests(tabletop_integration_tests DISCOVERY_TIMEOUT 120 PROPERTIES LABELS integration)
 
 # One test per shipped task file, found at discovery time.
 add_executable(every_task_tests tasks/tabletop/every_task_test.cpp)
 target_link_libraries(every_task_tests PRIVATE gambench_tabletop GTest::gtest_main)
 target_compile_definitions(every_task_tests PRIVATE GAMBENCH_SOURCE_TASK_DIR="${PROJECT_SOURCE_DIR}/plugins/tasks")
 gambench_set_warnings(every_task_tests)
-gtest_discover_tests(every_task_tests PROPERTIES LABELS integration)
+gtest_discover_tests(every_task_tests DISCOVERY_TIMEOUT 120 PROPERTIES LABELS integration)
 
 # A task written as a file only, through check, expert, collect, train and eval.
 add_test(NAME task_file_runs_through_the_cli
@@ -85,7 +87,7 @@ target_link_libraries(task_plugin_tests PRIVATE gambench_host GTest::gtest_main)
 target_compile_definitions(task_plugin_tests PRIVATE "GAMBENCH_BUILD_PLUGIN_DIR=\"${GAMBENCH_PLUGIN_OUTPUT_DIR}\"")
 add_dependencies(task_plugin_tests tabletop)
 gambench_set_warnings(task_plugin_tests)
-gtest_discover_tests(task_plugin_tests PROPERTIES LABELS integration)
+gtest_discover_tests(task_plugin_tests DISCOVERY_TIMEOUT 120 PROPERTIES LABELS integration)
 
 if(TARGET regression)
   add_executable(policy_plugin_tests policies/regression_policy_test.cpp policies/gam_policy_test.cpp)
@@ -95,5 +97,5 @@ if(TARGET regression)
   target_link_libraries(policy_plugin_tests PRIVATE nlohmann_json::nlohmann_json)
   add_dependencies(policy_plugin_tests regression gam gam_no_saf gam_no_alp gam_plain tabletop)
   gambench_set_warnings(policy_plugin_tests)
-  gtest_discover_tests(policy_plugin_tests PROPERTIES LABELS integration)
+  gtest_discover_tests(policy_plugin_tests DISCOVERY_TIMEOUT 120 PROPERTIES LABELS integration)
 endif()

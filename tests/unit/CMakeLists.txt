@@ -18,7 +18,9 @@ add_executable(host_unit_tests
   host/content_hash_test.cpp)
 target_link_libraries(host_unit_tests PRIVATE gambench_host GTest::gtest_main)
 gambench_set_warnings(host_unit_tests)
-gtest_discover_tests(host_unit_tests PROPERTIES LABELS unit)
+# Discovery runs each test binary at build time; a torch-linked one on a loaded 2-core
+# machine took longer than the default 5 s to list its tests and failed the build.
+gtest_discover_tests(host_unit_tests DISCOVERY_TIMEOUT 120 PROPERTIES LABELS unit)
 
 add_executable(policy_core_unit_tests
   policies/core/rotation_test.cpp
@@ -37,7 +39,7 @@ add_executable(policy_core_unit_tests
 target_link_libraries(policy_core_unit_tests PRIVATE gambench_policy_core GTest::gtest_main)
 gambench_reuse_torch_pch(policy_core_unit_tests)
 gambench_set_warnings(policy_core_unit_tests)
-gtest_discover_tests(policy_core_unit_tests PROPERTIES LABELS unit)
+gtest_discover_tests(policy_core_unit_tests DISCOVERY_TIMEOUT 120 PROPERTIES LABELS unit)
 
 add_executable(sim_unit_tests
   tasks/sim/urdf_loading_test.cpp
@@ -45,9 +47,9 @@ add_executable(sim_unit_tests
   tasks/sim/wrist_camera_test.cpp)
 target_link_libraries(sim_unit_tests PRIVATE gambench_sim GTest::gtest_main)
 gambench_set_warnings(sim_unit_tests)
-gtest_discover_tests(sim_unit_tests PROPERTIES LABELS unit)
+gtest_discover_tests(sim_unit_tests DISCOVERY_TIMEOUT 120 PROPERTIES LABELS unit)
 
 add_executable(tabletop_unit_tests tasks/tabletop/equivalent_yaw_test.cpp)
 target_link_libraries(tabletop_unit_tests PRIVATE gambench_tabletop GTest::gtest_main)
 gambench_set_warnings(tabletop_unit_tests)
-gtest_discover_tests(tabletop_unit_tests PROPERTIES LABELS unit)
+gtest_discover_tests(tabletop_unit_tests DISCOVERY_TIMEOUT 120 PROPERTIES LABELS unit)

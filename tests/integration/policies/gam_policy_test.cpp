@@ -11,6 +11,7 @@
 
 #include "core/config_loader.hpp"
 #include "core/rollout.hpp"
+#include "../../plugins/silent_progress.hpp"
 
 namespace gambench::host {
 namespace {
@@ -36,10 +37,6 @@ class GamPolicies : public ::testing::Test {
     }
     data_.key = "test";
   }
-  struct Silent final : Progress {
-    void report(const ProgressUpdate&) override {}
-    bool stop_requested() const override { return false; }
-  };
   static Config config(const std::string& policy, std::vector<std::string> overrides) {
     std::vector<ConfigDiagnostic> diagnostics;
     const PluginRecord* record = registry_.find(PluginKind::policy, policy);
@@ -54,7 +51,7 @@ class GamPolicies : public ::testing::Test {
     // The regression baseline has no tokenizer keys.
     std::vector<std::string> overrides = policy == "regression" ? kTinyRegression : kTiny;
     overrides.insert(overrides.end(), extra.begin(), extra.end());
-    Silent progress;
+    test::SilentProgress progress;
     const TrainSummary s = p->train(data_, config(policy, overrides), progress);
     if (summary != nullptr) *summary = s;
     return p;
@@ -93,7 +90,7 @@ class GamPolicies : public ::testing::Test {
   static void expect_refused(const std::string& policy, const std::vector<std::string>& settings,
                              const std::string& key, const std::string& message) {
     auto p = std::move(registry_.create_policy(policy)).value();
-    Silent progress;
+    test::SilentProgress progress;
     try {
       p->train(data_, config(policy, settings), progress);
       ADD_FAILURE() << policy << ": expected a ConfigError for " << message;
@@ -274,7 +271,7 @@ TEST_F(GamPolicies, DemonstrationsAtDifferentControlRatesAreRefused) {
   Dataset mixed = data_;
   mixed.demos[1].control_hz = 3 * mixed.demos[0].control_hz;
   auto policy = std::move(registry_.create_policy("gam_plain")).value();
-  Silent progress;
+  test::SilentProgress progress;
   try {
     policy->train(mixed, config("gam_plain", kTiny), progress);
     FAIL() << "expected a refusal";
@@ -357,7 +354,7 @@ TEST_F(GamPolicies, GripperFrameObservationsMakeEveryPolicyMoveAndTurnWithTheSce
 
 TEST_F(GamPolicies, GripperFrameObservationsNeedThePoseAnchor) {
   auto policy = std::move(registry_.create_policy("gam")).value();
-  Silent progress;
+  test::SilentProgress progress;
   std::vector<std::string> overrides = kTiny;
   overrides.insert(overrides.end(), {"frame.observations=gripper", "frame.anchor=position"});
   try {
@@ -375,7 +372,7 @@ TEST_F(GamPolicies, RgbPoliciesTrainOnFramesAndAskForThem) {
     std::vector<std::string> overrides{"observation=rgb"};
     if (std::string(name) == "regression") {
       auto p = std::move(registry_.create_policy(name)).value();
-      Silent progress;
+      test::SilentProgress progress;
       p->train(data_, config(name, {"observation=rgb", "train.steps=4", "model.width=32", "execute_steps=4"}), progress);
       EXPECT_EQ(p->observed_image_size(), 32);
       EXPECT_EQ(p->act(data_.demos[0].observations[1]).size(), 4u);
@@ -461,7 +458,7 @@ TEST_F(GamPolicies, WristCameraPoliciesTrainOnBothFramesAndAskForTheWristOne) {
     std::vector<std::string> overrides = name == "regression" ? kTinyRegression : kTiny;
     overrides.insert(overrides.end(), {"observation=rgb", "encoder.wrist_camera=true"});
     auto policy = std::move(registry_.create_policy(name)).value();
-    Silent progress;
+    test::SilentProgress progress;
     policy->train(with_wrist, config(name, overrides), progress);
     EXPECT_TRUE(policy->observes_wrist_camera()) << name;
     policy->reset({"stack_block", "", 0, with_wrist.demos[0].control_hz, 60});
@@ -514,7 +511,7 @@ TEST_F(GamPolicies, HeldOutDemosAreMeasuredOpenLoopAndLeaveTrainingAsItWas) {
   const Dataset with_held_out = with_a_held_out_demo();
   for (const std::string name : {"gam", "regression"}) {
     const std::vector<std::string> overrides = name == "regression" ? kTinyRegression : kTiny;
-    Silent progress;
+    test::SilentProgress progress;
     auto plain = std::move(registry_.create_policy(name)).value();
     const TrainSummary without = plain->train(data_, config(name, overrides), progress);
     for (const auto& m : without.metrics) EXPECT_EQ(m.name.rfind("heldout_", 0), std::string::npos) << name << " " << m.name;
@@ -541,7 +538,7 @@ TEST_F(GamPolicies, TheObjectProbeTrainsFromFramesReportsItsHeldOutErrorAndItsCh
     std::vector<std::string> overrides = name == "regression" ? kTinyRegression : kTiny;
     overrides.insert(overrides.end(), {"observation=rgb", "encoder.image_pooling=keypoints", "encoder.keypoints=8"});
     if (name == "gam") overrides.push_back("inference.noise_scale=0");
-    Silent progress;
+    test::SilentProgress progress;
     auto plain = std::move(registry_.create_policy(name)).value();
     const TrainSummary without = plain->train(with_held_out, config(name, overrides), progress);
     for (const auto& m : without.metrics) EXPECT_EQ(m.name.find("object"), std::string::npos) << name << " " << m.name;
@@ -564,7 +561,7 @@ TEST_F(GamPolicies, TheObjectProbeTrainsFromFramesReportsItsHeldOutErrorAndItsCh
 TEST_F(GamPolicies, ADatasetWhoseDemosAreAllHeldOutIsRefused) {
   Dataset all_held_out = data_;
   for (auto& demo : all_held_out.demos) demo.held_out = true;
-  Silent progress;
+  test::SilentProgress progress;
   auto policy = std::move(registry_.create_policy("regression")).value();
   try {
     policy->train(all_held_out, config("regression", kTinyRegression), progress);

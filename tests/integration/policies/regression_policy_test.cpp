@@ -6,6 +6,7 @@
 
 #include "core/config_loader.hpp"
 #include "core/rollout.hpp"
+#include "../../plugins/silent_progress.hpp"
 
 namespace gambench::host {
 namespace {
@@ -24,10 +25,6 @@ class RegressionPolicy : public ::testing::Test {
     }
     data_.key = "test";
   }
-  struct Silent final : Progress {
-    void report(const ProgressUpdate&) override {}
-    bool stop_requested() const override { return false; }
-  };
   Config config(const std::vector<std::string>& overrides) {
     std::vector<ConfigDiagnostic> diagnostics;
     const PluginRecord* record = registry_.find(PluginKind::policy, "regression");
@@ -38,7 +35,7 @@ class RegressionPolicy : public ::testing::Test {
   }
   std::shared_ptr<Policy> trained(const std::vector<std::string>& overrides, double* mse = nullptr) {
     auto policy = std::move(registry_.create_policy("regression")).value();
-    Silent progress;
+    test::SilentProgress progress;
     const TrainSummary summary = policy->train(data_, config(overrides), progress);
     if (mse != nullptr) *mse = summary.metrics.at(0).value;
     return policy;
@@ -140,7 +137,7 @@ TEST_F(RegressionPolicy, TopDownYawNearPiIsNotAveragedIntoATilt) {
     }
   }
   auto policy = std::move(registry_.create_policy("regression")).value();
-  Silent progress;
+  test::SilentProgress progress;
   policy->train(flipping, config({"train.steps=150", "train.warmup=10"}), progress);
   for (const Action& action : policy->act(flipping.demos[0].observations[5])) {
     const double angle = std::hypot(action.rotation[0], action.rotation[1], action.rotation[2]);
@@ -167,7 +164,7 @@ TEST_F(RegressionPolicy, CheckpointOfAnotherVariantIsRefusedNamingBoth) {
 
 TEST_F(RegressionPolicy, RgbModeWithoutFramesInTheDemosIsAConfigError) {
   auto policy = std::move(registry_.create_policy("regression")).value();
-  Silent progress;
+  test::SilentProgress progress;
   try {
     policy->train(data_, config({"observation=rgb"}), progress);
     FAIL() << "expected ConfigError";

@@ -14,14 +14,11 @@
 #include "policy_core/saf.hpp"
 #include "policy_core/samples.hpp"
 #include "policy_core/tokenizer.hpp"
+#include "../../../plugins/silent_progress.hpp"
 
 namespace gambench::policy_core {
 namespace {
 
-struct Silent final : Progress {
-  void report(const ProgressUpdate&) override {}
-  bool stop_requested() const override { return false; }
-};
 
 // Eight smooth, distinct chunks of 10 continuous waypoints.
 torch::Tensor fixed_shapes() {
@@ -44,7 +41,7 @@ TEST(Tokenizer, OverfitsASmallSetOfShapesBelowAStatedError) {
   RvqVae model(TokenizerOptions{.horizon = 10, .waypoint_dims = 10, .levels = 3, .codebook_size = 16,
                                 .latent_dim = 32, .hidden = 64, .beta = 0.25, .steps = 600, .batch_size = 8,
                                 .learning_rate = 2e-3, .restart_every = 50});
-  Silent progress;
+  test::SilentProgress progress;
   const auto shapes = fixed_shapes();
   const TokenizerMetrics before = evaluate_tokenizer(model, shapes);
   const TokenizerMetrics after = train_tokenizer(model, shapes, 0, progress);
