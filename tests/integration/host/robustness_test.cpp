@@ -215,7 +215,7 @@ TEST_F(Robustness, TrainRefusesNonFiniteDemonstrations) {
   host::write_demo_file(bad, info, data);
   const CommandRun r = run("train --policy fixture_policy --data " + bad.string() + " --out " +
                            (dir_ / "ck").string() + " --set horizon=4" + kPlugins);
-  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_EQ(r.exit_code, 2) << r.output;  // bad input, as a bad option is
   EXPECT_TRUE(contains(r.output, bad.string() + ": dataset /data/demo_1/actions row 3 column 2 is NaN")) << r.output;
   EXPECT_FALSE(fs::exists(dir_ / "ck"));
 }
