@@ -4,21 +4,18 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
-#include <iostream>
 #include <optional>
 #include <set>
 #include <sstream>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <cerrno>
-#include <csignal>
 #include <cstring>
 #include <functional>
 
 #include <gambench/atomic_write.hpp>
 
 #include "core/hdf5_write.hpp"
+#include "core/subprocess.hpp"
 
 namespace gambench::host {
 namespace {
@@ -463,15 +460,6 @@ Dataset read_demo_file_here(const std::filesystem::path& path, const std::functi
   }
 }
 
-void write_all(int fd, const std::string& text) {
-  for (std::size_t done = 0; done < text.size();) {
-    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return;
-    done += static_cast<std::size_t>(n);
-  }
-}
-
 // What a child that reads a file says on its pipe: "r <item>" lines as it reads, then
 // "e <message>" if the read failed.
 struct ChildReport {
@@ -494,56 +482,29 @@ ChildReport parse_report(const std::string& said) {
   return report;
 }
 
-std::string read_to_end(int fd) {
-  std::string said;
-  char buffer[4096];
-  for (;;) {
-    const ssize_t n = ::read(fd, buffer, sizeof buffer);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) break;
-    said.append(buffer, static_cast<std::size_t>(n));
-  }
-  return said;
-}
+void say(int fd, const std::string& text) { write_all(fd, text.data(), text.size()); }
 
 // A forked child reads the file and writes what it read as a file of our own writer,
 // which this process then reads: a corrupt global heap (a variable-length string)
 // makes libhdf5 crash or corrupt memory instead of failing, and a file from outside
-// must fail as a named error, not kill the command. The child names on a pipe what it
-// reads, so a crash is located. Empty when the child could not be started.
+// must fail as a named error, not kill the command. The child names on its pipe what
+// it reads, so a crash is located. Empty when no child could be made.
 std::optional<Dataset> read_through_child(const std::filesystem::path& path) {
   static int reads = 0;
   const std::filesystem::path copy = std::filesystem::temp_directory_path() /
                                      ("gambench-demo-read-" + std::to_string(::getpid()) + "-" + std::to_string(++reads) + ".hdf5");
-  int fds[2];
-  if (::pipe(fds) != 0) return std::nullopt;
-  std::cout.flush();
-  std::cerr.flush();
-  const pid_t pid = ::fork();
-  if (pid < 0) {
-    ::close(fds[0]);
-    ::close(fds[1]);
-    return std::nullopt;
-  }
-  if (pid == 0) {
-    ::close(fds[0]);
-    int code = 0;
+  const std::optional<ProcessOutput> child = run_in_child([&](int fd) {
     try {
-      const Dataset dataset = read_demo_file_here(path, [&](const std::string& item) { write_all(fds[1], "r " + item + "\n"); });
+      const Dataset dataset = read_demo_file_here(path, [fd](const std::string& item) { say(fd, "r " + item + "\n"); });
       const Demo* first = dataset.demos.empty() ? nullptr : &dataset.demos.front();
       write_demo_file(copy, {first ? first->task : "", first ? first->instruction : "", {}, {}}, dataset);
+      return 0;
     } catch (const std::exception& e) {
-      write_all(fds[1], std::string("e ") + e.what());
-      code = 3;
+      say(fd, std::string("e ") + e.what());
+      return 3;
     }
-    ::_exit(code);
-  }
-  ::close(fds[1]);
-  const ChildReport report = parse_report(read_to_end(fds[0]));
-  ::close(fds[0]);
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
+  });
+  if (!child) return std::nullopt;
   struct RemoveCopy {
     const std::filesystem::path& file;
     ~RemoveCopy() {
@@ -551,18 +512,18 @@ std::optional<Dataset> read_through_child(const std::filesystem::path& path) {
       std::filesystem::remove(file, ec);
     }
   } remove_copy{copy};
-  if (WIFSIGNALED(status)) {
-    throw DemoFileError(path.string() + ": corrupt: libhdf5 crashed (" + ::strsignal(WTERMSIG(status)) + ") reading " +
+  const ChildReport report = parse_report(child->out);
+  if (child->signal != 0) {
+    throw DemoFileError(path.string() + ": corrupt: libhdf5 crashed (" + ::strsignal(child->signal) + ") reading " +
                         (report.last_item.empty() ? "the file's header" : report.last_item));
   }
   if (!report.error.empty()) throw DemoFileError(report.error);
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    throw DemoFileError(path.string() + ": the child reading it ended with status " + std::to_string(status));
+  if (child->exit_code != 0) {
+    throw DemoFileError(path.string() + ": the child reading it ended with exit code " + std::to_string(child->exit_code));
   }
-  Dataset dataset = read_demo_file_here(copy, {});
-  // The copy's demos are renumbered and its strings are ours; what a caller sees of
-  // each demo is the same as a direct read.
-  return dataset;
+  // The copy holds the same demos, renumbered, with values through float32 as every
+  // file of ours stores them.
+  return read_demo_file_here(copy, {});
 }
 
 }  // namespace

@@ -9,6 +9,8 @@
 #include <sstream>
 #include <unistd.h>
 
+#include "core/subprocess.hpp"
+
 namespace gambench::host {
 namespace {
 
@@ -22,14 +24,6 @@ std::array<struct sigaction, kFatalSignals.size()> g_previous_actions{};
 // A stack of its own, so a stack overflow in a plugin still gets its report.
 alignas(16) char g_signal_stack[64 * 1024];
 
-void write_all(int fd, const char* text, std::size_t size) noexcept {
-  while (size > 0) {
-    const ssize_t written = ::write(fd, text, size);
-    if (written <= 0) return;
-    text += written;
-    size -= static_cast<std::size_t>(written);
-  }
-}
 void write_text(int fd, const char* text) noexcept { write_all(fd, text, std::strlen(text)); }
 void write_text(int fd, const std::string& text) noexcept { write_all(fd, text.data(), text.size()); }
 

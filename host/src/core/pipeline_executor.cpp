@@ -238,6 +238,23 @@ JobStatus progress_printer(const std::string& noun, std::size_t total, std::size
   };
 }
 
+// Runs the jobs with a progress line; the failed ones, each with how it ended.
+ExecutionResult run_with_progress(const std::vector<Job>& jobs, int parallel, const std::string& noun,
+                                  std::size_t total, std::size_t finished_before) {
+  const bool tty = isatty(STDERR_FILENO);
+  const std::vector<JobResult> results =
+      run_jobs(jobs, parallel, progress_printer(noun, total, finished_before, jobs, parallel, tty));
+  if (tty) std::cerr << "\n";
+  ExecutionResult result;
+  for (const auto& done : results) {
+    if (done.ok()) continue;
+    for (const auto& job : jobs) {
+      if (job.name == done.name) result.failed.push_back({done.name, describe_failure(done, job), job.log});
+    }
+  }
+  return result;
+}
+
 }  // namespace
 
 ExecutionResult LocalExecutor::collect_demos(const PipelinePlan& plan, const std::vector<const DemoSet*>& demos) {
@@ -253,21 +270,10 @@ ExecutionResult LocalExecutor::collect_demos(const PipelinePlan& plan, const std
     jobs.push_back({"collect " + set->task, invocation_.collect_argv(plan, *set),
                     plan.cache / "logs" / (set->task + "-" + set->key + ".log")});
   }
-  ExecutionResult result;
-  if (jobs.empty()) return result;
+  if (jobs.empty()) return {};
   fs::create_directories(plan.cache / "demos");
   std::cerr << "collecting " << jobs.size() << " demo set(s) of " << plan.experiment.demos_per_task << " demos\n";
-  const bool tty = isatty(STDERR_FILENO);
-  const std::vector<JobResult> results =
-      run_jobs(jobs, jobs_, progress_printer("demo sets", jobs.size(), 0, jobs, jobs_, tty));
-  if (tty) std::cerr << "\n";
-  for (const auto& done : results) {
-    if (done.ok()) continue;
-    for (const auto& job : jobs) {
-      if (job.name == done.name) result.failed.push_back({done.name, describe_failure(done, job), job.log});
-    }
-  }
-  return result;
+  return run_with_progress(jobs, jobs_, "demo sets", jobs.size(), 0);
 }
 
 ExecutionResult LocalExecutor::run_cells(const PipelinePlan& plan, const std::vector<const CellPlan*>& cells) {
@@ -275,18 +281,7 @@ ExecutionResult LocalExecutor::run_cells(const PipelinePlan& plan, const std::ve
   for (const CellPlan* cell : cells) {
     jobs.push_back({cell->name(), invocation_.cell_argv(plan, *cell), cell->log, plan.experiment.limits.cell_seconds});
   }
-  const bool tty = isatty(STDERR_FILENO);
-  const std::vector<JobResult> results =
-      run_jobs(jobs, jobs_, progress_printer("cells", plan.cells.size(), plan.cells.size() - cells.size(), jobs, jobs_, tty));
-  if (tty) std::cerr << "\n";
-  ExecutionResult result;
-  for (const auto& done : results) {
-    if (done.ok()) continue;
-    for (const auto& job : jobs) {
-      if (job.name == done.name) result.failed.push_back({done.name, describe_failure(done, job), job.log});
-    }
-  }
-  return result;
+  return run_with_progress(jobs, jobs_, "cells", plan.cells.size(), plan.cells.size() - cells.size());
 }
 
 }  // namespace gambench::host

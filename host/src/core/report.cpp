@@ -218,17 +218,22 @@ struct ColumnLayout {
 ColumnLayout column_layout(const json& experiment) {
   const std::vector<std::string> shifts = experiment.at("shifts");
   const bool nominal_only = shifts.size() == 1 && shifts[0] == "none";
-  std::vector<std::pair<std::string, std::vector<std::string>>> groups;  // name, tasks
+  struct Group {
+    std::string name, label;
+    std::vector<std::string> tasks;
+  };
+  std::vector<Group> groups;
   for (const auto& suite : experiment.value("suites", json::array())) {
-    groups.emplace_back(suite.at("label"), suite.at("tasks").get<std::vector<std::string>>());
+    groups.push_back({suite.at("id"), suite.at("label"), suite.at("tasks").get<std::vector<std::string>>()});
   }
   if (groups.empty()) {
-    for (const std::string task : experiment.at("tasks")) groups.push_back({task, {task}});
+    for (const std::string task : experiment.at("tasks")) groups.push_back({task, task, {task}});
   }
   ColumnLayout layout;
-  for (const auto& [name, tasks] : groups) {
+  for (const auto& [name, label, tasks] : groups) {
     for (const auto& shift : shifts) {
-      layout.columns.push_back({name, shift, nominal_only ? name : name + " (" + (shift == "none" ? "nominal" : shift) + ")"});
+      layout.columns.push_back(
+          {name, shift, nominal_only ? label : label + " (" + (shift == "none" ? "nominal" : shift) + ")"});
       for (const auto& task : tasks) {
         layout.strata.emplace_back(task, shift);
         layout.column_of.push_back(layout.columns.size() - 1);

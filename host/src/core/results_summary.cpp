@@ -4,6 +4,7 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <tuple>
@@ -104,9 +105,8 @@ struct ClaimResult {
   bool measured = false;
 };
 
-// The row's episodes of the tasks of suite `suite_id` (all of them when it is empty).
+// The row's episodes of the tasks of suite `suite_id`.
 RowEpisodes restricted_to_suite(const RowEpisodes& row, const json& description, const std::string& suite_id) {
-  if (suite_id.empty()) return row;
   std::set<std::string> tasks;
   for (const auto& suite : description.value("suites", json::array())) {
     if (suite.at("id") == suite_id) tasks = suite.at("tasks").get<std::set<std::string>>();
@@ -133,9 +133,15 @@ ClaimResult judge_claim(const RecordedExperiment& e, const json& claim) {
                   " | not measured |";
     return result;
   }
+  // A claim on one suite is judged on a copy of each row's episodes in it.
   const std::string suite = claim.value("suite", "");
-  const RowEpisodes better_row = restricted_to_suite(b->second, e.description, suite);
-  const RowEpisodes worse_row = restricted_to_suite(w->second, e.description, suite);
+  std::optional<RowEpisodes> better_in_suite, worse_in_suite;
+  if (!suite.empty()) {
+    better_in_suite = restricted_to_suite(b->second, e.description, suite);
+    worse_in_suite = restricted_to_suite(w->second, e.description, suite);
+  }
+  const RowEpisodes& better_row = better_in_suite ? *better_in_suite : b->second;
+  const RowEpisodes& worse_row = worse_in_suite ? *worse_in_suite : w->second;
   std::int64_t only_better = 0, only_worse = 0, pairs = 0;
   for (const auto& [key, solved] : better_row.success) {
     const auto other = worse_row.success.find(key);

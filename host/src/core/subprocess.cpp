@@ -2,14 +2,25 @@
 
 #include <array>
 #include <cerrno>
+#include <iostream>
 #include <cstring>
 #include <fcntl.h>
 #include <poll.h>
 #include <stdexcept>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <utility>
 
 namespace gambench::host {
+namespace {
+
+ProcessOutput with_status(ProcessOutput result, int status) {
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : WIFSIGNALED(status) ? 128 + WTERMSIG(status) : 1;
+  result.signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
+  return result;
+}
+
+}  // namespace
 
 ProcessOutput run_program(const std::vector<std::string>& argv) {
   if (argv.empty()) throw std::invalid_argument("run_program: no program");
@@ -55,8 +66,54 @@ ProcessOutput run_program(const std::vector<std::string>& argv) {
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : WIFSIGNALED(status) ? 128 + WTERMSIG(status) : 1;
-  return result;
+  return with_status(std::move(result), status);
+}
+
+std::optional<ProcessOutput> run_in_child(const std::function<int(int out_fd)>& body) {
+  int fds[2];
+  if (::pipe2(fds, O_CLOEXEC) != 0) return std::nullopt;
+  // Buffered output would otherwise be printed by both processes.
+  std::cout.flush();
+  std::cerr.flush();
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    return std::nullopt;
+  }
+  if (pid == 0) {
+    ::close(fds[0]);
+    int code = 1;
+    try {
+      code = body(fds[1]);
+    } catch (...) {
+    }
+    ::_exit(code);
+  }
+  ::close(fds[1]);
+  ProcessOutput result;
+  char buffer[4096];
+  for (;;) {
+    const ssize_t n = ::read(fds[0], buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    result.out.append(buffer, static_cast<std::size_t>(n));
+  }
+  ::close(fds[0]);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  return with_status(std::move(result), status);
+}
+
+void write_all(int fd, const char* text, std::size_t size) noexcept {
+  while (size > 0) {
+    const ssize_t written = ::write(fd, text, size);
+    if (written < 0 && errno == EINTR) continue;
+    if (written <= 0) return;
+    text += written;
+    size -= static_cast<std::size_t>(written);
+  }
 }
 
 }  // namespace gambench::host
