@@ -1,3 +1,5 @@
 # Task plugins link plugins/tasks/sim; policy plugins link plugins/policies/core.
 add_subdirectory(tasks)
-add_subdirectory(policies)
+if(GAMBENCH_BUILD_POLICIES)
+  add_subdirectory(policies)
+endif()

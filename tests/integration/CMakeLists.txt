@@ -10,7 +10,7 @@ target_compile_definitions(host_integration_tests PRIVATE
   "GAMBENCH_TEST_FIXTURE_PLUGIN_DIR=\"${GAMBENCH_TEST_FIXTURE_PLUGIN_DIR}\""
   "GAMBENCH_TEST_BROKEN_PLUGIN_DIR=\"${GAMBENCH_TEST_BROKEN_PLUGIN_DIR}\""
   "GAMBENCH_EXECUTABLE=\"$<TARGET_FILE:gambench>\"")
-add_dependencies(host_integration_tests gambench fixture_policy fixture_task tabletop
+add_dependencies(host_integration_tests gambench fixture_policy fixture_task fixture_task_b tabletop
   broken_missing_manifest broken_wrong_abi_version broken_wrong_struct_size broken_fingerprint_mismatch
   broken_throwing_create broken_duplicate_a broken_duplicate_b broken_unresolved_symbol)
 gambench_set_warnings(host_integration_tests)

@@ -9,6 +9,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <limits>
 #include <stdexcept>
@@ -69,6 +71,10 @@ class FixturePolicy final : public gambench::Policy {
     std::ofstream out(directory + "/fixture_policy.txt");
     out << horizon_ << " " << mean_.position[0] << " " << mean_.position[1] << " " << mean_.position[2] << " "
         << mean_.gripper << " " << fault_ << " " << fault_in_ << " " << fault_episode_ << " " << embedding_ << "\n";
+    // errno is still the failed write's: nothing runs between it and here.
+    if (!out.flush()) {
+      throw std::runtime_error("fixture_policy: cannot write " + directory + "/fixture_policy.txt: " + std::strerror(errno));
+    }
   }
   void load(const std::string& directory) override {
     std::ifstream in(directory + "/fixture_policy.txt");

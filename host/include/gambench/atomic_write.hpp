@@ -4,8 +4,10 @@
 // plugin use for it. Header-only.
 #pragma once
 
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
 #include <filesystem>
-#include <fstream>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -33,20 +35,36 @@ inline void rename_into_place(const std::filesystem::path& from, const std::file
   throw std::runtime_error("cannot move " + from.string() + " to " + to.string() + ": " + ec.message());
 }
 
-// `contents` as the file `path` (its folder created), all or nothing.
+// Writes all `size` bytes at `data` to `fd`, continuing after short writes and
+// interrupts. Returns 0, or the errno of the write that failed, read at once (a short
+// write of 0 bytes counts as ENOSPC), so the caller can say why.
+inline int write_fully(int fd, const void* data, std::size_t size) noexcept {
+  const char* next = static_cast<const char*>(data);
+  while (size > 0) {
+    const ssize_t written = ::write(fd, next, size);
+    if (written < 0 && errno == EINTR) continue;
+    if (written <= 0) return written < 0 ? errno : ENOSPC;
+    next += written;
+    size -= static_cast<std::size_t>(written);
+  }
+  return 0;
+}
+
+// `contents` as the file `path` (its folder created), all or nothing. A failed write
+// (a full disk) names its cause and leaves what was at `path` before untouched.
 inline void write_file_atomically(const std::filesystem::path& path, std::string_view contents) {
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
   const std::filesystem::path temporary = temporary_path_for(path);
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + temporary.string());
-    out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
-    out.flush();
-    if (!out) {
-      out.close();
-      std::filesystem::remove(temporary);
-      throw std::runtime_error("writing " + temporary.string() + " failed (disk full?)");
-    }
+  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd < 0) throw std::runtime_error("cannot write " + temporary.string() + ": " + std::strerror(errno));
+  int error = write_fully(fd, contents.data(), contents.size());
+  // close() can report a failed write-back on file systems that defer it (NFS).
+  if (::close(fd) != 0 && error == 0) error = errno;
+  if (error != 0) {
+    std::error_code ignored;
+    std::filesystem::remove(temporary, ignored);
+    throw std::runtime_error("writing " + path.string() + " failed: " + std::strerror(error) +
+                             "; " + path.string() + " is left as it was");
   }
   rename_into_place(temporary, path);
 }

@@ -15,6 +15,12 @@ std::vector<std::string> lines_of(const std::string& text) {
   return lines;
 }
 
+// Columns on a terminal: one per UTF-8 code point (a label's ✓ and ✗ are three bytes).
+std::size_t display_width(const std::string& text) {
+  return static_cast<std::size_t>(
+      std::count_if(text.begin(), text.end(), [](char c) { return (static_cast<unsigned char>(c) & 0xC0) != 0x80; }));
+}
+
 }  // namespace
 
 std::string TextColumns::render() const {
@@ -22,7 +28,7 @@ std::string TextColumns::render() const {
   std::vector<std::size_t> width(header_.size(), 0);
   auto measure = [&](const std::vector<std::string>& row) {
     for (std::size_t i = 0; i + 1 < row.size() && i < width.size(); ++i) {
-      width[i] = std::max(width[i], lines_of(row[i]).front().size());
+      width[i] = std::max(width[i], display_width(lines_of(row[i]).front()));
     }
   };
   measure(header_);
@@ -33,9 +39,8 @@ std::string TextColumns::render() const {
     std::string indent;
     for (std::size_t i = 0; i < row.size(); ++i) {
       if (i + 1 < row.size()) {
-        std::string cell = lines_of(row[i]).front();
-        cell.resize(width[i], ' ');
-        out += cell + "  ";
+        const std::string cell = lines_of(row[i]).front();
+        out += cell + std::string(width[i] - display_width(cell) + 2, ' ');
         indent += std::string(width[i] + 2, ' ');
       } else {
         const auto lines = lines_of(row[i]);

@@ -1,8 +1,12 @@
 #include "core/action_trace.hpp"
 
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
 #include <gambench/atomic_write.hpp>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+#include <unistd.h>
 
 #include "core/config_loader.hpp"
 #include "core/episode_journal.hpp"
@@ -23,9 +27,24 @@ nlohmann::json action_json(const Action& action) {
 ActionTraceWriter::ActionTraceWriter(std::filesystem::path path, std::string option)
     : path_(std::move(path)), partial_(journal_path_for(path_)), option_(std::move(option)) {
   if (path_.has_parent_path()) std::filesystem::create_directories(path_.parent_path());
-  stream_.open(partial_);
-  if (!stream_) throw ConfigErrors({ConfigDiagnostic{option_, "cannot write " + partial_.string()}});
+  fd_ = ::open(partial_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd_ < 0) {
+    throw ConfigErrors({ConfigDiagnostic{option_, "cannot write " + partial_.string() + ": " + std::strerror(errno)}});
+  }
 }
+
+ActionTraceWriter::~ActionTraceWriter() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+namespace {
+
+[[noreturn]] void trace_write_failed(const std::string& option, const std::filesystem::path& partial, int error) {
+  throw std::runtime_error(option + ": writing " + partial.string() + " failed: " + std::strerror(error) +
+                           "; the steps traced before are kept in it");
+}
+
+}  // namespace
 
 void ActionTraceWriter::write(std::size_t episode, const EpisodeSpec& spec, const PolicyStep& step,
                               const Action* demonstrated) {
@@ -47,12 +66,14 @@ void ActionTraceWriter::write(std::size_t episode, const EpisodeSpec& spec, cons
       {"objects", objects},
       {"action", action_json(*step.action)}};
   if (demonstrated != nullptr) line["demonstrated"] = action_json(*demonstrated);
-  stream_ << line.dump() << '\n' << std::flush;
+  const std::string text = line.dump() + '\n';
+  if (const int error = write_fully(fd_, text.data(), text.size()); error != 0) trace_write_failed(option_, partial_, error);
 }
 
 void ActionTraceWriter::finish() {
-  stream_.close();
-  if (!stream_) throw std::runtime_error(option_ + ": writing " + partial_.string() + " failed");
+  const int closed = ::close(fd_);
+  fd_ = -1;
+  if (closed != 0) trace_write_failed(option_, partial_, errno);
   rename_into_place(partial_, path_);
 }
 

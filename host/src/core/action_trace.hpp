@@ -6,7 +6,6 @@
 
 #include <cstddef>
 #include <filesystem>
-#include <fstream>
 #include <string>
 
 #include <gambench/types.hpp>
@@ -26,13 +25,17 @@ class ActionTraceWriter final {
   void write(std::size_t episode, const EpisodeSpec& spec, const PolicyStep& step,
              const Action* demonstrated = nullptr);
 
-  // Closes the stream and renames FILE.partial to FILE.
+  // Closes FILE.partial and renames it to FILE.
   void finish();
+
+  ~ActionTraceWriter();
+  ActionTraceWriter(const ActionTraceWriter&) = delete;
+  ActionTraceWriter& operator=(const ActionTraceWriter&) = delete;
 
  private:
   std::filesystem::path path_, partial_;
   std::string option_;
-  std::ofstream stream_;
+  int fd_ = -1;
 };
 
 }  // namespace gambench::host

@@ -2,7 +2,6 @@
 
 #include <H5Cpp.h>
 #include <algorithm>
-#include <gambench/atomic_write.hpp>
 #include <map>
 #include <nlohmann/json.hpp>
 
@@ -119,9 +118,7 @@ void write_chunk_file(const fs::path& path, const ChunkRecordSet& records, const
   for (const auto& w : canonical_shapes(all_waypoints, length, info.saf_axes, scratch)) {
     canonical.insert(canonical.end(), w.begin(), w.end());
   }
-  const fs::path temporary = temporary_path_for(path);
-  {
-    H5::H5File file(temporary.string(), H5F_ACC_TRUNC);
+  hdf5::write_file(path, [&](H5::H5File& file) {
     hdf5::write_dataset(file, "embedding", {n, dims}, embedding.data(), H5::PredType::NATIVE_FLOAT, H5::PredType::IEEE_F32LE);
     hdf5::write_dataset(file, "executed", {n, length, 7}, executed.data(), H5::PredType::NATIVE_DOUBLE, H5::PredType::IEEE_F64LE);
     hdf5::write_dataset(file, "canonical", {n, length, 7}, canonical.data(), H5::PredType::NATIVE_DOUBLE, H5::PredType::IEEE_F64LE);
@@ -138,8 +135,7 @@ void write_chunk_file(const fs::path& path, const ChunkRecordSet& records, const
     hdf5::write_string_attribute(file, "git_commit", info.git_commit);
     hdf5::write_integer_attribute(file, "chunk_length", static_cast<std::int64_t>(length));
     hdf5::write_integer_attribute(file, "short_chunks_dropped", static_cast<std::int64_t>(records.short_chunks_dropped));
-  }
-  rename_into_place(temporary, path);
+  });
 }
 
 }  // namespace gambench::host

@@ -3,6 +3,7 @@
 #include <H5Cpp.h>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <optional>
 #include <set>
@@ -80,6 +81,10 @@ Image frame_at(const Frames& frames, std::size_t i, bool upside_down) {
   return image;
 }
 
+// 2^31 values (16 GiB as doubles): far above any demo's frames (300 steps of 256 x 256
+// pixels are 59 M), far below what a corrupt dimension claims.
+constexpr std::size_t kMaxDatasetValues = std::size_t{1} << 31;
+
 struct Reader {
   std::filesystem::path path;
   H5::H5File file;
@@ -116,7 +121,13 @@ struct Reader {
     dims.assign(static_cast<std::size_t>(space.getSimpleExtentNdims()), 0);
     space.getSimpleExtentDims(dims.data());
     std::size_t count = 1;
-    for (hsize_t d : dims) count *= d;
+    std::string shape;
+    for (hsize_t d : dims) {
+      shape += (shape.empty() ? "" : " x ") + std::to_string(d);
+      if (__builtin_mul_overflow(count, static_cast<std::size_t>(d), &count)) count = SIZE_MAX;
+    }
+    // A corrupt dimension would otherwise ask for terabytes, or overflow the count.
+    if (count > kMaxDatasetValues) fail("dataset " + name + " claims " + shape + " values: corrupt, or too large to read");
     Matrix values(count);
     set.read(values.data(), H5::PredType::NATIVE_DOUBLE);
     // Training on a NaN turns every weight into NaN and still writes a checkpoint.
@@ -224,83 +235,86 @@ EpisodeSpec episode_spec_from_json(const std::string& text) {
   return spec;
 }
 
+namespace {
+
+// Demo `d` as the group data/demo_<d>, robomimic's layout.
+void write_demo(H5::Group& data, std::size_t d, const Demo& demo, const std::filesystem::path& path) {
+  const std::size_t n = demo.actions.size();
+  if (demo.observations.size() != n) {
+    throw DemoFileError(path.string() + ": demo " + std::to_string(d) + " has " +
+                        std::to_string(demo.observations.size()) + " observations for " + std::to_string(n) +
+                        " actions");
+  }
+  H5::Group group = data.createGroup("demo_" + std::to_string(d));
+  hdf5::write_integer_attribute(group, "num_samples", static_cast<std::int64_t>(n));
+  hdf5::write_string_attribute(group, "episode_spec", to_json(demo.spec));
+  hdf5::write_integer_attribute(group, "seed", static_cast<std::int64_t>(demo.spec.seed));
+  hdf5::write_string_attribute(group, "strategy", demo.strategy);
+  hdf5::write_number_attribute(group, "speed_scale", demo.speed_scale);
+  hdf5::write_number_attribute(group, "control_hz", demo.control_hz);
+  Matrix actions, ee_pos, ee_ori, gripper, joints, objects;
+  std::vector<std::string> object_names;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Action& a = demo.actions[i];
+    actions.insert(actions.end(), {a.position[0], a.position[1], a.position[2], a.rotation[0], a.rotation[1],
+                                   a.rotation[2], a.gripper});
+    const Observation& o = demo.observations[i];
+    ee_pos.insert(ee_pos.end(), o.proprio.end_effector.position.begin(), o.proprio.end_effector.position.end());
+    ee_ori.insert(ee_ori.end(), o.proprio.end_effector.rotation.begin(), o.proprio.end_effector.rotation.end());
+    gripper.push_back(o.proprio.gripper);
+    joints.insert(joints.end(), o.proprio.joint_positions.begin(), o.proprio.joint_positions.end());
+    for (const auto& object : o.objects) {
+      objects.insert(objects.end(), object.pose.position.begin(), object.pose.position.end());
+      objects.insert(objects.end(), object.pose.rotation.begin(), object.pose.rotation.end());
+      if (i == 0) object_names.push_back(object.name);
+    }
+  }
+  write_matrix(group, "actions", actions, 7);
+  H5::Group obs = group.createGroup("obs");
+  write_matrix(obs, "ee_pos", ee_pos, 3, H5::PredType::IEEE_F64LE);
+  write_matrix(obs, "ee_ori", ee_ori, 3, H5::PredType::IEEE_F64LE);
+  write_matrix(obs, "gripper_states", gripper, 1);
+  const std::size_t joint_count = n > 0 ? demo.observations[0].proprio.joint_positions.size() : 0;
+  if (joint_count > 0) write_matrix(obs, "joint_states", joints, joint_count);
+  if (!object_names.empty()) {
+    write_matrix(obs, "object_state", objects, 6 * object_names.size(), H5::PredType::IEEE_F64LE);
+    std::string names;
+    for (const auto& name : object_names) names += (names.empty() ? "" : ",") + name;
+    hdf5::write_string_attribute(obs, "object_names", names);
+  }
+  write_frames(obs, "agentview_rgb", demo.observations, &Observation::rgb, path.string() + ": demo " + std::to_string(d));
+  write_frames(obs, "eye_in_hand_rgb", demo.observations, &Observation::wrist_rgb,
+               path.string() + ": demo " + std::to_string(d));
+}
+
+// The whole file: data/ with its attributes and demos, then the masks.
+void write_demo_contents(H5::H5File& file, const std::filesystem::path& path, const DemoFileInfo& info,
+                         const Dataset& dataset) {
+  H5::Group data = file.createGroup("/data");
+  std::int64_t total = 0;
+  for (const auto& demo : dataset.demos) total += static_cast<std::int64_t>(demo.actions.size());
+  hdf5::write_string_attribute(data, "task", info.task);
+  hdf5::write_string_attribute(data, "instruction", info.instruction);
+  hdf5::write_string_attribute(data, "action_convention", "absolute");
+  hdf5::write_string_attribute(data, "macros_image_convention", "top_row_first");
+  hdf5::write_string_attribute(data, "problem_info", nlohmann::json{{"language_instruction", info.instruction}}.dump());
+  hdf5::write_string_attribute(data, "env_args", info.env_args.dump());
+  hdf5::write_string_attribute(data, "gambench", info.metadata.dump());
+  hdf5::write_integer_attribute(data, "num_demos", static_cast<std::int64_t>(dataset.demos.size()));
+  hdf5::write_integer_attribute(data, "total", total);
+  for (std::size_t d = 0; d < dataset.demos.size(); ++d) write_demo(data, d, dataset.demos[d], path);
+  write_masks(file, dataset);
+}
+
+}  // namespace
+
 void write_demo_file(const std::filesystem::path& path, const DemoFileInfo& info, const Dataset& dataset) {
   H5::Exception::dontPrint();
-  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
-  const std::string temporary = temporary_path_for(path).string();
   try {
-    H5::H5File file(temporary, H5F_ACC_TRUNC);
-    H5::Group data = file.createGroup("/data");
-    std::int64_t total = 0;
-    for (const auto& demo : dataset.demos) total += static_cast<std::int64_t>(demo.actions.size());
-    hdf5::write_string_attribute(data, "task", info.task);
-    hdf5::write_string_attribute(data, "instruction", info.instruction);
-    hdf5::write_string_attribute(data, "action_convention", "absolute");
-    hdf5::write_string_attribute(data, "macros_image_convention", "top_row_first");
-    hdf5::write_string_attribute(data, "problem_info", nlohmann::json{{"language_instruction", info.instruction}}.dump());
-    hdf5::write_string_attribute(data, "env_args", info.env_args.dump());
-    hdf5::write_string_attribute(data, "gambench", info.metadata.dump());
-    hdf5::write_integer_attribute(data, "num_demos", static_cast<std::int64_t>(dataset.demos.size()));
-    hdf5::write_integer_attribute(data, "total", total);
-    for (std::size_t d = 0; d < dataset.demos.size(); ++d) {
-      const Demo& demo = dataset.demos[d];
-      const std::size_t n = demo.actions.size();
-      if (demo.observations.size() != n) {
-        throw DemoFileError(path.string() + ": demo " + std::to_string(d) + " has " +
-                            std::to_string(demo.observations.size()) + " observations for " + std::to_string(n) +
-                            " actions");
-      }
-      H5::Group group = data.createGroup("demo_" + std::to_string(d));
-      hdf5::write_integer_attribute(group, "num_samples", static_cast<std::int64_t>(n));
-      hdf5::write_string_attribute(group, "episode_spec", to_json(demo.spec));
-      hdf5::write_integer_attribute(group, "seed", static_cast<std::int64_t>(demo.spec.seed));
-      hdf5::write_string_attribute(group, "strategy", demo.strategy);
-      hdf5::write_number_attribute(group, "speed_scale", demo.speed_scale);
-      hdf5::write_number_attribute(group, "control_hz", demo.control_hz);
-      Matrix actions, ee_pos, ee_ori, gripper, joints, objects;
-      std::vector<std::string> object_names;
-      for (std::size_t i = 0; i < n; ++i) {
-        const Action& a = demo.actions[i];
-        actions.insert(actions.end(), {a.position[0], a.position[1], a.position[2], a.rotation[0], a.rotation[1],
-                                       a.rotation[2], a.gripper});
-        const Observation& o = demo.observations[i];
-        ee_pos.insert(ee_pos.end(), o.proprio.end_effector.position.begin(), o.proprio.end_effector.position.end());
-        ee_ori.insert(ee_ori.end(), o.proprio.end_effector.rotation.begin(), o.proprio.end_effector.rotation.end());
-        gripper.push_back(o.proprio.gripper);
-        joints.insert(joints.end(), o.proprio.joint_positions.begin(), o.proprio.joint_positions.end());
-        for (const auto& object : o.objects) {
-          objects.insert(objects.end(), object.pose.position.begin(), object.pose.position.end());
-          objects.insert(objects.end(), object.pose.rotation.begin(), object.pose.rotation.end());
-          if (i == 0) object_names.push_back(object.name);
-        }
-      }
-      write_matrix(group, "actions", actions, 7);
-      H5::Group obs = group.createGroup("obs");
-      write_matrix(obs, "ee_pos", ee_pos, 3, H5::PredType::IEEE_F64LE);
-      write_matrix(obs, "ee_ori", ee_ori, 3, H5::PredType::IEEE_F64LE);
-      write_matrix(obs, "gripper_states", gripper, 1);
-      const std::size_t joint_count = n > 0 ? demo.observations[0].proprio.joint_positions.size() : 0;
-      if (joint_count > 0) write_matrix(obs, "joint_states", joints, joint_count);
-      if (!object_names.empty()) {
-        write_matrix(obs, "object_state", objects, 6 * object_names.size(), H5::PredType::IEEE_F64LE);
-        std::string names;
-        for (const auto& name : object_names) names += (names.empty() ? "" : ",") + name;
-        hdf5::write_string_attribute(obs, "object_names", names);
-      }
-      write_frames(obs, "agentview_rgb", demo.observations, &Observation::rgb, path.string() + ": demo " + std::to_string(d));
-      write_frames(obs, "eye_in_hand_rgb", demo.observations, &Observation::wrist_rgb,
-                   path.string() + ": demo " + std::to_string(d));
-    }
-    write_masks(file, dataset);
-    file.close();
+    hdf5::write_file(path, [&](H5::H5File& file) { write_demo_contents(file, path, info, dataset); });
   } catch (const H5::Exception& e) {
-    std::filesystem::remove(temporary);
     throw DemoFileError(path.string() + ": HDF5 error while writing: " + e.getDetailMsg());
-  } catch (...) {
-    std::filesystem::remove(temporary);
-    throw;
   }
-  rename_into_place(temporary, path);
 }
 
 namespace {
@@ -482,7 +496,25 @@ ChildReport parse_report(const std::string& said) {
   return report;
 }
 
-void say(int fd, const std::string& text) { write_all(fd, text.data(), text.size()); }
+void say(int fd, const std::string& text) { (void)write_fully(fd, text.data(), text.size()); }
+
+// read_demo_file_here, where any other failure than a DemoFileError (a corrupt
+// dimension asking for more memory than there is: std::bad_alloc) is named too, with
+// the file and what was being read.
+Dataset read_naming_failures(const std::filesystem::path& path, const std::function<void(const std::string&)>& on_read) {
+  std::string reading;
+  try {
+    return read_demo_file_here(path, [&](const std::string& item) {
+      reading = item;
+      if (on_read) on_read(item);
+    });
+  } catch (const DemoFileError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw DemoFileError(path.string() + ": corrupt: " + e.what() + " reading " +
+                        (reading.empty() ? "the file's header" : reading));
+  }
+}
 
 // A forked child reads the file and writes what it read as a file of our own writer,
 // which this process then reads: a corrupt global heap (a variable-length string)
@@ -495,7 +527,7 @@ std::optional<Dataset> read_through_child(const std::filesystem::path& path) {
                                      ("gambench-demo-read-" + std::to_string(::getpid()) + "-" + std::to_string(++reads) + ".hdf5");
   const std::optional<ProcessOutput> child = run_in_child([&](int fd) {
     try {
-      const Dataset dataset = read_demo_file_here(path, [fd](const std::string& item) { say(fd, "r " + item + "\n"); });
+      const Dataset dataset = read_naming_failures(path, [fd](const std::string& item) { say(fd, "r " + item + "\n"); });
       const Demo* first = dataset.demos.empty() ? nullptr : &dataset.demos.front();
       write_demo_file(copy, {first ? first->task : "", first ? first->instruction : "", {}, {}}, dataset);
       return 0;
@@ -530,7 +562,7 @@ std::optional<Dataset> read_through_child(const std::filesystem::path& path) {
 
 Dataset read_demo_file(const std::filesystem::path& path) {
   if (auto dataset = read_through_child(path)) return std::move(*dataset);
-  return read_demo_file_here(path, {});
+  return read_naming_failures(path, {});
 }
 
 }  // namespace gambench::host

@@ -5,6 +5,7 @@
 #include <fcntl.h>
 #include <fstream>
 #include <iostream>
+#include <gambench/atomic_write.hpp>
 #include <unistd.h>
 
 #include "core/config_loader.hpp"
@@ -34,21 +35,13 @@ EpisodeRecord crashed_record(const nlohmann::json& crash) {
   return record;
 }
 
-// Writes all of `line` at the end of the journal. A short write (the disk filled
-// mid-line) is continued, so the call that fails reports why; errno is read at once,
-// before anything else can overwrite it.
+// Writes all of `line` at the end of the journal; a failed write names its cause and
+// what the journal keeps.
 void append_all(int fd, const std::string& line, const std::filesystem::path& path, std::size_t kept) {
-  std::size_t done = 0;
-  while (done < line.size()) {
-    const ssize_t written = ::write(fd, line.data() + done, line.size() - done);
-    if (written < 0 && errno == EINTR) continue;
-    if (written <= 0) {
-      const int error = written < 0 ? errno : ENOSPC;
-      throw std::runtime_error("writing " + path.string() + " failed: " + std::strerror(error) + "; the " +
-                               std::to_string(kept) + " episode(s) finished before are kept in it, and a rerun " +
-                               "continues after them once the file can be written");
-    }
-    done += static_cast<std::size_t>(written);
+  if (const int error = write_fully(fd, line.data(), line.size()); error != 0) {
+    throw std::runtime_error("writing " + path.string() + " failed: " + std::strerror(error) + "; the " +
+                             std::to_string(kept) + " episode(s) finished before are kept in it, and a rerun " +
+                             "continues after them once the file can be written");
   }
 }
 

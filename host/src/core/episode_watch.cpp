@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
+#include <gambench/atomic_write.hpp>
 #include <sstream>
 #include <unistd.h>
 
@@ -24,8 +25,8 @@ std::array<struct sigaction, kFatalSignals.size()> g_previous_actions{};
 // A stack of its own, so a stack overflow in a plugin still gets its report.
 alignas(16) char g_signal_stack[64 * 1024];
 
-void write_text(int fd, const char* text) noexcept { write_all(fd, text, std::strlen(text)); }
-void write_text(int fd, const std::string& text) noexcept { write_all(fd, text.data(), text.size()); }
+void write_text(int fd, const char* text) noexcept { (void)write_fully(fd, text, std::strlen(text)); }
+void write_text(int fd, const std::string& text) noexcept { (void)write_fully(fd, text.data(), text.size()); }
 
 void on_fatal_signal(int signal) {
   if (const EpisodeWatch* watch = g_active_watch.load()) watch->report_crash(signal);

@@ -154,11 +154,15 @@ const toml::table& section(const toml::table& root, const std::string& key, std:
   return *node->as_table();
 }
 
-void check_task_names(const std::vector<std::string>& tasks, const toml::node* list, const PluginRegistry& plugins,
-                      std::vector<ConfigDiagnostic>& diagnostics) {
-  for (std::size_t i = 0; i < tasks.size(); ++i) {
-    if (plugins.find(PluginKind::task, tasks[i]) == nullptr) {
-      diagnostics.push_back({location_of(*list->as_array()->get(i)), unknown_plugin(PluginKind::task, tasks[i], plugins)});
+// Each name of [experiment] tasks is a loaded task; read from the list itself, since
+// experiment.tasks also holds the suites' tasks when a file wrongly gives both.
+void check_task_names(const toml::node& list, const PluginRegistry& plugins, std::vector<ConfigDiagnostic>& diagnostics) {
+  const toml::array* names = list.as_array();
+  if (names == nullptr) return;  // its type is reported where the list is read
+  for (const toml::node& name : *names) {
+    const auto text = name.value<std::string>();
+    if (text && plugins.find(PluginKind::task, *text) == nullptr) {
+      diagnostics.push_back({location_of(name), unknown_plugin(PluginKind::task, *text, plugins)});
     }
   }
 }
@@ -183,7 +187,7 @@ std::vector<ExperimentSuite> read_suites(const toml::node& node, const PluginReg
       diagnostics.push_back({location_of(*table.get("id")), "duplicate suite id '" + suite.id + "'"});
     }
     if (suite.tasks.empty()) diagnostics.push_back({location_of(*table.get("tasks")), "suite '" + suite.id + "' lists no task"});
-    check_task_names(suite.tasks, table.get("tasks"), plugins, diagnostics);
+    check_task_names(*table.get("tasks"), plugins, diagnostics);
     for (std::size_t i = 0; i < suite.tasks.size(); ++i) {
       if (!tasks.insert(suite.tasks[i]).second) {
         diagnostics.push_back({location_of(*table.get("tasks")->as_array()->get(i)),
@@ -301,7 +305,7 @@ Experiment load_experiment(const std::filesystem::path& path, const PluginRegist
     if (meta.contains("tasks") && experiment.tasks.empty()) {
       diagnostics.push_back({location_of(*tasks_node), "'tasks' lists no task"});
     }
-    check_task_names(experiment.tasks, tasks_node, plugins, diagnostics);
+    check_task_names(*tasks_node, plugins, diagnostics);
   }
   if (meta.contains("training_seeds") && experiment.training_seeds.empty()) {
     diagnostics.push_back({file_location, "no training seed"});

@@ -2,8 +2,27 @@
 
 #include <algorithm>
 #include <array>
+#include <gambench/atomic_write.hpp>
 
 namespace gambench::host::hdf5 {
+
+void write_file(const std::filesystem::path& path, const std::function<void(H5::H5File&)>& fill) {
+  H5::FileAccPropList in_memory;
+  in_memory.setCore(1 << 20, /*backing_store=*/false);
+  std::string image;
+  {
+    H5::H5File file(path.string(), H5F_ACC_TRUNC, H5::FileCreatPropList::DEFAULT, in_memory);
+    fill(file);
+    file.flush(H5F_SCOPE_GLOBAL);
+    const ssize_t size = H5Fget_file_image(file.getId(), nullptr, 0);
+    if (size < 0) throw H5::FileIException("H5Fget_file_image", "cannot take the image of " + path.string());
+    image.resize(static_cast<std::size_t>(size));
+    if (H5Fget_file_image(file.getId(), image.data(), image.size()) != size) {
+      throw H5::FileIException("H5Fget_file_image", "cannot take the image of " + path.string());
+    }
+  }
+  write_file_atomically(path, image);
+}
 
 void write_string_attribute(H5::H5Object& object, const std::string& name, const std::string& value) {
   const H5::StrType type(H5::PredType::C_S1, H5T_VARIABLE);

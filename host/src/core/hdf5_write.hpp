@@ -5,10 +5,19 @@
 
 #include <H5Cpp.h>
 #include <cstdint>
+#include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
 namespace gambench::host::hdf5 {
+
+// Builds an HDF5 file in memory (`fill` writes its contents), then writes it to `path`
+// all or nothing. libhdf5 writing to disk itself loses the reason of a failed write (a
+// full disk shows only as "H5Dclose failed" from a destructor, and a half-written file
+// was renamed into place); one checked write names it and keeps what was there.
+// H5::Exception from `fill` passes through; a failed write throws std::runtime_error.
+void write_file(const std::filesystem::path& path, const std::function<void(H5::H5File&)>& fill);
 
 void write_string_attribute(H5::H5Object& object, const std::string& name, const std::string& value);
 void write_number_attribute(H5::H5Object& object, const std::string& name, double value);

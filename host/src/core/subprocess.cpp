@@ -106,14 +106,4 @@ std::optional<ProcessOutput> run_in_child(const std::function<int(int out_fd)>& 
   return with_status(std::move(result), status);
 }
 
-void write_all(int fd, const char* text, std::size_t size) noexcept {
-  while (size > 0) {
-    const ssize_t written = ::write(fd, text, size);
-    if (written < 0 && errno == EINTR) continue;
-    if (written <= 0) return;
-    text += written;
-    size -= static_cast<std::size_t>(written);
-  }
-}
-
 }  // namespace gambench::host

@@ -27,8 +27,4 @@ ProcessOutput run_program(const std::vector<std::string>& argv);
 // `out`; `err` stays empty. Nothing when no child could be made.
 std::optional<ProcessOutput> run_in_child(const std::function<int(int out_fd)>& body);
 
-// Writes all of `size` bytes to `fd`, continuing short writes; gives up silently when
-// the descriptor takes no more. Async-signal-safe: a crash handler may call it.
-void write_all(int fd, const char* text, std::size_t size) noexcept;
-
 }  // namespace gambench::host

@@ -69,6 +69,26 @@ ConsoleProgress::~ConsoleProgress() {
   if (!stage_.empty() && isatty(STDERR_FILENO)) std::cerr << "\n";
 }
 
+namespace {
+
+// host.json: what trained the checkpoint, on which data, and its training metrics.
+std::string checkpoint_record(const std::string& policy_name, const PluginRegistry& plugins, const RunContext& context,
+                              const Dataset& data, const std::vector<std::filesystem::path>& files,
+                              const TrainSummary& summary) {
+  nlohmann::json file_names = nlohmann::json::array();
+  for (const auto& f : files) file_names.push_back(f.string());
+  nlohmann::json metrics = nlohmann::json::object();
+  for (const auto& m : summary.metrics) metrics[m.name] = m.value;
+  return nlohmann::json{{"policy", policy_name},
+                        {"plugin_fingerprint", plugins.find(PluginKind::policy, policy_name)->fingerprint},
+                        {"context", context_block(context)},
+                        {"data", {{"files", file_names}, {"key", data.key}, {"demos", data.demos.size()}}},
+                        {"metrics", metrics}}
+      .dump(2);
+}
+
+}  // namespace
+
 TrainedCheckpoint train_checkpoint(const PluginRegistry& plugins, const std::string& policy_name, const Config& config,
                                    const std::vector<std::filesystem::path>& files, const std::filesystem::path& out,
                                    const std::string& command, Progress& progress, bool force) {
@@ -102,26 +122,19 @@ TrainedCheckpoint train_checkpoint(const PluginRegistry& plugins, const std::str
   const std::filesystem::path temporary = temporary_path_for(out);
   std::filesystem::remove_all(temporary);
   std::filesystem::create_directories(temporary);
-  try {
-    policy->save(temporary.string());
-  } catch (const std::exception& e) {
-    std::filesystem::remove_all(temporary);
-    throw std::runtime_error(subject + " save() failed: " + e.what());
-  }
   context.end = std::chrono::system_clock::now();
   context.command = command;
   context.config = to_json(config);
-  nlohmann::json file_names = nlohmann::json::array();
-  for (const auto& f : files) file_names.push_back(f.string());
-  nlohmann::json metrics = nlohmann::json::object();
-  for (const auto& m : result.summary.metrics) metrics[m.name] = m.value;
-  write_file_atomically(temporary / kCheckpointRecord,
-                        nlohmann::json{{"policy", policy_name},
-                                       {"plugin_fingerprint", plugins.find(PluginKind::policy, policy_name)->fingerprint},
-                                       {"context", context_block(context)},
-                                       {"data", {{"files", file_names}, {"key", data.key}, {"demos", data.demos.size()}}},
-                                       {"metrics", metrics}}
-                            .dump(2));
+  try {
+    policy->save(temporary.string());
+    write_file_atomically(temporary / kCheckpointRecord, checkpoint_record(policy_name, plugins, context, data, files,
+                                                                           result.summary));
+  } catch (const std::exception& e) {
+    std::error_code ignored;
+    std::filesystem::remove_all(temporary, ignored);
+    throw std::runtime_error(subject + ": cannot write the checkpoint " + out.string() + ": " + e.what() +
+                             (std::filesystem::exists(out) ? "; what was there before is kept" : ""));
+  }
   // Only a checkpoint, an empty folder or (with force) what the user chose is here.
   std::filesystem::remove_all(out);
   rename_into_place(temporary, out);

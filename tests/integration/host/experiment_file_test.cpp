@@ -285,6 +285,16 @@ TEST_F(ExperimentFile, SuiteErrorsAreLocated) {
             "F:1:1: [experiment] needs 'tasks' (or [[suite]] tables)");
 }
 
+// Found by the experiment-file fuzzer: with both given, the task list was indexed by the
+// suites' tasks, and a suite's unknown task read past its end (a segfault).
+TEST_F(ExperimentFile, TasksAndSuitesTogetherWithAnUnknownSuiteTaskAreReportedNotCrashed) {
+  const std::string both = replace(replace(with_suites(), "name = \"fixture_ablation\"",
+                                           "name = \"fixture_ablation\"\ntasks = [\"fixture_task\"]"),
+                                   "tasks = [\"fixture_task_b\"]", "tasks = [\"fixture_task_c\"]");
+  EXPECT_EQ(errors_of(both), "F:35:10: unknown task plugin 'fixture_task_c' (did you mean 'fixture_task_b'?)\n"
+                             "F:3:9: give either [experiment] tasks or [[suite]] tables, not both");
+}
+
 TEST_F(ExperimentFile, PaperRatesNeedOnePerColumnAndClaimsMayNameASuite) {
   const std::string claim = "\n[[claim]]\ntext = \"helps on two\"\nbetter = \"full\"\nworse = \"no_vel\"\nsuite = \"two\"\n";
   const std::string paper = "label = \"Full\"\npaper = [90.0, 80.5]";

@@ -186,6 +186,22 @@ TEST_F(DemoFile, FlippedBitsInTheGlobalHeapNeverKillTheReader) {
   EXPECT_GT(crashes, 0) << "no flip crashed libhdf5 any more: the test no longer reaches the crash path";
 }
 
+// A corrupt dimension (found by the byte-flip fuzz as std::bad_alloc, unnamed) is
+// refused before anything is allocated, naming the dataset and its claimed shape.
+TEST_F(DemoFile, ADatasetClaimingTooManyValuesIsRefusedNamingIt) {
+  write_demo_file(dir_ / "d.hdf5", {"t", "i", {}, {}}, synthetic(false));
+  {
+    H5::H5File file((dir_ / "d.hdf5").string(), H5F_ACC_RDWR);
+    file.unlink("/data/demo_0/actions");
+    const hsize_t dims[2] = {hsize_t{1} << 40, 7}, chunk[2] = {1, 7};
+    H5::DSetCreatPropList properties;
+    properties.setChunk(2, chunk);
+    file.createDataSet("/data/demo_0/actions", H5::PredType::IEEE_F32LE, H5::DataSpace(2, dims), properties);
+  }
+  EXPECT_EQ(error_reading(dir_ / "d.hdf5"), (dir_ / "d.hdf5").string() + ": dataset /data/demo_0/actions claims " +
+                                                "1099511627776 x 7 values: corrupt, or too large to read");
+}
+
 TEST_F(DemoFile, TextFileIsNotAnHdf5File) {
   std::ofstream(dir_ / "notes.hdf5") << "hello";
   EXPECT_EQ(error_reading(dir_ / "notes.hdf5"), (dir_ / "notes.hdf5").string() + ": not an HDF5 file");
