@@ -31,14 +31,17 @@ add_library(gambench_host STATIC
   src/core/action_trace.cpp
   src/core/chunk_records.cpp
   src/core/config_loader.cpp
+  src/core/demo_collection.cpp
   src/core/demo_file.cpp
   src/core/episode_journal.cpp
+  src/core/episode_record.cpp
   src/core/episode_watch.cpp
   src/core/evaluation.cpp
   src/core/experiment_run.cpp
   src/core/file_lock.cpp
   src/core/hdf5_write.cpp
   src/core/experiment.cpp
+  src/core/expert_check.cpp
   src/core/job_pool.cpp
   src/core/output_paths.cpp
   src/core/pipeline.cpp
@@ -54,7 +57,7 @@ add_library(gambench_host STATIC
   src/core/experiment_status.cpp
   src/core/result_tables.cpp
   src/core/rollout.cpp
-  src/core/saf_tool.cpp
+  src/core/saf_tool_runner.cpp
   src/core/row_differences.cpp
   src/core/run_metadata.cpp
   src/core/slurm_executor.cpp

@@ -4,7 +4,8 @@ add_executable(host_integration_tests
   host/pipeline_plan_test.cpp
   host/robustness_test.cpp
   host/cli_test.cpp
-  host/analyze_command_test.cpp)
+  host/analyze_command_test.cpp
+  host/workflows_test.cpp)
 target_link_libraries(host_integration_tests PRIVATE gambench_host GTest::gtest_main)
 target_compile_definitions(host_integration_tests PRIVATE
   "GAMBENCH_TEST_FIXTURE_PLUGIN_DIR=\"${GAMBENCH_TEST_FIXTURE_PLUGIN_DIR}\""

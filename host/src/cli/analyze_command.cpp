@@ -11,6 +11,7 @@
 #include "core/output_paths.hpp"
 #include "core/report_pages.hpp"
 #include "core/run_metadata.hpp"
+#include "core/training_run.hpp"
 
 namespace gambench::cli {
 namespace {
@@ -26,7 +27,7 @@ struct AnalyzeOptions {
 
 int analyze(const GlobalOptions& options, const AnalyzeOptions& analyze) {
   const host::PluginRegistry registry = load_plugins(options);
-  const auto policy = load_trained_policy(registry, analyze.policy, analyze.checkpoint);
+  const auto policy = host::load_trained_policy(registry, analyze.policy, analyze.checkpoint);
   const std::filesystem::path file = analyze.out / "chunks.h5";
   if (std::filesystem::exists(file) && !analyze.force) {
     throw host::ConfigErrors({{"--out " + analyze.out.string(), file.string() + " exists (give --force to replace it)"}});

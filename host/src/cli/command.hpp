@@ -23,11 +23,6 @@ struct GlobalOptions {
 // task families' task files: their own, GAMBENCH_TASK_PATH's and --task-dir's.
 host::PluginRegistry load_plugins(const GlobalOptions& options);
 
-// A policy plugin with a checkpoint loaded; a bad name or checkpoint is a ConfigErrors
-// naming --policy or --checkpoint.
-std::shared_ptr<Policy> load_trained_policy(const host::PluginRegistry& registry, const std::string& name,
-                                            const std::filesystem::path& checkpoint);
-
 // --call-timeout and --episode-timeout (seconds), for the commands that run episodes.
 void add_time_limit_options(CLI::App* command, host::TimeLimits& limits);
 

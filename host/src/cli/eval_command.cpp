@@ -101,7 +101,7 @@ int evaluate(const GlobalOptions& options, const EvalOptions& eval) {
     throw host::ConfigErrors({host::ConfigDiagnostic{"--resume", "needs --out: the finished episodes are kept in "
                                                                  "OUT.partial"}});
   }
-  const auto policy = load_trained_policy(registry, eval.policy, eval.checkpoint);
+  const auto policy = host::load_trained_policy(registry, eval.policy, eval.checkpoint);
   if (!eval.offline.empty()) return offline(*policy, eval);
   if (eval.tasks.empty()) throw host::ConfigErrors({host::ConfigDiagnostic{"gambench eval", "give --task T (repeatable) or --offline DEMOS.hdf5"}});
   host::EvaluationRequest request;
@@ -145,18 +145,14 @@ int evaluate(const GlobalOptions& options, const EvalOptions& eval) {
   TextColumns table({"TASK", "SUCCESS", "GRASP", "STRICT", "FAILED EPISODES"});
   nlohmann::json episodes = nlohmann::json::array();
   for (const auto& name : eval.tasks) {
-    std::int64_t n = 0, success = 0, grasp = 0, strict = 0, errors = 0;
+    host::OutcomeTally tally;
     for (const auto& record : records) {
       if (record.task != name) continue;
-      ++n;
-      success += record.outcome.success;
-      grasp += record.outcome.grasped;
-      strict += record.outcome.success_strict;
-      errors += !record.outcome.error.empty();
+      tally.add(record.outcome);
       episodes.push_back(host::to_json(record));
     }
-    table.add({name, host::format_rate_cell(success, n), host::format_rate_cell(grasp, n),
-               host::format_rate_cell(strict, n), std::to_string(errors)});
+    table.add({name, host::format_rate_cell(tally.success, tally.n), host::format_rate_cell(tally.grasp, tally.n),
+               host::format_rate_cell(tally.strict, tally.n), std::to_string(tally.errors)});
   }
   std::cout << "Policy '" << eval.policy << "' from " << eval.checkpoint.string() << ", grid x " << eval.noise_seeds
             << " noise seed(s) (rate [Wilson 95%] (n), %)\n"

@@ -15,19 +15,6 @@ host::PluginRegistry load_plugins(const GlobalOptions& options) {
   return registry;
 }
 
-std::shared_ptr<Policy> load_trained_policy(const host::PluginRegistry& registry, const std::string& name,
-                                            const std::filesystem::path& checkpoint) {
-  auto created = registry.create_policy(name);
-  if (!created.ok()) throw host::ConfigErrors({{"--policy " + name, created.error().details}});
-  auto policy = std::move(created).value();
-  try {
-    policy->load(checkpoint.string());
-  } catch (const std::exception& e) {
-    throw host::ConfigErrors({{"--checkpoint " + checkpoint.string(), e.what()}});
-  }
-  return policy;
-}
-
 void add_time_limit_options(CLI::App* command, host::TimeLimits& limits) {
   command->add_option("--call-timeout", limits.call_seconds,
                       "seconds one policy.act() (or any plugin call of an episode) may take before the episode "

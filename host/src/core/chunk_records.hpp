@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "core/evaluation.hpp"
-#include "core/saf_tool.hpp"
+#include "core/saf_tool_runner.hpp"
 
 namespace gambench::host {
 

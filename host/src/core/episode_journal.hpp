@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "core/episode_watch.hpp"
-#include "core/evaluation.hpp"
+#include "core/episode_record.hpp"
 
 namespace gambench::host {
 

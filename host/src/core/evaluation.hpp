@@ -8,26 +8,17 @@
 #include <string>
 #include <vector>
 
+#include "core/episode_record.hpp"
 #include "core/plugin_registry.hpp"
 #include "core/rollout.hpp"
 
 namespace gambench::host {
-
-// "none", "visual", "camera:0.5": a shift kind and magnitude (default 1). Throws
-// std::invalid_argument naming the text.
-Shift parse_shift(const std::string& text);
-std::string shift_name(const Shift& shift);  // inverse of parse_shift
 
 struct EvaluationRequest {
   std::vector<std::string> tasks;
   std::vector<std::int64_t> noise_seeds;
   std::vector<Shift> shifts{Shift{}};
   std::vector<std::string> task_overrides;  // key=value for every task
-};
-
-struct EpisodeRecord {
-  std::string task;
-  EpisodeOutcome outcome;  // outcome.spec carries the seed and shift
 };
 
 class EpisodeJournal;
@@ -60,8 +51,5 @@ std::vector<std::pair<std::string, std::string>> tasks_without_a_measurement(con
 // on a terminal and a line per 24-episode grid in a log file (where `gambench run`
 // reads a cell's progress back); an episode's error on a line of its own.
 std::function<void(const EpisodeRecord&, std::size_t done, std::size_t total)> episode_counter_on_stderr();
-
-nlohmann::json to_json(const EpisodeRecord& record);
-EpisodeRecord episode_record_from_json(const nlohmann::json& json);  // inverse of to_json
 
 }  // namespace gambench::host

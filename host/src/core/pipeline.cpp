@@ -190,14 +190,7 @@ CellRunOutcome run_cell(const PipelinePlan& plan, const CellPlan& cell, const Pl
       train["train_wall_seconds"] = host_record["context"].value("wall_seconds", 0.0);
     }
   }
-  auto created = plugins.create_policy(cell.policy);
-  if (!created.ok()) throw std::runtime_error(created.error().message());
-  auto policy = std::move(created).value();
-  try {
-    policy->load(cell.checkpoint.string());
-  } catch (const std::exception& e) {
-    throw std::runtime_error("policy '" + cell.policy + "' load() of " + cell.checkpoint.string() + ": " + e.what());
-  }
+  const auto policy = load_trained_policy(plugins, cell.policy, cell.checkpoint);
   EvaluationRequest request;
   request.tasks = cell.tasks;
   request.noise_seeds = plan.experiment.noise_seeds;

@@ -14,6 +14,7 @@
 #include <gambench/atomic_write.hpp>
 #include "core/cell_name.hpp"
 #include "core/result_tables.hpp"
+#include "core/rollout.hpp"
 #include "core/run_metadata.hpp"
 #include "core/statistics.hpp"
 
@@ -27,10 +28,6 @@ namespace fs = std::filesystem;
 // tasks) under one shift.
 struct Column {
   std::string name, shift, header;  // name: the task, or the suite id
-};
-
-struct Counts {
-  std::int64_t n = 0, success = 0, grasp = 0, strict = 0;
 };
 
 // The same episode in two rows: training seed, stratum (task and shift), noise seed and
@@ -58,7 +55,7 @@ struct Row {
   std::string id, label;
   std::vector<double> paper;  // the paper's rate per column; empty for none
   std::string reference;  // the row it is tested against; empty for none
-  std::vector<Counts> counts;  // per column
+  std::vector<OutcomeTally> counts;  // per column
   std::map<EpisodeKey, bool> success;
   double train_seconds = 0, eval_seconds = 0;
   int cells = 0;
@@ -86,20 +83,17 @@ TextTable held_out_table(const std::vector<Row>& rows) {
 // Success (or grasp) table: the best row of a column is bold only where its Wilson
 // interval lies wholly above the runner-up's.
 TextTable rate_table(const std::vector<Row>& rows, const std::vector<Column>& columns,
-                     std::int64_t Counts::*measure) {
+                     std::int64_t OutcomeTally::*measure) {
   TextTable table;
   table.header.push_back("Variant");
   for (const auto& c : columns) table.header.push_back(c.header);
   table.header.push_back("Average");
   const std::size_t width = columns.size() + 1;
-  std::vector<std::vector<Counts>> cells(rows.size(), std::vector<Counts>(width));
+  std::vector<std::vector<OutcomeTally>> cells(rows.size(), std::vector<OutcomeTally>(width));
   for (std::size_t r = 0; r < rows.size(); ++r) {
     for (std::size_t c = 0; c < columns.size(); ++c) {
       cells[r][c] = rows[r].counts[c];
-      cells[r][columns.size()].n += rows[r].counts[c].n;
-      cells[r][columns.size()].success += rows[r].counts[c].success;
-      cells[r][columns.size()].grasp += rows[r].counts[c].grasp;
-      cells[r][columns.size()].strict += rows[r].counts[c].strict;
+      cells[r][columns.size()] += rows[r].counts[c];
     }
   }
   std::vector<std::vector<bool>> bold(rows.size(), std::vector<bool>(width, false));
@@ -110,15 +104,15 @@ TextTable rate_table(const std::vector<Row>& rows, const std::vector<Column>& co
     }
     std::sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
     if (order.size() >= 2) {
-      const Counts& best = cells[order[0].second][c];
-      const Counts& next = cells[order[1].second][c];
+      const OutcomeTally& best = cells[order[0].second][c];
+      const OutcomeTally& next = cells[order[1].second][c];
       bold[order[0].second][c] = wilson_interval(best.*measure, best.n).low > wilson_interval(next.*measure, next.n).high;
     }
   }
   for (std::size_t r = 0; r < rows.size(); ++r) {
     std::vector<std::string> line{rows[r].label};
     for (std::size_t c = 0; c < width; ++c) {
-      const Counts& k = cells[r][c];
+      const OutcomeTally& k = cells[r][c];
       const std::string text = k.n > 0 ? format_rate_cell(k.*measure, k.n) : "missing";
       line.push_back(bold[r][c] ? "**" + text + "**" : text);
     }
@@ -191,12 +185,11 @@ TextTable paper_table(const std::vector<Row>& rows, const std::vector<Column>& c
   for (const auto& row : rows) {
     if (row.paper.size() != columns.size()) continue;
     std::vector<std::string> line{row.label};
-    Counts all;
+    OutcomeTally all;
     double paper_sum = 0;
     for (std::size_t c = 0; c < columns.size(); ++c) {
-      const Counts& k = row.counts[c];
-      all.n += k.n;
-      all.success += k.success;
+      const OutcomeTally& k = row.counts[c];
+      all += k;
       paper_sum += row.paper[c];
       line.push_back((k.n ? format_fixed(100.0 * k.success / k.n, 1) : "missing") + " / " + format_fixed(row.paper[c], 1));
     }
@@ -290,7 +283,7 @@ ReportSummary write_report(const fs::path& results_dir, const std::string& comma
                                   : id == default_reference ? ""
                                                             : default_reference;
     rows.push_back({id, r.at("label"), r.value("paper", std::vector<double>{}), reference,
-                    std::vector<Counts>(columns.size()), {}, 0, 0, 0, {}});
+                    std::vector<OutcomeTally>(columns.size()), {}, 0, 0, 0, {}});
   }
   std::string episodes_text;
   std::vector<std::string> missing;
@@ -327,11 +320,8 @@ ReportSummary write_report(const fs::path& results_dir, const std::string& comma
                               {"context", result.at("context")}});
     for (const auto& episode : data.at("episodes")) {
       const std::size_t stratum = stratum_of(episode.at("task"), episode.at("shift"));
-      Counts& k = row.counts[layout.column_of[stratum]];
-      ++k.n;
-      k.success += episode.at("success").get<bool>();
-      k.grasp += episode.at("grasped").get<bool>();
-      k.strict += episode.at("success_strict").get<bool>();
+      row.counts[layout.column_of[stratum]].add(episode.at("success").get<bool>(), episode.at("grasped").get<bool>(),
+                                                episode.at("success_strict").get<bool>());
       row.success[{seed, stratum, episode.at("seed").get<std::uint64_t>(), episode.at("index").get<std::uint64_t>()}] =
           episode.at("success").get<bool>();
       json line = episode;
@@ -404,7 +394,7 @@ ReportSummary write_report(const fs::path& results_dir, const std::string& comma
      << list(experiment.at("noise_seeds")) << "]. Policies observe `" << experiment.value("observation", "state")
      << "`; trained on " << experiment.at("demos_per_task") << " expert demonstrations per task. "
      << "Bold: best in its column, where its interval does not overlap the runner-up's.\n\n";
-  md << render_markdown(rate_table(rows, columns, &Counts::success)) << "\n";
+  md << render_markdown(rate_table(rows, columns, &OutcomeTally::success)) << "\n";
   md << "## Success by training seed\n\n"
      << "Success in % of each training seed, in seed order, and in brackets a 95% bootstrap interval that resamples "
         "training seeds and grid configurations (each with replacement, within each task; the Average weighs tasks "
@@ -419,9 +409,9 @@ ReportSummary write_report(const fs::path& results_dir, const std::string& comma
           "mean over its columns. The paper's numbers come from its own robot, scenes, data and model.\n\n"
        << render_markdown(against_paper) << "\n";
   }
-  md << "## Grasp rate\n\n" << render_markdown(rate_table(rows, columns, &Counts::grasp)) << "\n";
+  md << "## Grasp rate\n\n" << render_markdown(rate_table(rows, columns, &OutcomeTally::grasp)) << "\n";
   md << "## Strict success (released and resting on the target)\n\n"
-     << render_markdown(rate_table(rows, columns, &Counts::strict)) << "\n";
+     << render_markdown(rate_table(rows, columns, &OutcomeTally::strict)) << "\n";
   md << "## Paired exact McNemar p-value against each row's reference\n\n"
      << "Each row against the row it differs from in the factor its label names (`gambench check` lists the "
         "keys). Same episodes (training seed, grid index, noise seed) in both rows; in brackets the discordant "
@@ -462,7 +452,7 @@ ReportSummary write_report(const fs::path& results_dir, const std::string& comma
                 "success_by_training_seed", "bootstrap_low", "bootstrap_high"};
   for (std::size_t r = 0; r < rows.size(); ++r) {
     for (std::size_t c = 0; c < columns.size(); ++c) {
-      const Counts& k = rows[r].counts[c];
+      const OutcomeTally& k = rows[r].counts[c];
       const Interval w = wilson_interval(k.success, k.n);
       const SeedSpread& spread = spreads[r][c];
       csv.rows.push_back({rows[r].id, rows[r].label, columns[c].name, columns[c].shift, std::to_string(k.n),
@@ -481,7 +471,7 @@ ReportSummary write_report(const fs::path& results_dir, const std::string& comma
   json counts = json::array();
   for (std::size_t r = 0; r < rows.size(); ++r) {
     for (std::size_t c = 0; c < columns.size(); ++c) {
-      const Counts& k = rows[r].counts[c];
+      const OutcomeTally& k = rows[r].counts[c];
       counts.push_back({{"variant", rows[r].id}, {"task", columns[c].name}, {"shift", columns[c].shift}, {"n", k.n},
                         {"success", k.success}, {"grasp", k.grasp}, {"strict", k.strict},
                         {"mcnemar", p_values[r][c]}, {"seeds", spreads[r][c].record}});

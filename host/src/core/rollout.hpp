@@ -33,6 +33,30 @@ struct EpisodeOutcome {
   std::vector<NamedValue> diagnostics;  // the task's, at the final step
 };
 
+// Episodes counted by outcome: what every table of rates is made of.
+struct OutcomeTally {
+  std::int64_t n = 0, success = 0, grasp = 0, strict = 0, errors = 0;
+
+  void add(bool succeeded, bool grasped, bool succeeded_strict, bool failed_with_error = false) {
+    ++n;
+    success += succeeded;
+    grasp += grasped;
+    strict += succeeded_strict;
+    errors += failed_with_error;
+  }
+  void add(const EpisodeOutcome& outcome) {
+    add(outcome.success, outcome.grasped, outcome.success_strict, !outcome.error.empty());
+  }
+  OutcomeTally& operator+=(const OutcomeTally& other) {
+    n += other.n;
+    success += other.success;
+    grasp += other.grasp;
+    strict += other.strict;
+    errors += other.errors;
+    return *this;
+  }
+};
+
 // A task plugin instance configured from its schema's defaults plus key=value overrides.
 std::shared_ptr<Task> make_task(const PluginRegistry& plugins, const std::string& name,
                                 const std::vector<std::string>& overrides);

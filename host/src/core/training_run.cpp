@@ -142,6 +142,19 @@ TrainedCheckpoint train_checkpoint(const PluginRegistry& plugins, const std::str
   return result;
 }
 
+std::shared_ptr<Policy> load_trained_policy(const PluginRegistry& plugins, const std::string& name,
+                                            const std::filesystem::path& checkpoint) {
+  auto created = plugins.create_policy(name);
+  if (!created.ok()) throw ConfigErrors({{"--policy " + name, created.error().details}});
+  auto policy = std::move(created).value();
+  try {
+    policy->load(checkpoint.string());
+  } catch (const std::exception& e) {
+    throw ConfigErrors({{"--checkpoint " + checkpoint.string(), e.what()}});
+  }
+  return policy;
+}
+
 void check_checkpoint(const std::filesystem::path& dir, const std::string& policy_name, const std::string& option) {
   if (!std::filesystem::is_directory(dir)) {
     throw ConfigErrors({{option, std::filesystem::exists(dir) ? "is not a directory (a checkpoint is a folder)"

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <gambench/policy.hpp>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -60,5 +61,11 @@ inline constexpr const char* kCheckpointRecord = "host.json";
 // load() sees it: the folder exists, holds a readable host.json, and that record names
 // the same policy. Throws ConfigErrors located at `option` otherwise.
 void check_checkpoint(const std::filesystem::path& dir, const std::string& policy_name, const std::string& option);
+
+// A new object of policy `name` with `checkpoint` loaded: what eval, analyze and every
+// cell evaluate. A ConfigErrors naming "--policy NAME" when the plugin cannot make one,
+// or "--checkpoint DIR" with the plugin's message when its load() fails.
+std::shared_ptr<Policy> load_trained_policy(const PluginRegistry& plugins, const std::string& name,
+                                            const std::filesystem::path& checkpoint);
 
 }  // namespace gambench::host

@@ -1,4 +1,4 @@
-#include "core/saf_tool.hpp"
+#include "core/saf_tool_runner.hpp"
 
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <fstream>
