@@ -15,31 +15,37 @@ add_executable(host_unit_tests
   host/training_progress_test.cpp
   host/job_progress_test.cpp
   host/slurm_executor_test.cpp
-  host/content_hash_test.cpp)
+  host/content_hash_test.cpp
+  host/subprocess_test.cpp)
 target_link_libraries(host_unit_tests PRIVATE gambench_host GTest::gtest_main)
+target_compile_definitions(host_unit_tests PRIVATE
+  "GAMBENCH_FUZZ_REGRESSION_DIR=\"${PROJECT_SOURCE_DIR}/tests/fuzz/regressions\"")
 gambench_set_warnings(host_unit_tests)
 # Discovery runs each test binary at build time; a torch-linked one on a loaded 2-core
 # machine took longer than the default 5 s to list its tests and failed the build.
 gtest_discover_tests(host_unit_tests DISCOVERY_TIMEOUT 120 PROPERTIES LABELS unit)
 
-add_executable(policy_core_unit_tests
-  policies/core/rotation_test.cpp
-  policies/core/speed_jitter_test.cpp
-  policies/core/saf_test.cpp
-  policies/core/alp_test.cpp
-  policies/core/anchor_test.cpp
-  policies/core/chunk_frame_test.cpp
-  policies/core/episode_observations_test.cpp
-  policies/core/gam_models_test.cpp
-  policies/core/small_attention_test.cpp
-  policies/core/held_out_test.cpp
-  policies/core/image_encoder_test.cpp
-  policies/core/object_probe_test.cpp
-  policies/core/training_test.cpp)
-target_link_libraries(policy_core_unit_tests PRIVATE gambench_policy_core GTest::gtest_main)
-gambench_reuse_torch_pch(policy_core_unit_tests)
-gambench_set_warnings(policy_core_unit_tests)
-gtest_discover_tests(policy_core_unit_tests DISCOVERY_TIMEOUT 120 PROPERTIES LABELS unit)
+# Without the policies (GAMBENCH_BUILD_POLICIES=OFF) there is no policy core to test.
+if(TARGET gambench_policy_core)
+  add_executable(policy_core_unit_tests
+    policies/core/rotation_test.cpp
+    policies/core/speed_jitter_test.cpp
+    policies/core/saf_test.cpp
+    policies/core/alp_test.cpp
+    policies/core/anchor_test.cpp
+    policies/core/chunk_frame_test.cpp
+    policies/core/episode_observations_test.cpp
+    policies/core/gam_models_test.cpp
+    policies/core/small_attention_test.cpp
+    policies/core/held_out_test.cpp
+    policies/core/image_encoder_test.cpp
+    policies/core/object_probe_test.cpp
+    policies/core/training_test.cpp)
+  target_link_libraries(policy_core_unit_tests PRIVATE gambench_policy_core GTest::gtest_main)
+  gambench_reuse_torch_pch(policy_core_unit_tests)
+  gambench_set_warnings(policy_core_unit_tests)
+  gtest_discover_tests(policy_core_unit_tests DISCOVERY_TIMEOUT 120 PROPERTIES LABELS unit)
+endif()
 
 add_executable(sim_unit_tests
   tasks/sim/urdf_loading_test.cpp

@@ -516,6 +516,14 @@ Dataset read_naming_failures(const std::filesystem::path& path, const std::funct
   }
 }
 
+// How long the reading child may take: reading a demo set and writing its copy takes a
+// few seconds per 100 MB; libhdf5 in a loop on a broken heap never ends.
+double child_read_seconds(const std::filesystem::path& path) {
+  std::error_code ec;
+  const auto bytes = std::filesystem::file_size(path, ec);
+  return 5.0 + (ec ? 0.0 : 0.5 * static_cast<double>(bytes) / 1e6);
+}
+
 // A forked child reads the file and writes what it read as a file of our own writer,
 // which this process then reads: a corrupt global heap (a variable-length string)
 // makes libhdf5 crash or corrupt memory instead of failing, and a file from outside
@@ -523,6 +531,7 @@ Dataset read_naming_failures(const std::filesystem::path& path, const std::funct
 // it reads, so a crash is located. Empty when no child could be made.
 std::optional<Dataset> read_through_child(const std::filesystem::path& path) {
   static int reads = 0;
+  const double time_limit = child_read_seconds(path);
   const std::filesystem::path copy = std::filesystem::temp_directory_path() /
                                      ("gambench-demo-read-" + std::to_string(::getpid()) + "-" + std::to_string(++reads) + ".hdf5");
   const std::optional<ProcessOutput> child = run_in_child([&](int fd) {
@@ -535,7 +544,7 @@ std::optional<Dataset> read_through_child(const std::filesystem::path& path) {
       say(fd, std::string("e ") + e.what());
       return 3;
     }
-  });
+  }, time_limit);
   if (!child) return std::nullopt;
   struct RemoveCopy {
     const std::filesystem::path& file;
@@ -545,9 +554,13 @@ std::optional<Dataset> read_through_child(const std::filesystem::path& path) {
     }
   } remove_copy{copy};
   const ChildReport report = parse_report(child->out);
+  const std::string item = report.last_item.empty() ? "the file's header" : report.last_item;
+  if (child->timed_out) {
+    throw DemoFileError(path.string() + ": corrupt: libhdf5 did not finish reading " + item + " in " +
+                        std::to_string(static_cast<int>(time_limit)) + " s (a loop in a broken heap?); the reader was killed");
+  }
   if (child->signal != 0) {
-    throw DemoFileError(path.string() + ": corrupt: libhdf5 crashed (" + ::strsignal(child->signal) + ") reading " +
-                        (report.last_item.empty() ? "the file's header" : report.last_item));
+    throw DemoFileError(path.string() + ": corrupt: libhdf5 crashed (" + ::strsignal(child->signal) + ") reading " + item);
   }
   if (!report.error.empty()) throw DemoFileError(report.error);
   if (child->exit_code != 0) {

@@ -2,6 +2,8 @@
 
 #include <array>
 #include <cerrno>
+#include <chrono>
+#include <csignal>
 #include <iostream>
 #include <cstring>
 #include <fcntl.h>
@@ -69,7 +71,7 @@ ProcessOutput run_program(const std::vector<std::string>& argv) {
   return with_status(std::move(result), status);
 }
 
-std::optional<ProcessOutput> run_in_child(const std::function<int(int out_fd)>& body) {
+std::optional<ProcessOutput> run_in_child(const std::function<int(int out_fd)>& body, double time_limit) {
   int fds[2];
   if (::pipe2(fds, O_CLOEXEC) != 0) return std::nullopt;
   // Buffered output would otherwise be printed by both processes.
@@ -92,8 +94,26 @@ std::optional<ProcessOutput> run_in_child(const std::function<int(int out_fd)>& 
   }
   ::close(fds[1]);
   ProcessOutput result;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(time_limit);
   char buffer[4096];
   for (;;) {
+    int wait_ms = -1;
+    if (time_limit > 0) {
+      const auto left = std::chrono::duration<double, std::milli>(deadline - std::chrono::steady_clock::now()).count();
+      if (left <= 0) {
+        ::kill(pid, SIGKILL);
+        result.timed_out = true;
+        break;
+      }
+      wait_ms = static_cast<int>(left) + 1;
+    }
+    pollfd readable{fds[0], POLLIN, 0};
+    const int ready = ::poll(&readable, 1, wait_ms);
+    if (ready < 0) {
+      if (errno == EINTR) continue;
+      break;
+    }
+    if (ready == 0) continue;  // the deadline is checked above
     const ssize_t n = ::read(fds[0], buffer, sizeof buffer);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) break;

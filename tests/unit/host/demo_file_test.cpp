@@ -7,6 +7,8 @@
 #include <iterator>
 #include <gtest/gtest.h>
 
+#include <chrono>
+
 namespace gambench::host {
 namespace {
 
@@ -200,6 +202,18 @@ TEST_F(DemoFile, ADatasetClaimingTooManyValuesIsRefusedNamingIt) {
   }
   EXPECT_EQ(error_reading(dir_ / "d.hdf5"), (dir_ / "d.hdf5").string() + ": dataset /data/demo_0/actions claims " +
                                                 "1099511627776 x 7 values: corrupt, or too large to read");
+}
+
+// Found by the byte-flip fuzz: bits flipped in this file's global heap send libhdf5 into
+// a loop that never ends. The reading child is killed at its time limit (5 s for a
+// small file), and the file is named.
+TEST_F(DemoFile, AFileOnWhichLibhdf5NeverFinishesIsRefusedInSeconds) {
+  const fs::path hang = fs::path(GAMBENCH_FUZZ_REGRESSION_DIR) / "demo_file" / "heap_flip_hangs_libhdf5.hdf5";
+  const auto start = std::chrono::steady_clock::now();
+  const std::string error = error_reading(hang);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(error.rfind(hang.string() + ": corrupt: libhdf5 did not finish reading ", 0), 0u) << error;
+  EXPECT_LT(seconds, 30.0);
 }
 
 TEST_F(DemoFile, TextFileIsNotAnHdf5File) {
