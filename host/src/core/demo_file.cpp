@@ -535,15 +535,23 @@ std::optional<Dataset> read_through_child(const std::filesystem::path& path) {
   const std::filesystem::path copy = std::filesystem::temp_directory_path() /
                                      ("gambench-demo-read-" + std::to_string(::getpid()) + "-" + std::to_string(++reads) + ".hdf5");
   const std::optional<ProcessOutput> child = run_in_child([&](int fd) {
+    Dataset dataset;
     try {
-      const Dataset dataset = read_naming_failures(path, [fd](const std::string& item) { say(fd, "r " + item + "\n"); });
-      const Demo* first = dataset.demos.empty() ? nullptr : &dataset.demos.front();
-      write_demo_file(copy, {first ? first->task : "", first ? first->instruction : "", {}, {}}, dataset);
-      return 0;
+      dataset = read_naming_failures(path, [fd](const std::string& item) { say(fd, "r " + item + "\n"); });
     } catch (const std::exception& e) {
       say(fd, std::string("e ") + e.what());
       return 3;
     }
+    // What was read may still not be writable: a flipped byte in a string leaves it
+    // invalid UTF-8, which JSON refuses.
+    try {
+      const Demo* first = dataset.demos.empty() ? nullptr : &dataset.demos.front();
+      write_demo_file(copy, {first ? first->task : "", first ? first->instruction : "", {}, {}}, dataset);
+    } catch (const std::exception& e) {
+      say(fd, "e " + path.string() + ": cannot make a clean copy of what was read: " + e.what());
+      return 3;
+    }
+    return 0;
   }, time_limit);
   if (!child) return std::nullopt;
   struct RemoveCopy {

@@ -216,6 +216,15 @@ TEST_F(DemoFile, AFileOnWhichLibhdf5NeverFinishesIsRefusedInSeconds) {
   EXPECT_LT(seconds, 30.0);
 }
 
+// Found by the byte-flip fuzz: a flipped byte left a string attribute invalid UTF-8,
+// which reads but cannot be written back as JSON; the error named no file.
+TEST_F(DemoFile, AStringThatIsNotUtf8IsRefusedNamingTheFile) {
+  const fs::path file = fs::path(GAMBENCH_FUZZ_REGRESSION_DIR) / "demo_file" / "invalid_utf8_string.hdf5";
+  const std::string error = error_reading(file);
+  EXPECT_EQ(error.rfind(file.string() + ": cannot make a clean copy of what was read: ", 0), 0u) << error;
+  EXPECT_NE(error.find("UTF-8"), std::string::npos) << error;
+}
+
 TEST_F(DemoFile, TextFileIsNotAnHdf5File) {
   std::ofstream(dir_ / "notes.hdf5") << "hello";
   EXPECT_EQ(error_reading(dir_ / "notes.hdf5"), (dir_ / "notes.hdf5").string() + ": not an HDF5 file");
