@@ -32,3 +32,8 @@ set(chunk_csv_dir "${PROJECT_SOURCE_DIR}/plugins/policies/core/tools")
 gambench_fuzzer(chunk_csv_fuzzer "${chunk_csv_dir}/chunk_csv.cpp")
 target_include_directories(chunk_csv_fuzzer PRIVATE "${chunk_csv_dir}")
 target_link_libraries(chunk_csv_fuzzer PRIVATE gambench::sdk)
+
+# The demo fuzzer's seed file, written at fuzz time (binary data is not kept in git).
+add_executable(demo_seed_writer demo_seed_writer.cpp)
+target_link_libraries(demo_seed_writer PRIVATE gambench_host)
+set_target_properties(demo_seed_writer PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${GAMBENCH_FUZZER_DIR}")

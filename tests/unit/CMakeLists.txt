@@ -18,8 +18,6 @@ add_executable(host_unit_tests
   host/content_hash_test.cpp
   host/subprocess_test.cpp)
 target_link_libraries(host_unit_tests PRIVATE gambench_host GTest::gtest_main)
-target_compile_definitions(host_unit_tests PRIVATE
-  "GAMBENCH_FUZZ_REGRESSION_DIR=\"${PROJECT_SOURCE_DIR}/tests/fuzz/regressions\"")
 gambench_set_warnings(host_unit_tests)
 # Discovery runs each test binary at build time; a torch-linked one on a loaded 2-core
 # machine took longer than the default 5 s to list its tests and failed the build.

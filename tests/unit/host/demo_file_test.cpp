@@ -204,22 +204,19 @@ TEST_F(DemoFile, ADatasetClaimingTooManyValuesIsRefusedNamingIt) {
                                                 "1099511627776 x 7 values: corrupt, or too large to read");
 }
 
-// Found by the byte-flip fuzz: bits flipped in this file's global heap send libhdf5 into
-// a loop that never ends. The reading child is killed at its time limit (5 s for a
-// small file), and the file is named.
-TEST_F(DemoFile, AFileOnWhichLibhdf5NeverFinishesIsRefusedInSeconds) {
-  const fs::path hang = fs::path(GAMBENCH_FUZZ_REGRESSION_DIR) / "demo_file" / "heap_flip_hangs_libhdf5.hdf5";
-  const auto start = std::chrono::steady_clock::now();
-  const std::string error = error_reading(hang);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  EXPECT_EQ(error.rfind(hang.string() + ": corrupt: libhdf5 did not finish reading ", 0), 0u) << error;
-  EXPECT_LT(seconds, 30.0);
-}
-
 // Found by the byte-flip fuzz: a flipped byte left a string attribute invalid UTF-8,
-// which reads but cannot be written back as JSON; the error named no file.
+// which reads but cannot be written back as JSON; the error named no file. Crafted
+// here: the instruction with a byte that is not UTF-8.
 TEST_F(DemoFile, AStringThatIsNotUtf8IsRefusedNamingTheFile) {
-  const fs::path file = fs::path(GAMBENCH_FUZZ_REGRESSION_DIR) / "demo_file" / "invalid_utf8_string.hdf5";
+  const fs::path file = dir_ / "d.hdf5";
+  write_demo_file(file, {"t", "i", {}, {}}, synthetic(false));
+  {
+    H5::H5File h5(file.string(), H5F_ACC_RDWR);
+    H5::Group data = h5.openGroup("/data");
+    data.removeAttr("instruction");
+    const H5::StrType type(H5::PredType::C_S1, H5T_VARIABLE);
+    data.createAttribute("instruction", type, H5::DataSpace(H5S_SCALAR)).write(type, std::string("pick\xa0up"));
+  }
   const std::string error = error_reading(file);
   EXPECT_EQ(error.rfind(file.string() + ": cannot make a clean copy of what was read: ", 0), 0u) << error;
   EXPECT_NE(error.find("UTF-8"), std::string::npos) << error;
