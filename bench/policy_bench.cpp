@@ -8,9 +8,9 @@
 #include <map>
 #include <string_view>
 
-#include "core/config_loader.hpp"
-#include "core/rollout.hpp"
 #include "../tests/plugins/silent_progress.hpp"
+#include "config/config_loader.hpp"
+#include "evaluation/rollout.hpp"
 
 namespace {
 

@@ -13,9 +13,9 @@
 #include <iostream>
 #include <map>
 
-#include "core/config_loader.hpp"
-#include "core/rollout.hpp"
 #include "../tests/plugins/silent_progress.hpp"
+#include "config/config_loader.hpp"
+#include "evaluation/rollout.hpp"
 
 namespace {
 

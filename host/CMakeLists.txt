@@ -20,7 +20,7 @@ set_target_properties(gambench_sdk PROPERTIES EXPORT_NAME sdk)
 set(GIT_INFO_CPP "${CMAKE_CURRENT_BINARY_DIR}/generated/git_info.cpp")
 add_custom_target(gambench_git_info
   COMMAND "${CMAKE_COMMAND}" -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-          -DINPUT=${CMAKE_CURRENT_SOURCE_DIR}/src/core/git_info.cpp.in -DOUTPUT=${GIT_INFO_CPP}
+          -DINPUT=${CMAKE_CURRENT_SOURCE_DIR}/src/files/git_info.cpp.in -DOUTPUT=${GIT_INFO_CPP}
           -P "${PROJECT_SOURCE_DIR}/cmake/git_info.cmake"
   BYPRODUCTS "${GIT_INFO_CPP}"
   COMMENT "Recording git commit")
@@ -28,43 +28,51 @@ add_custom_target(gambench_git_info
 # The host core: everything but main(), linked by the executable and the tests.
 # Never links Bullet or libtorch.
 add_library(gambench_host STATIC
-  src/core/action_trace.cpp
-  src/core/chunk_records.cpp
-  src/core/config_loader.cpp
-  src/core/demo_collection.cpp
-  src/core/demo_file.cpp
-  src/core/episode_journal.cpp
-  src/core/episode_record.cpp
-  src/core/episode_watch.cpp
-  src/core/evaluation.cpp
-  src/core/experiment_run.cpp
-  src/core/file_lock.cpp
-  src/core/hdf5_write.cpp
-  src/core/experiment.cpp
-  src/core/expert_check.cpp
-  src/core/job_pool.cpp
-  src/core/output_paths.cpp
-  src/core/pipeline.cpp
-  src/core/pipeline_executor.cpp
-  src/core/plugin_registry.cpp
-  src/core/png_file.cpp
-  src/core/progress_line.cpp
-  src/core/open_loop.cpp
-  src/core/report.cpp
-  src/core/report_pages.cpp
-  src/core/representation_run.cpp
-  src/core/results_summary.cpp
-  src/core/experiment_status.cpp
-  src/core/result_tables.cpp
-  src/core/rollout.cpp
-  src/core/saf_tool_runner.cpp
-  src/core/row_differences.cpp
-  src/core/run_metadata.cpp
-  src/core/slurm_executor.cpp
-  src/core/statistics.cpp
-  src/core/subprocess.cpp
-  src/core/task_file_check.cpp
-  src/core/training_run.cpp
+  # plugin_loading/: finding, checking and loading plugins
+  src/plugin_loading/plugin_registry.cpp
+  # config/: configs and experiment files
+  src/config/config_loader.cpp
+  src/config/experiment.cpp
+  src/config/output_paths.cpp
+  src/config/row_differences.cpp
+  src/config/shift_name.cpp
+  src/config/task_file_check.cpp
+  # files/: files the host reads and writes
+  src/files/demo_file.cpp
+  src/files/file_lock.cpp
+  src/files/hdf5_write.cpp
+  src/files/png_file.cpp
+  src/files/run_metadata.cpp
+  # process/: child processes, time limits, progress
+  src/process/progress_line.cpp
+  src/process/saf_tool_runner.cpp
+  src/process/subprocess.cpp
+  # evaluation/: training, rollouts, evaluation, demos
+  src/evaluation/action_trace.cpp
+  src/evaluation/chunk_records.cpp
+  src/evaluation/demo_collection.cpp
+  src/evaluation/episode_journal.cpp
+  src/evaluation/episode_record.cpp
+  src/evaluation/episode_watch.cpp
+  src/evaluation/evaluation.cpp
+  src/evaluation/expert_check.cpp
+  src/evaluation/open_loop.cpp
+  src/evaluation/rollout.cpp
+  src/evaluation/training_run.cpp
+  # pipeline/: experiments: plans, cells, executors
+  src/pipeline/experiment_run.cpp
+  src/pipeline/experiment_status.cpp
+  src/pipeline/job_pool.cpp
+  src/pipeline/pipeline.cpp
+  src/pipeline/pipeline_executor.cpp
+  src/pipeline/representation_run.cpp
+  src/pipeline/slurm_executor.cpp
+  # report/: tables, statistics, reports
+  src/report/report.cpp
+  src/report/report_pages.cpp
+  src/report/result_tables.cpp
+  src/report/results_summary.cpp
+  src/report/statistics.cpp
   "${GIT_INFO_CPP}")
 add_dependencies(gambench_host gambench_git_info)
 target_include_directories(gambench_host PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/src")
@@ -74,7 +82,7 @@ target_include_directories(gambench_host SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(gambench_host PUBLIC "GAMBENCH_PLUGIN_BUILD_TYPE=\"$<CONFIG>\"")
 gambench_set_warnings(gambench_host)
 # The build tree's figures package; an installed gambench finds its own copy in share/.
-set_source_files_properties(src/core/report_pages.cpp PROPERTIES COMPILE_DEFINITIONS
+set_source_files_properties(src/report/report_pages.cpp PROPERTIES COMPILE_DEFINITIONS
   "GAMBENCH_REPORT_PACKAGE_SOURCE=\"${PROJECT_SOURCE_DIR}/python/gambench_report\"")
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/python/gambench_report" DESTINATION "${CMAKE_INSTALL_DATADIR}/gambench"
         PATTERN "__pycache__" EXCLUDE)

@@ -1,9 +1,9 @@
 # libFuzzer targets for the readers of input from outside: experiment files, task
-# files, demo files and gambench-saf's trajectory CSV. Built by the `fuzz` preset
+# files, demo files and gambench-saf's trajectory CSV. Built by the `sanitize` preset
 # (clang, ASan + UBSan); scripts/fuzz runs each for a bounded time over its seed
 # corpus (corpus/<target>/) and replays every input in regressions/<target>/.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-  message(FATAL_ERROR "GAMBENCH_BUILD_FUZZERS needs clang's libFuzzer: configure with the fuzz preset")
+  message(FATAL_ERROR "GAMBENCH_BUILD_FUZZERS needs clang's libFuzzer: configure with the sanitize preset")
 endif()
 
 set(GAMBENCH_FUZZER_DIR "${CMAKE_BINARY_DIR}/fuzzers")

@@ -3,7 +3,7 @@
 //   demo_seed_writer OUT.hdf5
 #include <cstdio>
 
-#include "core/demo_file.hpp"
+#include "files/demo_file.hpp"
 
 int main(int argc, char** argv) {
   if (argc != 2) {

@@ -4,9 +4,9 @@
 #include <cstdint>
 #include <stdexcept>
 
-#include "core/experiment.hpp"
-#include "core/plugin_registry.hpp"
+#include "config/experiment.hpp"
 #include "fuzz_input_file.hpp"
+#include "plugin_loading/plugin_registry.hpp"
 
 namespace {
 

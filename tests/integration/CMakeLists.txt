@@ -6,7 +6,7 @@ add_executable(host_integration_tests
   host/cli_test.cpp
   host/analyze_command_test.cpp
   host/workflows_test.cpp)
-target_link_libraries(host_integration_tests PRIVATE gambench_host GTest::gtest_main)
+target_link_libraries(host_integration_tests PRIVATE gambench_host GTest::gmock GTest::gtest_main)
 target_compile_definitions(host_integration_tests PRIVATE
   "GAMBENCH_TEST_FIXTURE_PLUGIN_DIR=\"${GAMBENCH_TEST_FIXTURE_PLUGIN_DIR}\""
   "GAMBENCH_TEST_BROKEN_PLUGIN_DIR=\"${GAMBENCH_TEST_BROKEN_PLUGIN_DIR}\""
@@ -21,32 +21,10 @@ gtest_discover_tests(host_integration_tests DISCOVERY_TIMEOUT 120 PROPERTIES LAB
 
 # The SDK installed to a scratch prefix, the example plugin built against it with
 # find_package(gambench), and loaded by the installed host.
-add_test(NAME ablation_smoke_pipeline
-  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/pipeline_smoke.sh" "$<TARGET_FILE:gambench>"
-          "${PROJECT_SOURCE_DIR}/experiments/ablation.toml")
-set_tests_properties(ablation_smoke_pipeline PROPERTIES LABELS integration TIMEOUT 1800)
-
-# Every experiment file of experiments/ parses against the real plugins, at full and
-# smoke scale.
-file(GLOB experiment_files CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/experiments/*.toml")
-foreach(experiment_file IN LISTS experiment_files)
-  get_filename_component(experiment_name "${experiment_file}" NAME_WE)
-  add_test(NAME experiment_file_${experiment_name}
-    COMMAND bash -c "\"$1\" check \"$2\" >/dev/null && \"$1\" check --smoke \"$2\" >/dev/null"
-            _ "$<TARGET_FILE:gambench>" "${experiment_file}")
-  set_tests_properties(experiment_file_${experiment_name} PROPERTIES LABELS integration)
-endforeach()
-
 add_test(NAME out_of_tree_example_plugin
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree_example.sh"
           "${CMAKE_BINARY_DIR}" "${PROJECT_SOURCE_DIR}/examples/nearest_neighbour_policy" "${CMAKE_BUILD_TYPE}")
 set_tests_properties(out_of_tree_example_plugin PROPERTIES LABELS integration TIMEOUT 600)
-# The smoke ablation through a private single-node Slurm the script starts and stops.
-add_test(NAME slurm_executor_matches_local
-  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/slurm_pipeline.sh" "$<TARGET_FILE:gambench>"
-          "${PROJECT_SOURCE_DIR}/experiments/ablation.toml")
-set_tests_properties(slurm_executor_matches_local PROPERTIES LABELS integration TIMEOUT 1800)
-
 add_test(NAME installed_tasks_find_their_assets
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/installed_assets.sh" "${CMAKE_BINARY_DIR}" "${PROJECT_SOURCE_DIR}")
 set_tests_properties(installed_tasks_find_their_assets PROPERTIES LABELS integration TIMEOUT 600 SKIP_RETURN_CODE 77)
@@ -58,41 +36,70 @@ set_tests_properties(eval_on_a_full_disk_names_the_cause_and_resumes PROPERTIES 
 
 if(TARGET gambench-saf)
   add_dependencies(host_integration_tests gambench-saf)
+  target_compile_definitions(host_integration_tests PRIVATE GAMBENCH_TEST_HAVE_SAF_TOOL=1)
+else()
+  target_compile_definitions(host_integration_tests PRIVATE GAMBENCH_TEST_HAVE_SAF_TOOL=0)
 endif()
 
 add_executable(sim_integration_tests tasks/sim/arm_control_test.cpp tasks/sim/renderer_test.cpp tasks/sim/world_test.cpp)
-target_link_libraries(sim_integration_tests PRIVATE gambench_sim GTest::gtest_main)
+target_link_libraries(sim_integration_tests PRIVATE gambench_sim GTest::gmock GTest::gtest_main)
 gambench_set_warnings(sim_integration_tests)
 gtest_discover_tests(sim_integration_tests DISCOVERY_TIMEOUT 120 PROPERTIES LABELS integration)
 
 add_executable(tabletop_integration_tests tasks/tabletop/goal_rules_test.cpp tasks/tabletop/task_file_test.cpp
                tasks/tabletop/drawer_test.cpp)
-target_link_libraries(tabletop_integration_tests PRIVATE gambench_tabletop GTest::gtest_main)
+target_link_libraries(tabletop_integration_tests PRIVATE gambench_tabletop GTest::gmock GTest::gtest_main)
 gambench_set_warnings(tabletop_integration_tests)
 gtest_discover_tests(tabletop_integration_tests DISCOVERY_TIMEOUT 120 PROPERTIES LABELS integration)
 
 # One test per shipped task file, found at discovery time.
 add_executable(every_task_tests tasks/tabletop/every_task_test.cpp)
-target_link_libraries(every_task_tests PRIVATE gambench_tabletop GTest::gtest_main)
+target_link_libraries(every_task_tests PRIVATE gambench_tabletop GTest::gmock GTest::gtest_main)
 target_compile_definitions(every_task_tests PRIVATE GAMBENCH_SOURCE_TASK_DIR="${PROJECT_SOURCE_DIR}/plugins/tasks")
 gambench_set_warnings(every_task_tests)
 gtest_discover_tests(every_task_tests DISCOVERY_TIMEOUT 120 PROPERTIES LABELS integration)
 
-# A task written as a file only, through check, expert, collect, train and eval.
-add_test(NAME task_file_runs_through_the_cli
-  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/task_file_cli.sh" "$<TARGET_FILE:gambench>")
-set_tests_properties(task_file_runs_through_the_cli PROPERTIES LABELS integration TIMEOUT 900)
-
 add_executable(task_plugin_tests tasks/task_plugins_test.cpp)
-target_link_libraries(task_plugin_tests PRIVATE gambench_host GTest::gtest_main)
+target_link_libraries(task_plugin_tests PRIVATE gambench_host GTest::gmock GTest::gtest_main)
 target_compile_definitions(task_plugin_tests PRIVATE "GAMBENCH_BUILD_PLUGIN_DIR=\"${GAMBENCH_PLUGIN_OUTPUT_DIR}\"")
 add_dependencies(task_plugin_tests tabletop)
 gambench_set_warnings(task_plugin_tests)
 gtest_discover_tests(task_plugin_tests DISCOVERY_TIMEOUT 120 PROPERTIES LABELS integration)
 
+# The tests below train and evaluate the real policies (libtorch); a build without
+# them (the sanitize preset) runs the rest.
+if(GAMBENCH_BUILD_POLICIES)
+  add_test(NAME ablation_smoke_pipeline
+    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/pipeline_smoke.sh" "$<TARGET_FILE:gambench>"
+            "${PROJECT_SOURCE_DIR}/experiments/ablation.toml")
+  set_tests_properties(ablation_smoke_pipeline PROPERTIES LABELS integration TIMEOUT 1800)
+
+  # Every experiment file of experiments/ parses against the real plugins, at full and
+  # smoke scale.
+  file(GLOB experiment_files CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/experiments/*.toml")
+  foreach(experiment_file IN LISTS experiment_files)
+    get_filename_component(experiment_name "${experiment_file}" NAME_WE)
+    add_test(NAME experiment_file_${experiment_name}
+      COMMAND bash -c "\"$1\" check \"$2\" >/dev/null && \"$1\" check --smoke \"$2\" >/dev/null"
+              _ "$<TARGET_FILE:gambench>" "${experiment_file}")
+    set_tests_properties(experiment_file_${experiment_name} PROPERTIES LABELS integration)
+  endforeach()
+
+  # The smoke ablation through a private single-node Slurm the script starts and stops.
+  add_test(NAME slurm_executor_matches_local
+    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/slurm_pipeline.sh" "$<TARGET_FILE:gambench>"
+            "${PROJECT_SOURCE_DIR}/experiments/ablation.toml")
+  set_tests_properties(slurm_executor_matches_local PROPERTIES LABELS integration TIMEOUT 1800)
+
+  # A task written as a file only, through check, expert, collect, train and eval.
+  add_test(NAME task_file_runs_through_the_cli
+    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/task_file_cli.sh" "$<TARGET_FILE:gambench>")
+  set_tests_properties(task_file_runs_through_the_cli PROPERTIES LABELS integration TIMEOUT 900)
+endif()
+
 if(TARGET regression)
   add_executable(policy_plugin_tests policies/regression_policy_test.cpp policies/gam_policy_test.cpp)
-  target_link_libraries(policy_plugin_tests PRIVATE gambench_host GTest::gtest_main)
+  target_link_libraries(policy_plugin_tests PRIVATE gambench_host GTest::gmock GTest::gtest_main)
   target_compile_definitions(policy_plugin_tests PRIVATE "GAMBENCH_BUILD_PLUGIN_DIR=\"${GAMBENCH_PLUGIN_OUTPUT_DIR}\"")
   find_package(nlohmann_json REQUIRED)
   target_link_libraries(policy_plugin_tests PRIVATE nlohmann_json::nlohmann_json)

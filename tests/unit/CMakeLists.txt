@@ -17,7 +17,7 @@ add_executable(host_unit_tests
   host/slurm_executor_test.cpp
   host/content_hash_test.cpp
   host/subprocess_test.cpp)
-target_link_libraries(host_unit_tests PRIVATE gambench_host GTest::gtest_main)
+target_link_libraries(host_unit_tests PRIVATE gambench_host GTest::gmock GTest::gtest_main)
 gambench_set_warnings(host_unit_tests)
 # Discovery runs each test binary at build time; a torch-linked one on a loaded 2-core
 # machine took longer than the default 5 s to list its tests and failed the build.
@@ -39,7 +39,7 @@ if(TARGET gambench_policy_core)
     policies/core/image_encoder_test.cpp
     policies/core/object_probe_test.cpp
     policies/core/training_test.cpp)
-  target_link_libraries(policy_core_unit_tests PRIVATE gambench_policy_core GTest::gtest_main)
+  target_link_libraries(policy_core_unit_tests PRIVATE gambench_policy_core GTest::gmock GTest::gtest_main)
   gambench_reuse_torch_pch(policy_core_unit_tests)
   gambench_set_warnings(policy_core_unit_tests)
   gtest_discover_tests(policy_core_unit_tests DISCOVERY_TIMEOUT 120 PROPERTIES LABELS unit)
@@ -49,11 +49,11 @@ add_executable(sim_unit_tests
   tasks/sim/urdf_loading_test.cpp
   tasks/sim/kinematics_test.cpp
   tasks/sim/wrist_camera_test.cpp)
-target_link_libraries(sim_unit_tests PRIVATE gambench_sim GTest::gtest_main)
+target_link_libraries(sim_unit_tests PRIVATE gambench_sim GTest::gmock GTest::gtest_main)
 gambench_set_warnings(sim_unit_tests)
 gtest_discover_tests(sim_unit_tests DISCOVERY_TIMEOUT 120 PROPERTIES LABELS unit)
 
 add_executable(tabletop_unit_tests tasks/tabletop/equivalent_yaw_test.cpp)
-target_link_libraries(tabletop_unit_tests PRIVATE gambench_tabletop GTest::gtest_main)
+target_link_libraries(tabletop_unit_tests PRIVATE gambench_tabletop GTest::gmock GTest::gtest_main)
 gambench_set_warnings(tabletop_unit_tests)
 gtest_discover_tests(tabletop_unit_tests DISCOVERY_TIMEOUT 120 PROPERTIES LABELS unit)

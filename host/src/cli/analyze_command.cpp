@@ -6,12 +6,12 @@
 #include <memory>
 
 #include "cli/command.hpp"
-#include "core/chunk_records.hpp"
-#include "core/config_loader.hpp"
-#include "core/output_paths.hpp"
-#include "core/report_pages.hpp"
-#include "core/run_metadata.hpp"
-#include "core/training_run.hpp"
+#include "config/config_loader.hpp"
+#include "config/output_paths.hpp"
+#include "evaluation/chunk_records.hpp"
+#include "evaluation/training_run.hpp"
+#include "files/run_metadata.hpp"
+#include "report/report_pages.hpp"
 
 namespace gambench::cli {
 namespace {

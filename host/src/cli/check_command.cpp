@@ -6,11 +6,11 @@
 
 #include "cli/command.hpp"
 #include "cli/text_columns.hpp"
-#include "core/experiment.hpp"
-#include "core/experiment_status.hpp"
-#include "core/result_tables.hpp"
-#include "core/row_differences.hpp"
-#include "core/task_file_check.hpp"
+#include "config/experiment.hpp"
+#include "config/row_differences.hpp"
+#include "config/task_file_check.hpp"
+#include "pipeline/experiment_status.hpp"
+#include "report/result_tables.hpp"
 
 namespace gambench::cli {
 namespace {

@@ -4,11 +4,11 @@
 #include <iostream>
 
 #include "cli/command.hpp"
-#include "core/demo_collection.hpp"
-#include "core/demo_file.hpp"
-#include "core/output_paths.hpp"
-#include "core/plugin_registry.hpp"
-#include "core/progress_line.hpp"
+#include "config/output_paths.hpp"
+#include "evaluation/demo_collection.hpp"
+#include "files/demo_file.hpp"
+#include "plugin_loading/plugin_registry.hpp"
+#include "process/progress_line.hpp"
 
 namespace gambench::cli {
 namespace {

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "core/episode_watch.hpp"
-#include "core/plugin_registry.hpp"
+#include "evaluation/episode_watch.hpp"
+#include "plugin_loading/plugin_registry.hpp"
 
 namespace gambench::cli {
 

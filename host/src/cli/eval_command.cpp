@@ -8,16 +8,16 @@
 
 #include "cli/command.hpp"
 #include "cli/text_columns.hpp"
-#include "core/action_trace.hpp"
-#include "core/config_loader.hpp"
-#include "core/demo_file.hpp"
-#include "core/episode_journal.hpp"
-#include "core/episode_watch.hpp"
-#include "core/evaluation.hpp"
-#include "core/open_loop.hpp"
-#include "core/output_paths.hpp"
-#include "core/result_tables.hpp"
-#include "core/training_run.hpp"
+#include "config/config_loader.hpp"
+#include "config/output_paths.hpp"
+#include "evaluation/action_trace.hpp"
+#include "evaluation/episode_journal.hpp"
+#include "evaluation/episode_watch.hpp"
+#include "evaluation/evaluation.hpp"
+#include "evaluation/open_loop.hpp"
+#include "evaluation/training_run.hpp"
+#include "files/demo_file.hpp"
+#include "report/result_tables.hpp"
 
 namespace gambench::cli {
 namespace {

@@ -5,10 +5,10 @@
 
 #include "cli/command.hpp"
 #include "cli/text_columns.hpp"
-#include "core/expert_check.hpp"
-#include "core/output_paths.hpp"
-#include "core/result_tables.hpp"
-#include "core/run_metadata.hpp"
+#include "config/output_paths.hpp"
+#include "evaluation/expert_check.hpp"
+#include "files/run_metadata.hpp"
+#include "report/result_tables.hpp"
 
 namespace gambench::cli {
 namespace {

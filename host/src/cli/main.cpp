@@ -3,8 +3,8 @@
 #include <iostream>
 
 #include "cli/command.hpp"
-#include "core/demo_file.hpp"
-#include "core/config_loader.hpp"
+#include "config/config_loader.hpp"
+#include "files/demo_file.hpp"
 
 namespace gambench::cli {
 

@@ -6,10 +6,10 @@
 #include <optional>
 
 #include "cli/command.hpp"
-#include "core/config_loader.hpp"
-#include "core/evaluation.hpp"
-#include "core/png_file.hpp"
-#include "core/rollout.hpp"
+#include "config/config_loader.hpp"
+#include "evaluation/evaluation.hpp"
+#include "evaluation/rollout.hpp"
+#include "files/png_file.hpp"
 
 namespace gambench::cli {
 namespace {

@@ -9,15 +9,16 @@
 #include <thread>
 
 #include "cli/command.hpp"
-#include "core/config_loader.hpp"
-#include "core/experiment_run.hpp"
-#include "core/experiment_status.hpp"
-#include "core/pipeline.hpp"
-#include "core/report.hpp"
-#include "core/results_summary.hpp"
-#include "core/result_tables.hpp"
-#include "core/run_metadata.hpp"
-#include "core/slurm_executor.hpp"
+#include "config/config_loader.hpp"
+#include "files/run_metadata.hpp"
+#include "pipeline/experiment_run.hpp"
+#include "pipeline/experiment_status.hpp"
+#include "pipeline/pipeline.hpp"
+#include "pipeline/representation_run.hpp"
+#include "pipeline/slurm_executor.hpp"
+#include "report/report.hpp"
+#include "report/result_tables.hpp"
+#include "report/results_summary.hpp"
 
 namespace gambench::cli {
 namespace {
@@ -214,7 +215,12 @@ int run_report(const fs::path& results_dir) {
   std::cout << report.markdown << "\nwrote " << (results_dir / "table.md").string() << " from " << report.cells_found
             << "/" << report.cells_expected << " cells\n";
   print_pages_outcome(host::write_report_pages(results_dir));
-  return kExitOk;
+  const host::RepresentationOutcome analyses = host::redraw_representation_analyses(results_dir);
+  for (const auto& variant : analyses.analysed) {
+    std::cout << "re-drew " << (results_dir / "representation" / variant).string() << " from its chunks.h5\n";
+  }
+  for (const auto& problem : analyses.problems) std::cerr << "warning: representation: " << problem << "\n";
+  return analyses.problems.empty() ? kExitOk : kExitRunFailure;
 }
 
 int run_summary(const GlobalOptions& global, const fs::path& results_root) {

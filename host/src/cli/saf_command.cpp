@@ -9,7 +9,7 @@
 #include <unistd.h>
 
 #include "cli/command.hpp"
-#include "core/saf_tool_runner.hpp"
+#include "process/saf_tool_runner.hpp"
 
 namespace gambench::cli {
 namespace {

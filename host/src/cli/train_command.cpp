@@ -3,8 +3,8 @@
 #include <iostream>
 
 #include "cli/command.hpp"
-#include "core/config_loader.hpp"
-#include "core/training_run.hpp"
+#include "config/config_loader.hpp"
+#include "evaluation/training_run.hpp"
 
 namespace gambench::cli {
 namespace {

@@ -153,7 +153,15 @@ std::vector<std::vector<double>> read_rows(const fs::path& path) {
   return rows;
 }
 
-class CliSaf : public gambench::test::ScratchDirectoryTest {};
+// gambench-saf is built with the torch policies (SAF lives in their core); a build
+// without them (the sanitize preset) has no tool to run.
+class CliSaf : public gambench::test::ScratchDirectoryTest {
+ protected:
+  void SetUp() override {
+    gambench::test::ScratchDirectoryTest::SetUp();
+    if (!GAMBENCH_TEST_HAVE_SAF_TOOL) GTEST_SKIP() << "gambench-saf is not built without the policies";
+  }
+};
 
 TEST_F(CliSaf, CanonicaliseThenInvertReproducesTheInput) {
   {

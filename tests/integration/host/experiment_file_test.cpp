@@ -1,16 +1,19 @@
-#include "core/experiment.hpp"
+#include "config/experiment.hpp"
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "core/config_loader.hpp"
-#include "core/pipeline.hpp"
-#include "core/pipeline_executor.hpp"
+#include "config/config_loader.hpp"
+#include "pipeline/pipeline.hpp"
+#include "pipeline/pipeline_executor.hpp"
 
 namespace gambench::host {
 namespace {
+
+using ::testing::HasSubstr;
 
 namespace fs = std::filesystem;
 
@@ -112,9 +115,7 @@ TEST_F(ExperimentFile, HeldOutDemosAreExtraOnesThatKeyTheDemoSetAndReachCollecti
 }
 
 TEST_F(ExperimentFile, AWristCameraIsRecordedOnlyWithFramesAndIsPassedToCollection) {
-  EXPECT_NE(errors_of(replace(kValid, "demos_per_task = 10", "demos_per_task = 10\nwrist_camera = true"))
-                .find("[data] wrist_camera = true records frames at image_size, which is 0; set [data] image_size > 0"),
-            std::string::npos);
+  EXPECT_THAT(errors_of(replace(kValid, "demos_per_task = 10", "demos_per_task = 10\nwrist_camera = true")), HasSubstr("[data] wrist_camera = true records frames at image_size, which is 0; set [data] image_size > 0"));
   const fs::path path = write(replace(kValid, "demos_per_task = 10", "demos_per_task = 10\nimage_size = 32\nwrist_camera = true"));
   const Experiment with_wrist = load_experiment(path, registry_, false, {});
   EXPECT_TRUE(with_wrist.wrist_camera);

@@ -1,21 +1,24 @@
 // How an experiment expands to cached artefacts: keys are stable, and change exactly
 // where what they determine changes.
-#include "core/pipeline.hpp"
+#include "pipeline/pipeline.hpp"
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include "core/experiment_status.hpp"
-#include "core/pipeline_executor.hpp"
-#include "core/run_metadata.hpp"
-#include "core/result_tables.hpp"
+#include "files/run_metadata.hpp"
+#include "pipeline/experiment_status.hpp"
+#include "pipeline/pipeline_executor.hpp"
+#include "report/result_tables.hpp"
 
 namespace gambench::host {
 namespace {
+
+using ::testing::HasSubstr;
 
 namespace fs = std::filesystem;
 
@@ -268,9 +271,8 @@ TEST_F(PipelinePlanning, ACellOfTheSameKeyUnderAnotherVariantIsCopiedAndRelabell
   const std::string warnings = testing::internal::GetCapturedStderr();
   EXPECT_EQ(restored.recorded, 0u);  // a1's name is its key, but the file inside is not of that key
   EXPECT_EQ(restored.shared, 1u);    // b0 from a0; b1's twin a1 is the bad copy
-  EXPECT_NE(warnings.find("recorded cell " + (recorded / a1.result.filename()).string() + " is unusable (its key is 0, not " +
-                          a1.cell_key + "); not restored"),
-            std::string::npos)
+  EXPECT_THAT(warnings, HasSubstr("recorded cell " + (recorded / a1.result.filename()).string() + " is unusable (its key is 0, not " +
+                          a1.cell_key + "); not restored"))
       << warnings;
   ASSERT_TRUE(fs::exists(b0.result));
   const nlohmann::json b0_result = read_json_file(b0.result);
@@ -280,8 +282,7 @@ TEST_F(PipelinePlanning, ACellOfTheSameKeyUnderAnotherVariantIsCopiedAndRelabell
   EXPECT_EQ(b0_result.at("data").at("episodes"), a0_result.at("data").at("episodes"));
   EXPECT_EQ(b0_result.at("context"), a0_result.at("context"));
   EXPECT_FALSE(fs::exists(b1.result));
-  EXPECT_NE(warnings.find("is not a cell result of key " + b1.cell_key + "; not used for b/seed1"),
-            std::string::npos)
+  EXPECT_THAT(warnings, HasSubstr("is not a cell result of key " + b1.cell_key + "; not used for b/seed1"))
       << warnings;
   fs::remove_all(dir);
 }
@@ -341,8 +342,7 @@ TEST_F(PipelinePlanning, ARecordedTableTurnsStaleNamingTheCause) {
   EXPECT_EQ(old_hash.stale[0].causes, std::vector<std::string>{"content-key hash"});
 
   fs::remove(dir / "plan.toml");
-  EXPECT_NE(table_status_line(p.results, registry_).find("unknown: " + p.results.string() + ": its experiment file"),
-            std::string::npos);
+  EXPECT_THAT(table_status_line(p.results, registry_), HasSubstr("unknown: " + p.results.string() + ": its experiment file"));
   fs::remove_all(dir);
 }
 

@@ -1,11 +1,14 @@
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
 
-#include "core/plugin_registry.hpp"
+#include "plugin_loading/plugin_registry.hpp"
 
 namespace gambench::host {
 namespace {
+
+using ::testing::HasSubstr;
 
 namespace fs = std::filesystem;
 
@@ -30,36 +33,35 @@ class BrokenPlugins : public ::testing::Test {
 TEST_F(BrokenPlugins, MissingManifestIsRefusedAtMissingSymbol) {
   const LoadError& e = refused("broken_missing_manifest");
   EXPECT_EQ(e.stage, LoadStage::missing_symbol);
-  EXPECT_NE(e.details.find("no 'gambench_manifest' symbol"), std::string::npos) << e.details;
+  EXPECT_THAT(e.details, HasSubstr("no 'gambench_manifest' symbol")) << e.details;
 }
 
 TEST_F(BrokenPlugins, WrongAbiVersionIsRefusedWithBothVersions) {
   const LoadError& e = refused("broken_wrong_abi_version");
   EXPECT_EQ(e.stage, LoadStage::abi_mismatch);
-  EXPECT_NE(e.details.find("plugin ABI version 1000, host supports " + std::to_string(kAbiVersion)), std::string::npos)
+  EXPECT_THAT(e.details, HasSubstr("plugin ABI version 1000, host supports " + std::to_string(kAbiVersion)))
       << e.details;
 }
 
 TEST_F(BrokenPlugins, WrongStructSizeIsRefusedAsAbiMismatch) {
   const LoadError& e = refused("broken_wrong_struct_size");
   EXPECT_EQ(e.stage, LoadStage::abi_mismatch);
-  EXPECT_NE(e.details.find("bytes, host expects " + std::to_string(sizeof(PluginManifest))), std::string::npos)
+  EXPECT_THAT(e.details, HasSubstr("bytes, host expects " + std::to_string(sizeof(PluginManifest))))
       << e.details;
 }
 
 TEST_F(BrokenPlugins, FingerprintMismatchShowsTheDifferingFieldAndBothFingerprints) {
   const LoadError& e = refused("broken_fingerprint_mismatch");
   EXPECT_EQ(e.stage, LoadStage::fingerprint_mismatch);
-  EXPECT_NE(e.details.find("cxx11_abi: host=1 plugin=0"), std::string::npos) << e.details;
-  EXPECT_NE(e.details.find("host:   " + PluginRegistry::host_fingerprint()), std::string::npos) << e.details;
-  EXPECT_NE(e.details.find("plugin: "), std::string::npos) << e.details;
+  EXPECT_THAT(e.details, HasSubstr("cxx11_abi: host=1 plugin=0")) << e.details;
+  EXPECT_THAT(e.details, HasSubstr("host:   " + PluginRegistry::host_fingerprint())) << e.details;
+  EXPECT_THAT(e.details, HasSubstr("plugin: ")) << e.details;
 }
 
 TEST_F(BrokenPlugins, ThrowingCreateCarriesThePluginsOwnMessage) {
   const LoadError& e = refused("broken_throwing_create");
   EXPECT_EQ(e.stage, LoadStage::create_failed);
-  EXPECT_NE(e.details.find("policy 'throwing_policy' create() failed: cannot open weights file 'missing.pt'"),
-            std::string::npos)
+  EXPECT_THAT(e.details, HasSubstr("policy 'throwing_policy' create() failed: cannot open weights file 'missing.pt'"))
       << e.details;
 }
 
@@ -67,14 +69,14 @@ TEST_F(BrokenPlugins, SecondPluginWithTheSameNameIsRefusedNamingTheFirst) {
   EXPECT_EQ(refusal_of(registry_, "broken_duplicate_a"), nullptr);
   const LoadError& e = refused("broken_duplicate_b");
   EXPECT_EQ(e.stage, LoadStage::duplicate_name);
-  EXPECT_NE(e.details.find("policy 'duplicate_policy' is already provided by"), std::string::npos) << e.details;
-  EXPECT_NE(e.details.find("gambench_plugin_broken_duplicate_a.so"), std::string::npos) << e.details;
+  EXPECT_THAT(e.details, HasSubstr("policy 'duplicate_policy' is already provided by")) << e.details;
+  EXPECT_THAT(e.details, HasSubstr("gambench_plugin_broken_duplicate_a.so")) << e.details;
 }
 
 TEST_F(BrokenPlugins, UnresolvedSymbolIsRefusedAtDlopenWithTheLinkerMessage) {
   const LoadError& e = refused("broken_unresolved_symbol");
   EXPECT_EQ(e.stage, LoadStage::dlopen);
-  EXPECT_NE(e.details.find("gambench_fixture_function_nobody_defines"), std::string::npos) << e.details;
+  EXPECT_THAT(e.details, HasSubstr("gambench_fixture_function_nobody_defines")) << e.details;
 }
 
 TEST_F(BrokenPlugins, NonLibraryFileIsRefusedAtDlopen) {

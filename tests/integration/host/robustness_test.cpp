@@ -13,7 +13,7 @@
 #include <unistd.h>
 
 #include "command_runner.hpp"
-#include "core/demo_file.hpp"
+#include "files/demo_file.hpp"
 
 namespace {
 
@@ -271,10 +271,11 @@ TEST_F(RunRobustness, ACellThatSegfaultsFailsAloneAndIsNamedWithItsSignal) {
 }
 
 TEST_F(RunRobustness, ACellOverItsTimeLimitIsKilledAndTheOthersFinish) {
+  // The good cell takes about a second, several under the sanitizers on a loaded machine.
   const CommandRun r = run(run_arguments(
-      experiment({{"good", ""}, {"stuck", ", fault = \"hang\", fault_in = \"train\""}}), "--jobs 2 --cell-timeout 3"));
+      experiment({{"good", ""}, {"stuck", ", fault = \"hang\", fault_in = \"train\""}}), "--jobs 2 --cell-timeout 20"));
   EXPECT_EQ(r.exit_code, 1) << r.output;
-  EXPECT_TRUE(contains(r.output, "cell stuck/seed0 failed: exceeded its time limit of 3 s and was killed")) << r.output;
+  EXPECT_TRUE(contains(r.output, "cell stuck/seed0 failed: exceeded its time limit of 20 s and was killed")) << r.output;
   EXPECT_TRUE(contains(r.output, "1/2 cells")) << r.output;
 }
 

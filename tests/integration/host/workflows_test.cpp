@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <sstream>
 
-#include "core/demo_collection.hpp"
-#include "core/expert_check.hpp"
+#include "evaluation/demo_collection.hpp"
+#include "evaluation/expert_check.hpp"
 
 namespace gambench::host {
 namespace {

@@ -6,15 +6,18 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "core/config_loader.hpp"
-#include "core/rollout.hpp"
 #include "../../plugins/silent_progress.hpp"
+#include "policy_test_support.hpp"
 
 namespace gambench::host {
 namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
 
 namespace fs = std::filesystem;
 
@@ -29,21 +32,10 @@ class GamPolicies : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     registry_.scan({GAMBENCH_BUILD_PLUGIN_DIR});
-    auto task = make_task(registry_, "stack_block", {"image_size=32"});
-    for (std::uint64_t seed = 0; seed < 2; ++seed) {
-      Demo demo;
-      run_expert_episode(*task, task->random_episode(seed), seed, &demo);
-      data_.demos.push_back(demo);
-    }
-    data_.key = "test";
+    data_ = test::expert_demos(registry_, "stack_block", {"image_size=32"}, 2);
   }
-  static Config config(const std::string& policy, std::vector<std::string> overrides) {
-    std::vector<ConfigDiagnostic> diagnostics;
-    const PluginRecord* record = registry_.find(PluginKind::policy, policy);
-    Config c = defaults_of(record->schema, "test", policy, diagnostics);
-    for (const auto& o : overrides) apply_override(c, record->schema, o, policy, diagnostics);
-    throw_if_any(diagnostics);
-    return c;
+  static Config config(const std::string& policy, const std::vector<std::string>& overrides) {
+    return test::policy_config(registry_, policy, overrides);
   }
   static std::shared_ptr<Policy> trained(const std::string& policy, std::vector<std::string> extra = {},
                                          TrainSummary* summary = nullptr) {
@@ -62,14 +54,6 @@ class GamPolicies : public ::testing::Test {
     }
     ADD_FAILURE() << "no metric " << name;
     return -1;
-  }
-  static void expect_same(const ActionChunk& a, const ActionChunk& b) {
-    ASSERT_EQ(a.size(), b.size());
-    for (std::size_t i = 0; i < a.size(); ++i) {
-      EXPECT_EQ(a[i].position, b[i].position);
-      EXPECT_EQ(a[i].rotation, b[i].rotation);
-      EXPECT_EQ(a[i].gripper, b[i].gripper);
-    }
   }
   // A fresh `name` plugin loaded from what `policy` saved in a temporary folder.
   static std::shared_ptr<Policy> saved_and_loaded(const Policy& policy, const std::string& name,
@@ -180,17 +164,17 @@ TEST_F(GamPolicies, SameSeedsGiveIdenticalActionsAndSaveLoadKeepsThem) {
   auto b = trained("gam");
   const ActionChunk chunk = act(*a, 7);
   ASSERT_EQ(chunk.size(), 4u);
-  expect_same(chunk, act(*b, 7));
-  expect_same(chunk, act(*a, 7));  // reset() restarts the episode's noise
+  test::expect_same_chunk(chunk, act(*b, 7));
+  test::expect_same_chunk(chunk, act(*a, 7));  // reset() restarts the episode's noise
 
-  expect_same(chunk, act(*saved_and_loaded(*a, "gam", "gambench_gam_ckpt"), 7));
+  test::expect_same_chunk(chunk, act(*saved_and_loaded(*a, "gam", "gambench_gam_ckpt"), 7));
 }
 
 TEST_F(GamPolicies, FlowDrawnZposeSurvivesSaveLoad) {
   // The executor has one row more (z_pose) and the loaded model must rebuild it so.
   auto a = trained("gam", {"saf.zpose=flow", "frame.anchor=none", "frame.observations=world"});
   const ActionChunk chunk = act(*a, 5);
-  expect_same(chunk, act(*saved_and_loaded(*a, "gam", "gambench_gam_zflow_ckpt"), 5));
+  test::expect_same_chunk(chunk, act(*saved_and_loaded(*a, "gam", "gambench_gam_zflow_ckpt"), 5));
 }
 
 TEST_F(GamPolicies, EpisodeSeedDrivesTheFlowNoise) {
@@ -204,7 +188,7 @@ TEST_F(GamPolicies, EpisodeSeedDrivesTheFlowNoise) {
 TEST_F(GamPolicies, ZeroNoiseScaleMakesActionsIndependentOfTheEpisodeSeed) {
   // The flow's start is then the origin for every episode: only the observation decides.
   auto policy = trained("gam_plain", {"inference.noise_scale=0"});
-  expect_same(act(*policy, 1), act(*policy, 2));
+  test::expect_same_chunk(act(*policy, 1), act(*policy, 2));
 }
 
 TEST_F(GamPolicies, EmbeddingIsHIntentOfTheLastAct) {
@@ -421,7 +405,7 @@ TEST_F(GamPolicies, KeypointGroupNormAndNarrowEncodersTrainSaveAndLoadForEveryRg
          {"encoder.image_pooling=keypoints", "encoder.image_norm=group", "encoder.image_channels=16"}) {
       const auto policy = trained(name, {"observation=rgb", encoder, "encoder.keypoints=8"});
       EXPECT_NE(act(*grid, 0)[0].position, act(*policy, 0)[0].position) << name << " " << encoder;
-      expect_same(act(*policy, 0), act(*saved_and_loaded(*policy, name, "encoder-" + name), 0));
+      test::expect_same_chunk(act(*policy, 0), act(*saved_and_loaded(*policy, name, "encoder-" + name), 0));
     }
     expect_refused(name, {"train.steps=2", "encoder.image_pooling=keypoints"}, "encoder.image_pooling",
                    "encoder.image_pooling (keypoints) concerns frames, and observation=state has none; set "
@@ -492,15 +476,15 @@ TEST_F(GamPolicies, TwoFrameHistoryReadsThePreviousCallsFramesAndIsRefusedWithou
     std::vector<std::string> overrides{"observation=rgb", "encoder.image_pooling=keypoints", "encoder.keypoints=8"};
     if (name == "gam") overrides.push_back("inference.noise_scale=0");
     const auto one_frame = trained(name, overrides);
-    expect_same(after(*one_frame, &earlier), after(*one_frame, nullptr));
+    test::expect_same_chunk(after(*one_frame, &earlier), after(*one_frame, nullptr));
     overrides.push_back("encoder.frame_history=2");
     const auto two_frames = trained(name, overrides);
     const ActionChunk seen_after_earlier = after(*two_frames, &earlier);
     // At an episode's first call the current frame stands in for the previous one.
     EXPECT_NE(seen_after_earlier[0].position, after(*two_frames, nullptr)[0].position) << name;
-    expect_same(seen_after_earlier, after(*two_frames, &earlier));
+    test::expect_same_chunk(seen_after_earlier, after(*two_frames, &earlier));
     const auto loaded = saved_and_loaded(*two_frames, name, "history-" + name);
-    expect_same(seen_after_earlier, after(*loaded, &earlier));
+    test::expect_same_chunk(seen_after_earlier, after(*loaded, &earlier));
     expect_refused(name, {"train.steps=2", "encoder.frame_history=2"}, "encoder.frame_history",
                    "encoder.frame_history (2) concerns frames, and observation=state has none; set observation=rgb or "
                    "leave encoder.frame_history at its default");
@@ -528,7 +512,7 @@ TEST_F(GamPolicies, HeldOutDemosAreMeasuredOpenLoopAndLeaveTrainingAsItWas) {
       EXPECT_LE(metric(with, "heldout_token_accuracy"), 1.0);
     }
     // The held-out demo reaches neither the samples nor the weights.
-    expect_same(act(*plain, 5), act(*measured, 5));
+    test::expect_same_chunk(act(*plain, 5), act(*measured, 5));
   }
 }
 
@@ -541,7 +525,7 @@ TEST_F(GamPolicies, TheObjectProbeTrainsFromFramesReportsItsHeldOutErrorAndItsCh
     test::SilentProgress progress;
     auto plain = std::move(registry_.create_policy(name)).value();
     const TrainSummary without = plain->train(with_held_out, config(name, overrides), progress);
-    for (const auto& m : without.metrics) EXPECT_EQ(m.name.find("object"), std::string::npos) << name << " " << m.name;
+    for (const auto& m : without.metrics) EXPECT_THAT(m.name, Not(HasSubstr("object"))) << name << " " << m.name;
     overrides.push_back("loss.object_probe=1");
     auto probed = std::move(registry_.create_policy(name)).value();
     const TrainSummary with = probed->train(with_held_out, config(name, overrides), progress);
@@ -551,7 +535,7 @@ TEST_F(GamPolicies, TheObjectProbeTrainsFromFramesReportsItsHeldOutErrorAndItsCh
     EXPECT_LT(error, 1.0) << name << ": metres on a table";
     // The probe shapes the encoder's weights, and is left out of the checkpoint.
     EXPECT_NE(act(*plain, 0)[0].position, act(*probed, 0)[0].position) << name;
-    expect_same(act(*probed, 0), act(*saved_and_loaded(*probed, name, "probe-" + name), 0));
+    test::expect_same_chunk(act(*probed, 0), act(*saved_and_loaded(*probed, name, "probe-" + name), 0));
     expect_refused(name, {"train.steps=2", "loss.object_probe=1"}, "loss.object_probe",
                    "loss.object_probe (1) concerns frames, and observation=state has none; set observation=rgb or "
                    "leave loss.object_probe at its default");
@@ -567,7 +551,7 @@ TEST_F(GamPolicies, ADatasetWhoseDemosAreAllHeldOutIsRefused) {
     policy->train(all_held_out, config("regression", kTinyRegression), progress);
     ADD_FAILURE() << "expected an error";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("all 2 demos are marked held out"), std::string::npos) << e.what();
+    EXPECT_THAT(std::string(e.what()), HasSubstr("all 2 demos are marked held out")) << e.what();
   }
 }
 

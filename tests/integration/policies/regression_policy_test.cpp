@@ -2,14 +2,16 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "core/config_loader.hpp"
-#include "core/rollout.hpp"
 #include "../../plugins/silent_progress.hpp"
+#include "policy_test_support.hpp"
 
 namespace gambench::host {
 namespace {
+
+using ::testing::HasSubstr;
 
 namespace fs = std::filesystem;
 
@@ -17,22 +19,9 @@ class RegressionPolicy : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     registry_.scan({GAMBENCH_BUILD_PLUGIN_DIR});
-    auto task = make_task(registry_, "stack_block", {});
-    for (std::uint64_t seed = 0; seed < 3; ++seed) {
-      Demo demo;
-      run_expert_episode(*task, task->random_episode(seed), seed, &demo);
-      data_.demos.push_back(demo);
-    }
-    data_.key = "test";
+    data_ = test::expert_demos(registry_, "stack_block", {}, 3);
   }
-  Config config(const std::vector<std::string>& overrides) {
-    std::vector<ConfigDiagnostic> diagnostics;
-    const PluginRecord* record = registry_.find(PluginKind::policy, "regression");
-    Config c = defaults_of(record->schema, "test", "regression", diagnostics);
-    for (const auto& o : overrides) apply_override(c, record->schema, o, "regression", diagnostics);
-    throw_if_any(diagnostics);
-    return c;
-  }
+  Config config(const std::vector<std::string>& overrides) { return test::policy_config(registry_, "regression", overrides); }
   std::shared_ptr<Policy> trained(const std::vector<std::string>& overrides, double* mse = nullptr) {
     auto policy = std::move(registry_.create_policy("regression")).value();
     test::SilentProgress progress;
@@ -66,14 +55,6 @@ class RegressionPolicy : public ::testing::Test {
     fs::remove_all(path);
     return error;
   }
-  static void expect_same(const ActionChunk& a, const ActionChunk& b) {
-    ASSERT_EQ(a.size(), b.size());
-    for (std::size_t i = 0; i < a.size(); ++i) {
-      EXPECT_EQ(a[i].position, b[i].position);
-      EXPECT_EQ(a[i].rotation, b[i].rotation);
-      EXPECT_EQ(a[i].gripper, b[i].gripper);
-    }
-  }
   static PluginRegistry registry_;
   static Dataset data_;
 };
@@ -93,7 +74,7 @@ TEST_F(RegressionPolicy, SameSeedGivesIdenticalActionsAndSaveLoadKeepsThem) {
   auto b = trained({"train.steps=60", "execute_steps=4"});
   const ActionChunk chunk = a->act(observation);
   EXPECT_EQ(chunk.size(), 4u);
-  expect_same(chunk, b->act(observation));
+  test::expect_same_chunk(chunk, b->act(observation));
   EXPECT_FALSE(a->embedding().empty());
 
   const fs::path dir = fs::temp_directory_path() / "gambench_regression_ckpt";
@@ -102,7 +83,7 @@ TEST_F(RegressionPolicy, SameSeedGivesIdenticalActionsAndSaveLoadKeepsThem) {
   a->save(dir.string());
   auto loaded = std::move(registry_.create_policy("regression")).value();
   loaded->load(dir.string());
-  expect_same(chunk, loaded->act(observation));
+  test::expect_same_chunk(chunk, loaded->act(observation));
   fs::remove_all(dir);
 }
 
@@ -119,8 +100,8 @@ TEST_F(RegressionPolicy, LoadedCheckpointRefusesAnotherControlRate) {
     loaded->reset({"stack_block", "", 0, rate / 2, 60});
     FAIL() << "expected a refusal";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("regression was trained on demonstrations at "), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("(set the task's control_hz, or retrain)"), std::string::npos) << e.what();
+    EXPECT_THAT(std::string(e.what()), HasSubstr("regression was trained on demonstrations at ")) << e.what();
+    EXPECT_THAT(std::string(e.what()), HasSubstr("(set the task's control_hz, or retrain)")) << e.what();
   }
 }
 
@@ -152,7 +133,7 @@ TEST_F(RegressionPolicy, CheckpointOfOlderRotationVectorFormIsRefused) {
   std::string dir;
   const std::string error = load_error_after_editing_manifest("gambench_regression_rotvec", "\"waypoint_dims\"",
                                                                "\"waypoint_dimz\"", dir);
-  EXPECT_NE(error.find(dir + " regresses rotation vectors"), std::string::npos) << error;
+  EXPECT_THAT(error, HasSubstr(dir + " regresses rotation vectors")) << error;
 }
 
 TEST_F(RegressionPolicy, CheckpointOfAnotherVariantIsRefusedNamingBoth) {

@@ -1,14 +1,17 @@
 // The four task plugins as the host loads them: their grids, their experts.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
 
-#include "core/rollout.hpp"
+#include "evaluation/rollout.hpp"
 
 namespace gambench::host {
 namespace {
+
+using ::testing::HasSubstr;
 
 const std::vector<std::string> kTasks = {"put_spoon", "put_carrot", "stack_block", "put_eggplant"};
 
@@ -221,9 +224,8 @@ TEST(TaskConfig, AWristCameraWithoutFramesIsRefusedNamingTheKey) {
     make_task(registry, "put_carrot", {"wrist_camera=true"});
     FAIL() << "expected a ConfigError";
   } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("wrist_camera=true renders at image_size, which is 0 (state only); set "
-                                         "image_size > 0 or wrist_camera=false"),
-              std::string::npos)
+    EXPECT_THAT(std::string(e.what()), HasSubstr("wrist_camera=true renders at image_size, which is 0 (state only); set "
+                                         "image_size > 0 or wrist_camera=false"))
         << e.what();
   }
 }
@@ -235,9 +237,8 @@ TEST(TaskConfig, BadOverrideNamesTheTaskAndKey) {
     make_task(registry, "put_spoon", {"control_hz=3"});
     FAIL() << "expected ConfigErrors";
   } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("--task put_spoon: task 'put_spoon': physics_hz (500.000000) must be a "
-                                         "multiple of control_hz (3.000000)"),
-              std::string::npos)
+    EXPECT_THAT(std::string(e.what()), HasSubstr("--task put_spoon: task 'put_spoon': physics_hz (500.000000) must be a "
+                                         "multiple of control_hz (3.000000)"))
         << e.what();
   }
 }

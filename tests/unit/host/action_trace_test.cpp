@@ -1,17 +1,20 @@
 // The --trace writer: one JSON line per action, under FILE.partial until finish().
-#include "core/action_trace.hpp"
+#include "evaluation/action_trace.hpp"
 
 #include <fstream>
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
-#include "core/config_loader.hpp"
-#include "core/episode_journal.hpp"
+#include "config/config_loader.hpp"
+#include "evaluation/episode_journal.hpp"
 
 namespace gambench::host {
 namespace {
+
+using ::testing::HasSubstr;
 
 std::filesystem::path fresh_folder(const std::string& name) {
   const auto folder = std::filesystem::temp_directory_path() / ("gambench_action_trace_" + name);
@@ -103,7 +106,7 @@ TEST(ActionTraceWriter, AnUnwritablePathIsAnErrorNamingTheOption) {
   } catch (const ConfigErrors& e) {
     ASSERT_EQ(e.diagnostics().size(), 1u);
     EXPECT_EQ(e.diagnostics()[0].location, "--trace");
-    EXPECT_NE(e.diagnostics()[0].message.find("cannot write"), std::string::npos);
+    EXPECT_THAT(e.diagnostics()[0].message, HasSubstr("cannot write"));
   }
   std::filesystem::remove_all(folder);
 }

@@ -1,9 +1,12 @@
-#include "core/config_loader.hpp"
+#include "config/config_loader.hpp"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 namespace gambench::host {
 namespace {
+
+using ::testing::HasSubstr;
 
 ConfigSchema test_schema() {
   ConfigSchema schema;
@@ -55,7 +58,7 @@ TEST(ConfigLoader, UnknownKeyCitesLineColumnAndSuggestsTheNearestKey) {
 TEST(ConfigLoader, UnknownSectionIsReportedOnce) {
   const auto errors = problems("horizon = 30\n[modle]\nwidth = 1\ndepth = 2\n");
   ASSERT_EQ(errors.size(), 1u);
-  EXPECT_NE(errors[0].find("c.toml:2:2: unknown key 'modle'"), std::string::npos) << errors[0];
+  EXPECT_THAT(errors[0], HasSubstr("c.toml:2:2: unknown key 'modle'")) << errors[0];
 }
 
 TEST(ConfigLoader, WrongTypeNamesExpectedAndActual) {
@@ -107,7 +110,7 @@ TEST(ConfigLoader, SyntaxErrorCitesLineAndColumn) {
   } catch (const ConfigErrors& e) {
     ASSERT_EQ(e.diagnostics().size(), 1u);
     EXPECT_EQ(e.diagnostics()[0].location.rfind("c.toml:", 0), 0u) << e.what();
-    EXPECT_NE(std::string(e.what()).find("TOML syntax error"), std::string::npos) << e.what();
+    EXPECT_THAT(std::string(e.what()), HasSubstr("TOML syntax error")) << e.what();
   }
 }
 

@@ -1,16 +1,19 @@
-#include "core/demo_file.hpp"
+#include "files/demo_file.hpp"
 
 #include <H5Cpp.h>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <chrono>
 
 namespace gambench::host {
 namespace {
+
+using ::testing::HasSubstr;
 
 namespace fs = std::filesystem;
 
@@ -149,7 +152,7 @@ TEST_F(DemoFile, TruncatedFileIsRefusedNamingIt) {
   const auto size = fs::file_size(dir_ / "d.hdf5");
   fs::resize_file(dir_ / "d.hdf5", size / 2);
   const std::string error = error_reading(dir_ / "d.hdf5");
-  EXPECT_NE(error.find((dir_ / "d.hdf5").string() + ": "), std::string::npos) << error;
+  EXPECT_THAT(error, HasSubstr((dir_ / "d.hdf5").string() + ": ")) << error;
   EXPECT_FALSE(error.empty());
 }
 
@@ -181,7 +184,7 @@ TEST_F(DemoFile, FlippedBitsInTheGlobalHeapNeverKillTheReader) {
     EXPECT_EQ(error.rfind(file.string() + ": ", 0), 0u) << error;
     if (error.find("libhdf5 crashed") != std::string::npos) {
       ++crashes;
-      EXPECT_NE(error.find(" reading "), std::string::npos) << error;
+      EXPECT_THAT(error, HasSubstr(" reading ")) << error;
     }
   }
   RecordProperty("crashes_caught", crashes);
@@ -219,7 +222,7 @@ TEST_F(DemoFile, AStringThatIsNotUtf8IsRefusedNamingTheFile) {
   }
   const std::string error = error_reading(file);
   EXPECT_EQ(error.rfind(file.string() + ": cannot make a clean copy of what was read: ", 0), 0u) << error;
-  EXPECT_NE(error.find("UTF-8"), std::string::npos) << error;
+  EXPECT_THAT(error, HasSubstr("UTF-8")) << error;
 }
 
 TEST_F(DemoFile, TextFileIsNotAnHdf5File) {

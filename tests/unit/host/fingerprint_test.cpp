@@ -1,14 +1,17 @@
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "core/plugin_registry.hpp"
+#include "plugin_loading/plugin_registry.hpp"
 
 namespace gambench::host {
 namespace {
 
+using ::testing::HasSubstr;
+
 TEST(Fingerprint, HostFingerprintNamesEveryField) {
   const std::string fingerprint = PluginRegistry::host_fingerprint();
   for (const char* field : {"compiler=", "cxx=", "cxx11_abi=", "bullet=", "torch=", "build="}) {
-    EXPECT_NE(fingerprint.find(field), std::string::npos) << field << " missing from " << fingerprint;
+    EXPECT_THAT(fingerprint, HasSubstr(field)) << field << " missing from " << fingerprint;
   }
 }
 

@@ -3,7 +3,7 @@
 #include <fstream>
 #include <gtest/gtest.h>
 
-#include "core/job_pool.hpp"
+#include "pipeline/job_pool.hpp"
 
 namespace gambench::host {
 namespace {

@@ -1,5 +1,5 @@
 // Open-loop evaluation: the rotation distance, and errors of policies with known offsets.
-#include "core/open_loop.hpp"
+#include "evaluation/open_loop.hpp"
 
 #include <cmath>
 #include <gtest/gtest.h>

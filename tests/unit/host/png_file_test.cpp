@@ -1,11 +1,14 @@
-#include "core/png_file.hpp"
+#include "files/png_file.hpp"
 
 #include <filesystem>
 #include <fstream>
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 namespace gambench::host {
 namespace {
+
+using ::testing::HasSubstr;
 
 TEST(PngFile, PngHasTheImageSize) {
   Image image;
@@ -31,7 +34,7 @@ TEST(PngFile, WrongSizedImageIsRefusedNamingTheFile) {
     write_png("/tmp/x.png", image);
     FAIL() << "expected invalid_argument";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("/tmp/x.png"), std::string::npos);
+    EXPECT_THAT(std::string(e.what()), HasSubstr("/tmp/x.png"));
   }
 }
 

@@ -1,11 +1,15 @@
 // The one progress format: its text, in place on a terminal, throttled in a log.
-#include "core/progress_line.hpp"
+#include "process/progress_line.hpp"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <sstream>
 
 namespace gambench::host {
 namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
 
 TEST(ProgressLine, FormatGivesCountsRateAndEta) {
   EXPECT_EQ(format_progress("evaluate", 48, 384, "episodes", "3 successes", 32.0),
@@ -29,7 +33,7 @@ TEST(ProgressLine, ALogGetsALineEveryIntervalAndTheLast) {
   EXPECT_EQ(lines[0].rfind("evaluate 0/25 episodes", 0), 0u);
   EXPECT_EQ(lines[1].rfind("evaluate 10/25 episodes", 0), 0u);
   EXPECT_EQ(lines[3].rfind("evaluate 25/25 episodes", 0), 0u);
-  EXPECT_EQ(out.str().find('\r'), std::string::npos);
+  EXPECT_THAT(out.str(), Not(HasSubstr("\r")));
 }
 
 TEST(ProgressLine, ATerminalLineIsRewrittenInPlaceAndNotesDoNotRunIntoIt) {

@@ -1,16 +1,20 @@
 // Tables rebuilt from a results directory: pooled rates, the bold rule, paired
 // McNemar, missing cells, and the files written.
-#include "core/report.hpp"
+#include "report/report.hpp"
 
 #include <filesystem>
 #include <fstream>
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "core/statistics.hpp"
+#include "report/statistics.hpp"
 
 namespace gambench::host {
 namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -58,13 +62,13 @@ TEST_F(Report, BoldsOnlyASeparatedBestAndPairsEpisodesForMcNemar) {
   write("cells/weak.json", cell("weak", 2, 24));
   const ReportSummary summary = write_report(dir_, "test");
   EXPECT_EQ(summary.cells_found, 2u);
-  EXPECT_NE(summary.markdown.find("SMOKE RUN"), std::string::npos);
-  EXPECT_NE(summary.markdown.find("| Reference | **83.3 [64.1, 93.3] (24)** |"), std::string::npos) << summary.markdown;
-  EXPECT_NE(summary.markdown.find("| Weak | 8.3 [2.3, 25.8] (24) |"), std::string::npos) << summary.markdown;
+  EXPECT_THAT(summary.markdown, HasSubstr("SMOKE RUN"));
+  EXPECT_THAT(summary.markdown, HasSubstr("| Reference | **83.3 [64.1, 93.3] (24)** |")) << summary.markdown;
+  EXPECT_THAT(summary.markdown, HasSubstr("| Weak | 8.3 [2.3, 25.8] (24) |")) << summary.markdown;
   // Discordant pairs: 18 solved by the reference only, none by the weak row only.
   char p[32];
   std::snprintf(p, sizeof(p), "%.1e", mcnemar_exact_p(0, 18));
-  EXPECT_NE(summary.markdown.find(std::string(p) + " (0/18)"), std::string::npos) << summary.markdown;
+  EXPECT_THAT(summary.markdown, HasSubstr(std::string(p) + " (0/18)")) << summary.markdown;
   for (const char* file : {"table.md", "table.csv", "episodes.jsonl", "report.json"}) {
     EXPECT_TRUE(fs::exists(dir_ / file)) << file;
   }
@@ -83,9 +87,9 @@ TEST_F(Report, OverlappingIntervalsAreNotBoldAndMissingCellsAreListed) {
   const ReportSummary summary = write_report(dir_, "test");
   EXPECT_EQ(summary.cells_found, 2u);
   EXPECT_EQ(summary.cells_expected, 3u);
-  EXPECT_EQ(summary.markdown.find("**50.0"), std::string::npos) << summary.markdown;
-  EXPECT_NE(summary.markdown.find("**Missing cells**"), std::string::npos);
-  EXPECT_NE(summary.markdown.find("weak/seed1"), std::string::npos);
+  EXPECT_THAT(summary.markdown, Not(HasSubstr("**50.0"))) << summary.markdown;
+  EXPECT_THAT(summary.markdown, HasSubstr("**Missing cells**"));
+  EXPECT_THAT(summary.markdown, HasSubstr("weak/seed1"));
 }
 
 TEST_F(Report, NamesTheCommitsTheCellsWereComputedAt) {
@@ -96,8 +100,7 @@ TEST_F(Report, NamesTheCommitsTheCellsWereComputedAt) {
   write("cells/ref.json", ref);
   write("cells/weak.json", weak);
   const ReportSummary summary = write_report(dir_, "test");
-  EXPECT_NE(summary.markdown.find("from 2/2 cells, computed at commit `1234567`, `fedcba0` (dirty).\n"),
-            std::string::npos)
+  EXPECT_THAT(summary.markdown, HasSubstr("from 2/2 cells, computed at commit `1234567`, `fedcba0` (dirty).\n"))
       << summary.markdown;
 }
 
@@ -114,10 +117,9 @@ TEST_F(Report, SeedTableGivesEachTrainingSeedAndABootstrapOverSeeds) {
   write("cells/ref1.json", cell("ref", 0, 24));
   write("cells/weak.json", cell("weak", 6, 24));
   const ReportSummary summary = write_report(dir_, "test");
-  EXPECT_NE(summary.markdown.find("| Reference | 50.0 [36.4, 63.6] (48) |"), std::string::npos) << summary.markdown;
-  EXPECT_NE(summary.markdown.find("| Reference | 100.0 / 0.0 [0.0, 100.0] | 100.0 / 0.0 [0.0, 100.0] |"),
-            std::string::npos) << summary.markdown;
-  EXPECT_NE(summary.markdown.find("| Weak | 25.0 ["), std::string::npos) << summary.markdown;
+  EXPECT_THAT(summary.markdown, HasSubstr("| Reference | 50.0 [36.4, 63.6] (48) |")) << summary.markdown;
+  EXPECT_THAT(summary.markdown, HasSubstr("| Reference | 100.0 / 0.0 [0.0, 100.0] | 100.0 / 0.0 [0.0, 100.0] |")) << summary.markdown;
+  EXPECT_THAT(summary.markdown, HasSubstr("| Weak | 25.0 [")) << summary.markdown;
   std::ifstream in(dir_ / "report.json");
   const json report = json::parse(in);
   const json& seeds = report.at("data").at("counts").at(0).at("seeds");
@@ -140,10 +142,10 @@ TEST_F(Report, ARowNamingItsOwnReferenceIsPairedWithThatRow) {
   const ReportSummary summary = write_report(dir_, "test");
   char p[32];
   std::snprintf(p, sizeof(p), "%.1e", mcnemar_exact_p(0, 18));
-  EXPECT_NE(summary.markdown.find("| Weak | Reference | " + std::string(p) + " (0/18) |"), std::string::npos)
+  EXPECT_THAT(summary.markdown, HasSubstr("| Weak | Reference | " + std::string(p) + " (0/18) |"))
       << summary.markdown;
   std::snprintf(p, sizeof(p), "%.3f", mcnemar_exact_p(3, 0));
-  EXPECT_NE(summary.markdown.find("| Weak, twice | Weak | " + std::string(p) + " (3/0) |"), std::string::npos)
+  EXPECT_THAT(summary.markdown, HasSubstr("| Weak, twice | Weak | " + std::string(p) + " (3/0) |"))
       << summary.markdown;
   std::ifstream in(dir_ / "report.json");
   const json report = json::parse(in);
@@ -163,17 +165,17 @@ TEST_F(Report, HeldOutMetricsAreTheMeanOverARowsCellsInCentimetres) {
   write("cells/ref1.json", ref1);
   write("cells/weak.json", cell("weak", 10, 24));
   const ReportSummary summary = write_report(dir_, "test");
-  EXPECT_NE(summary.markdown.find("## Held-out demos"), std::string::npos) << summary.markdown;
+  EXPECT_THAT(summary.markdown, HasSubstr("## Held-out demos")) << summary.markdown;
   // 3 and 5 cm, 0.1 and 0.2; the probe's error is one cell's; the weak row has none.
-  EXPECT_NE(summary.markdown.find("| Reference | 2 | 4.0 | 0.150 | - | 2.0 |"), std::string::npos) << summary.markdown;
-  EXPECT_EQ(summary.markdown.find("| Weak | 1 | -"), std::string::npos) << summary.markdown;
+  EXPECT_THAT(summary.markdown, HasSubstr("| Reference | 2 | 4.0 | 0.150 | - | 2.0 |")) << summary.markdown;
+  EXPECT_THAT(summary.markdown, Not(HasSubstr("| Weak | 1 | -"))) << summary.markdown;
 }
 
 TEST_F(Report, WithoutHeldOutMetricsThereIsNoHeldOutSection) {
   write("experiment.json", experiment(false));
   write("cells/ref.json", cell("ref", 12, 24));
   write("cells/weak.json", cell("weak", 10, 24));
-  EXPECT_EQ(write_report(dir_, "test").markdown.find("Held-out"), std::string::npos);
+  EXPECT_THAT(write_report(dir_, "test").markdown, Not(HasSubstr("Held-out")));
 }
 
 // A cell of an experiment with suites: task "a" all solved (or none), task "b" the
@@ -210,15 +212,14 @@ TEST_F(Report, SuiteColumnsPoolTheirTasksAndPairEachTasksEpisodes) {
   write("cells/ref-two.json", suite_cell("ref", {"c"}, true));
   write("cells/weak-two.json", suite_cell("weak", {"c"}, false));
   const ReportSummary summary = write_report(dir_, "test");
-  EXPECT_NE(summary.markdown.find("| Variant | One | Two | Average |"), std::string::npos) << summary.markdown;
-  EXPECT_NE(summary.markdown.find("| Reference | 50.0 [36.4, 63.6] (48) | **100.0 [86.2, 100.0] (24)** |"),
-            std::string::npos) << summary.markdown;
+  EXPECT_THAT(summary.markdown, HasSubstr("| Variant | One | Two | Average |")) << summary.markdown;
+  EXPECT_THAT(summary.markdown, HasSubstr("| Reference | 50.0 [36.4, 63.6] (48) | **100.0 [86.2, 100.0] (24)** |")) << summary.markdown;
   char p[32];
   std::snprintf(p, sizeof(p), "%.3f", mcnemar_exact_p(24, 24));
-  EXPECT_NE(summary.markdown.find("| Weak | Reference | " + std::string(p) + " (24/24) |"), std::string::npos)
+  EXPECT_THAT(summary.markdown, HasSubstr("| Weak | Reference | " + std::string(p) + " (24/24) |"))
       << summary.markdown;
-  EXPECT_NE(summary.markdown.find("## Against the paper"), std::string::npos) << summary.markdown;
-  EXPECT_NE(summary.markdown.find("| Reference | 50.0 / 90.0 | 100.0 / 80.0 | 66.7 / 85.0 |"), std::string::npos)
+  EXPECT_THAT(summary.markdown, HasSubstr("## Against the paper")) << summary.markdown;
+  EXPECT_THAT(summary.markdown, HasSubstr("| Reference | 50.0 / 90.0 | 100.0 / 80.0 | 66.7 / 85.0 |"))
       << summary.markdown;
   std::ifstream in(dir_ / "report.json");
   EXPECT_EQ(json::parse(in).at("data").at("cells").at(0).at("cell"), "ref/one/seed0");

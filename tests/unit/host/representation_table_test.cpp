@@ -1,12 +1,15 @@
 // The table of representation analyses, from each variant's analysis.json.
-#include "core/representation_run.hpp"
+#include "pipeline/representation_run.hpp"
 
 #include <filesystem>
 #include <fstream>
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 namespace gambench::host {
 namespace {
+
+using ::testing::HasSubstr;
 
 namespace fs = std::filesystem;
 
@@ -21,10 +24,9 @@ TEST(RepresentationTable, GivesEachVariantsSilhouetteAndRhoWithIntervals) {
   std::ofstream(dir / "plain" / "analysis.json") << R"({"chunks": 1900, "episodes": 96,
              "silhouette": {"value": 0.2, "low": 0.1, "high": 0.3}})";
   const std::string markdown = write_representation_table(dir, {"gam", "plain"});
-  EXPECT_NE(markdown.find("| gam | 2000 | 96 | 0.410 [0.350, 0.470] | put_eggplant | 0.285 [0.100, 0.400] |"),
-            std::string::npos)
+  EXPECT_THAT(markdown, HasSubstr("| gam | 2000 | 96 | 0.410 [0.350, 0.470] | put_eggplant | 0.285 [0.100, 0.400] |"))
       << markdown;
-  EXPECT_NE(markdown.find("| plain | 1900 | 96 | 0.200 [0.100, 0.300] | - | - |"), std::string::npos) << markdown;
+  EXPECT_THAT(markdown, HasSubstr("| plain | 1900 | 96 | 0.200 [0.100, 0.300] | - | - |")) << markdown;
   EXPECT_TRUE(fs::exists(dir / "representation.md"));
   fs::remove_all(dir);
 }

@@ -1,11 +1,11 @@
-#include "core/result_tables.hpp"
+#include "report/result_tables.hpp"
 
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
 
 #include <gambench/atomic_write.hpp>
-#include "core/plugin_registry.hpp"
+#include "plugin_loading/plugin_registry.hpp"
 
 namespace gambench::host {
 namespace {

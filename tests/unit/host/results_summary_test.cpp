@@ -1,13 +1,17 @@
 // The results summary: claims judged from fabricated experiments with known outcomes.
-#include "core/results_summary.hpp"
+#include "report/results_summary.hpp"
 
 #include <filesystem>
 #include <fstream>
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 namespace gambench::host {
 namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -75,19 +79,18 @@ TEST_F(ResultsSummaryTest, EachExperimentsClaimIsJudgedFromItsEpisodes) {
   EXPECT_EQ(summary.experiments, 3);
   const std::string& md = summary.markdown;
   EXPECT_TRUE(fs::exists(root_ / "README.md"));
-  EXPECT_NE(md.find("## agreeing: Table agreeing"), std::string::npos) << md;
-  EXPECT_NE(md.find("**Question.** Does strong beat weak?"), std::string::npos) << md;
-  EXPECT_NE(md.find("| strong beats weak | Strong: 83.3 ["), std::string::npos) << md;
-  EXPECT_NE(md.find("(64/0) | agrees |"), std::string::npos) << md;
-  EXPECT_NE(md.find("(0/64) | contradicts |"), std::string::npos) << md;
-  EXPECT_NE(md.find("(0/0) | not resolved (p >= 0.05) |"), std::string::npos) << md;
-  EXPECT_NE(md.find("from commit abcdef0 (dirty: not a publishable result)"), std::string::npos) << md;
-  EXPECT_NE(md.find("| [agreeing](agreeing/table.md) | Does strong beat weak? | 2 training seeds x 2 noise seeds, "
-                    "up to 96 episodes per row | 1 agree, 0 contradict, 0 not resolved | status of agreeing |"),
-            std::string::npos)
+  EXPECT_THAT(md, HasSubstr("## agreeing: Table agreeing")) << md;
+  EXPECT_THAT(md, HasSubstr("**Question.** Does strong beat weak?")) << md;
+  EXPECT_THAT(md, HasSubstr("| strong beats weak | Strong: 83.3 [")) << md;
+  EXPECT_THAT(md, HasSubstr("(64/0) | agrees |")) << md;
+  EXPECT_THAT(md, HasSubstr("(0/64) | contradicts |")) << md;
+  EXPECT_THAT(md, HasSubstr("(0/0) | not resolved (p >= 0.05) |")) << md;
+  EXPECT_THAT(md, HasSubstr("from commit abcdef0 (dirty: not a publishable result)")) << md;
+  EXPECT_THAT(md, HasSubstr("| [agreeing](agreeing/table.md) | Does strong beat weak? | 2 training seeds x 2 noise seeds, "
+                    "up to 96 episodes per row | 1 agree, 0 contradict, 0 not resolved | status of agreeing |"))
       << md;
-  EXPECT_NE(md.find("**Status.** status of tied."), std::string::npos) << md;
-  EXPECT_EQ(md.find("not_an_experiment"), std::string::npos);
+  EXPECT_THAT(md, HasSubstr("**Status.** status of tied.")) << md;
+  EXPECT_THAT(md, Not(HasSubstr("not_an_experiment")));
   // Sorted by folder name.
   EXPECT_LT(md.find("## agreeing"), md.find("## contradicting"));
   EXPECT_LT(md.find("## contradicting"), md.find("## tied"));
@@ -119,11 +122,11 @@ TEST_F(ResultsSummaryTest, AClaimOnASuiteIsJudgedOnThatSuitesEpisodes) {
   episodes.close();
   const std::string md =
       write_results_summary(root_, "x", [](const fs::path&) { return "current"; }).markdown;
-  EXPECT_NE(md.find("| strong wins on one | strong: 100.0 [100.0, 100.0] | weak: 0.0 [0.0, 0.0] |"), std::string::npos)
+  EXPECT_THAT(md, HasSubstr("| strong wins on one | strong: 100.0 [100.0, 100.0] | weak: 0.0 [0.0, 0.0] |"))
       << md;
-  EXPECT_NE(md.find("(24/0) | agrees |"), std::string::npos) << md;
-  EXPECT_NE(md.find("(0/24) | contradicts |"), std::string::npos) << md;
-  EXPECT_NE(md.find("(24/24) | not resolved (p >= 0.05) |"), std::string::npos) << md;
+  EXPECT_THAT(md, HasSubstr("(24/0) | agrees |")) << md;
+  EXPECT_THAT(md, HasSubstr("(0/24) | contradicts |")) << md;
+  EXPECT_THAT(md, HasSubstr("(24/24) | not resolved (p >= 0.05) |")) << md;
 }
 
 TEST_F(ResultsSummaryTest, AFolderWithoutExperimentsIsAnErrorNamingIt) {
@@ -131,7 +134,7 @@ TEST_F(ResultsSummaryTest, AFolderWithoutExperimentsIsAnErrorNamingIt) {
     write_results_summary(root_, "x", [](const fs::path&) { return "current"; });
     FAIL() << "expected an error";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find(root_.string() + ": no experiment results in it"), std::string::npos)
+    EXPECT_THAT(std::string(e.what()), HasSubstr(root_.string() + ": no experiment results in it"))
         << e.what();
   }
   EXPECT_FALSE(fs::exists(root_ / "README.md"));
@@ -144,7 +147,7 @@ TEST_F(ResultsSummaryTest, AMalformedEpisodeLineIsNamedWithItsLine) {
     write_results_summary(root_, "x", [](const fs::path&) { return "current"; });
     FAIL() << "expected an error";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("episodes.jsonl:193: not an episode record"), std::string::npos) << e.what();
+    EXPECT_THAT(std::string(e.what()), HasSubstr("episodes.jsonl:193: not an episode record")) << e.what();
   }
 }
 

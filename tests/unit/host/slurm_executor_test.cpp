@@ -1,17 +1,21 @@
 // The Slurm executor's pure parts: the batch script it submits and how it reads
 // squeue and scontrol. (A real cluster runs in tests/integration/slurm_pipeline.sh.)
-#include "core/slurm_executor.hpp"
+#include "pipeline/slurm_executor.hpp"
 
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 namespace gambench::host {
 namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
 
 namespace fs = std::filesystem;
 
@@ -32,13 +36,13 @@ TEST(SlurmArrayScript, EachTaskRunsItsOwnCommandWordForWord) {
   settings.cpus = 4;
   settings.time = "01:00:00";
   const std::string script = slurm_array_script(commands, settings, "gambench-x-cells", dir / "x-%A_%a.log");
-  EXPECT_NE(script.find("#SBATCH --array=0-1\n"), std::string::npos) << script;
-  EXPECT_NE(script.find("#SBATCH --job-name=gambench-x-cells\n"), std::string::npos);
-  EXPECT_NE(script.find("#SBATCH --output=" + (dir / "x-%A_%a.log").string() + "\n"), std::string::npos);
-  EXPECT_NE(script.find("#SBATCH --partition=gpu\n"), std::string::npos);
-  EXPECT_NE(script.find("#SBATCH --cpus-per-task=4\n"), std::string::npos);
-  EXPECT_NE(script.find("#SBATCH --time=01:00:00\n"), std::string::npos);
-  EXPECT_EQ(script.find("--mem"), std::string::npos);  // unset: the cluster's default
+  EXPECT_THAT(script, HasSubstr("#SBATCH --array=0-1\n")) << script;
+  EXPECT_THAT(script, HasSubstr("#SBATCH --job-name=gambench-x-cells\n"));
+  EXPECT_THAT(script, HasSubstr("#SBATCH --output=" + (dir / "x-%A_%a.log").string() + "\n"));
+  EXPECT_THAT(script, HasSubstr("#SBATCH --partition=gpu\n"));
+  EXPECT_THAT(script, HasSubstr("#SBATCH --cpus-per-task=4\n"));
+  EXPECT_THAT(script, HasSubstr("#SBATCH --time=01:00:00\n"));
+  EXPECT_THAT(script, Not(HasSubstr("--mem")));  // unset: the cluster's default
   std::ofstream(dir / "job.sh") << script;
   auto run_task = [&](int task) {
     const std::string command = "SLURM_ARRAY_TASK_ID=" + std::to_string(task) + " bash " + (dir / "job.sh").string();

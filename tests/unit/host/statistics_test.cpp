@@ -1,9 +1,12 @@
-#include "core/statistics.hpp"
+#include "report/statistics.hpp"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 namespace gambench::host {
 namespace {
+
+using ::testing::HasSubstr;
 
 // The Wilson test vectors of the statistics rules, in percent to two decimals.
 TEST(WilsonInterval, MatchesPublishedVectors) {
@@ -52,7 +55,7 @@ TEST(WilsonInterval, RejectsImpossibleCountsWithTheCounts) {
     wilson_interval(11, 10);
     FAIL() << "expected invalid_argument";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("11/10"), std::string::npos) << e.what();
+    EXPECT_THAT(std::string(e.what()), HasSubstr("11/10")) << e.what();
   }
 }
 

@@ -1,4 +1,4 @@
-#include "core/subprocess.hpp"
+#include "process/subprocess.hpp"
 
 #include <gtest/gtest.h>
 

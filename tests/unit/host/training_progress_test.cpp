@@ -1,7 +1,7 @@
 // The ETA of a training stage counts only the steps timed since its first report.
 #include <gtest/gtest.h>
 
-#include "core/training_run.hpp"
+#include "evaluation/training_run.hpp"
 
 namespace gambench::host {
 namespace {

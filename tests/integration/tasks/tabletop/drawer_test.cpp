@@ -6,10 +6,10 @@
 
 #include <regex>
 
-#include "tabletop/tabletop_task.hpp"
-#include "tabletop/task_file.hpp"
 #include "broken_file.hpp"
 #include "state_config.hpp"
+#include "tabletop/tabletop_task.hpp"
+#include "tabletop/task_file.hpp"
 
 namespace gambench::tabletop {
 namespace {

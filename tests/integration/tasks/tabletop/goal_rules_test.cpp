@@ -3,9 +3,9 @@
 // the object in the air or just above the target.
 #include <gtest/gtest.h>
 
+#include "state_config.hpp"
 #include "tabletop/tabletop_task.hpp"
 #include "tabletop/task_file.hpp"
-#include "state_config.hpp"
 
 namespace gambench::tabletop {
 namespace {

@@ -1,16 +1,19 @@
 // The task file reader: a valid file's grid and random episodes, and broken files, each
 // refused with the place it went wrong (file:line:column) and what is wrong.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <regex>
 
-#include "tabletop/tabletop_task.hpp"
-#include "tabletop/task_file.hpp"
 #include "broken_file.hpp"
 #include "state_config.hpp"
+#include "tabletop/tabletop_task.hpp"
+#include "tabletop/task_file.hpp"
 
 namespace gambench::tabletop {
 namespace {
+
+using ::testing::HasSubstr;
 
 // One block to put in a basket; each test breaks one line of it.
 const std::string kValid = R"toml([task]
@@ -122,19 +125,18 @@ TEST(TaskFile, AnObjectStandingOnAFixtureStartsOnItsTop) {
 TEST(TaskFile, TwoFixturesOverlappingInEveryConfigurationAreReportedOnce) {
   const auto problems = problems_of(test::replaced(kBowlOnBox, "position = [0.22, -0.16]", "position = [0.32, 0.105]"));
   ASSERT_EQ(problems.size(), 1u) << problems.back().message;
-  EXPECT_NE(problems[0].message.find("grid configuration 0: objects 'cookie_box' at (0.32, 0) and 'plate' at (0.32, 0.105)"),
-            std::string::npos) << problems[0].message;
-  EXPECT_NE(problems[0].message.find("(and in 23 more configurations)"), std::string::npos) << problems[0].message;
+  EXPECT_THAT(problems[0].message, HasSubstr("grid configuration 0: objects 'cookie_box' at (0.32, 0) and 'plate' at (0.32, 0.105)")) << problems[0].message;
+  EXPECT_THAT(problems[0].message, HasSubstr("(and in 23 more configurations)")) << problems[0].message;
 }
 
 TEST(TaskFile, StandingOnAnUnknownOrMovableObjectIsRefused) {
   const auto problems = problems_of(test::replaced(kBowlOnBox, "stands_on = \"cookie_box\"", "stands_on = \"cookie_bx\""));
   ASSERT_FALSE(problems.empty());
-  EXPECT_NE(problems[0].message.find("unknown object 'cookie_bx'"), std::string::npos) << problems[0].message;
-  EXPECT_NE(problems[0].message.find("did you mean 'cookie_box'"), std::string::npos) << problems[0].message;
+  EXPECT_THAT(problems[0].message, HasSubstr("unknown object 'cookie_bx'")) << problems[0].message;
+  EXPECT_THAT(problems[0].message, HasSubstr("did you mean 'cookie_box'")) << problems[0].message;
   const auto refused = problems_of(test::replaced(kBowlOnBox, "movable = false\nposition = [0.32", "movable = true\nposition = [0.32"));
   ASSERT_FALSE(refused.empty());
-  EXPECT_NE(refused[0].message.find("stands_on 'cookie_box', which is not a fixture"), std::string::npos)
+  EXPECT_THAT(refused[0].message, HasSubstr("stands_on 'cookie_box', which is not a fixture"))
       << refused[0].message;
 }
 

@@ -1,11 +1,13 @@
 // GAM's learned parts on small fixed data: each loss falls under training, the
 // tokenizer overfits a handful of shapes, masks and tokens behave as specified.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 
+#include "../../../plugins/silent_progress.hpp"
 #include "policy_core/alp.hpp"
 #include "policy_core/executor.hpp"
 #include "policy_core/observation_encoder.hpp"
@@ -14,10 +16,11 @@
 #include "policy_core/saf.hpp"
 #include "policy_core/samples.hpp"
 #include "policy_core/tokenizer.hpp"
-#include "../../../plugins/silent_progress.hpp"
 
 namespace gambench::policy_core {
 namespace {
+
+using ::testing::HasSubstr;
 
 
 // Eight smooth, distinct chunks of 10 continuous waypoints.
@@ -245,7 +248,7 @@ TEST(Samples, RecoveryCopiesMoveTheObservedPoseAndBlendBackOntoTheDemo) {
     build_samples(three_step_demo(), options, rng);
     FAIL() << "a negative yaw range was taken";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("must not be negative"), std::string::npos) << e.what();
+    EXPECT_THAT(std::string(e.what()), HasSubstr("must not be negative")) << e.what();
   }
 }
 
@@ -401,9 +404,8 @@ TEST(ObservationEncoder, ALoadedLayoutOfOtherFeatureSizesIsRefusedWithBothSizes)
     FAIL() << "no exception";
   } catch (const std::runtime_error& e) {
     const std::string message = e.what();
-    EXPECT_NE(message.find("old_ck"), std::string::npos) << message;
-    EXPECT_NE(message.find("object features are 6-D, this build's are " + std::to_string(kObjectDims) + "-D"),
-              std::string::npos)
+    EXPECT_THAT(message, HasSubstr("old_ck")) << message;
+    EXPECT_THAT(message, HasSubstr("object features are 6-D, this build's are " + std::to_string(kObjectDims) + "-D"))
         << message;
   }
 }

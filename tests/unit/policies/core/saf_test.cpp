@@ -1,5 +1,6 @@
 #include "policy_core/saf.hpp"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "policy_core/rotation.hpp"
@@ -7,6 +8,8 @@
 
 namespace gambench::policy_core {
 namespace {
+
+using ::testing::HasSubstr;
 
 using test::f64;
 using torch::indexing::Ellipsis;
@@ -172,7 +175,7 @@ TEST(Saf, HeadingYawOfAGripperPointingDownIsItsYAxisAndMatchesTheHeadingFrame) {
     heading_yaw(torch::zeros({4, 3}, f64()));
     FAIL() << "a (4, 3) tensor was taken";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("(..., 3, 3)"), std::string::npos) << e.what();
+    EXPECT_THAT(std::string(e.what()), HasSubstr("(..., 3, 3)")) << e.what();
   }
 }
 
@@ -222,7 +225,7 @@ TEST(Saf, AxesAreNamedAsInTheConfigAndAnUnknownNameIsRefusedByName) {
     saf_axes_named("sideways");
     FAIL() << "no exception";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("'sideways'"), std::string::npos) << e.what();
+    EXPECT_THAT(std::string(e.what()), HasSubstr("'sideways'")) << e.what();
   }
 }
 

@@ -1,5 +1,6 @@
 #include "sim/kinematics.hpp"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <random>
 
@@ -8,6 +9,8 @@
 
 namespace gambench::sim {
 namespace {
+
+using ::testing::HasSubstr;
 
 class WidowXKinematics : public ::testing::Test {
  protected:
@@ -101,8 +104,7 @@ TEST_F(WidowXKinematics, ChainRefusesAJointOffThePath) {
                                                "wrist_rotate", "left_finger"});
     FAIL() << "expected UrdfError";
   } catch (const UrdfError& e) {
-    EXPECT_NE(std::string(e.what()).find("joint 'left_finger' is not on the path to 'ee_gripper_link'"),
-              std::string::npos)
+    EXPECT_THAT(std::string(e.what()), HasSubstr("joint 'left_finger' is not on the path to 'ee_gripper_link'"))
         << e.what();
   }
 }

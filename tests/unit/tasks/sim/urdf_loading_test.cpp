@@ -2,12 +2,15 @@
 
 #include <filesystem>
 #include <fstream>
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "sim/widowx.hpp"
 
 namespace gambench::sim {
 namespace {
+
+using ::testing::HasSubstr;
 
 namespace fs = std::filesystem;
 
@@ -100,40 +103,39 @@ TEST_F(TempAssets, MeshesLoadThroughPackageAndRelativeUris) {
 
 TEST_F(TempAssets, MissingMeshNamesTheUriAndTheElement) {
   const std::string error = load_error(R"(<link name="base"><visual><geometry><mesh filename="package://my_robot/meshes/nope.stl"/></geometry></visual></link>)");
-  EXPECT_NE(error.find("robot.urdf: link 'base' <visual> 0: mesh 'package://my_robot/meshes/nope.stl' not found"),
-            std::string::npos)
+  EXPECT_THAT(error, HasSubstr("robot.urdf: link 'base' <visual> 0: mesh 'package://my_robot/meshes/nope.stl' not found"))
       << error;
 }
 
 TEST_F(TempAssets, MalformedXmlCarriesUrdfdomsReason) {
   const std::string error = load_error(R"(<link name="a"/><joint name="j" type="revolute"><parent link="a"/><child link="missing"/></joint>)");
-  EXPECT_NE(error.find("robot.urdf: not a valid URDF: "), std::string::npos) << error;
-  EXPECT_NE(error.find("Joint [j] is of type REVOLUTE but it does not specify limits"), std::string::npos) << error;
+  EXPECT_THAT(error, HasSubstr("robot.urdf: not a valid URDF: ")) << error;
+  EXPECT_THAT(error, HasSubstr("Joint [j] is of type REVOLUTE but it does not specify limits")) << error;
 }
 
 TEST_F(TempAssets, FloatingJointIsRefusedByName) {
   const std::string error = load_error(R"(<link name="a"/><link name="b"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
     <joint name="free" type="floating"><parent link="a"/><child link="b"/></joint>)");
-  EXPECT_NE(error.find("robot.urdf: joint 'free': floating joints are not supported"), std::string::npos) << error;
+  EXPECT_THAT(error, HasSubstr("robot.urdf: joint 'free': floating joints are not supported")) << error;
 }
 
 TEST_F(TempAssets, TextureIsRefusedNamingTheMaterial) {
   const std::string error = load_error(R"(<link name="a"><visual><geometry><box size="1 1 1"/></geometry>
     <material name="wood"><texture filename="wood.png"/></material></visual></link>)");
-  EXPECT_NE(error.find("link 'a' <visual> 0: material 'wood' uses a texture"), std::string::npos) << error;
+  EXPECT_THAT(error, HasSubstr("link 'a' <visual> 0: material 'wood' uses a texture")) << error;
 }
 
 TEST_F(TempAssets, MovingLinkWithoutMassIsRefused) {
   const std::string error = load_error(R"(<link name="a"/><link name="b"/>
     <joint name="j" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>)");
-  EXPECT_NE(error.find("joint 'j': moves link 'b', which has no <inertial> mass"), std::string::npos) << error;
+  EXPECT_THAT(error, HasSubstr("joint 'j': moves link 'b', which has no <inertial> mass")) << error;
 }
 
 TEST_F(TempAssets, JointDampingIsReportedAsNotSimulated) {
   const UrdfModel model = load_urdf(write_urdf(R"(<link name="a"/><link name="b"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
     <joint name="j" type="continuous"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/><dynamics damping="0.5"/></joint>)"));
   ASSERT_EQ(model.warnings.size(), 1u);
-  EXPECT_NE(model.warnings[0].find("joint 'j': <dynamics> damping is not simulated"), std::string::npos)
+  EXPECT_THAT(model.warnings[0], HasSubstr("joint 'j': <dynamics> damping is not simulated"))
       << model.warnings[0];
 }
 
@@ -147,7 +149,7 @@ TEST_F(TempAssets, JointFrictionIsReadAndSimulated) {
 TEST_F(TempAssets, ElementsForOtherSimulatorsAreReportedNotSilentlyDropped) {
   const UrdfModel model = load_urdf(write_urdf(R"(<link name="a"/><gazebo reference="a"><material>Gazebo/Red</material></gazebo>)"));
   ASSERT_EQ(model.warnings.size(), 1u);
-  EXPECT_NE(model.warnings[0].find("gazebo elements are not simulated"), std::string::npos) << model.warnings[0];
+  EXPECT_THAT(model.warnings[0], HasSubstr("gazebo elements are not simulated")) << model.warnings[0];
 }
 
 }  // namespace

@@ -1,0 +1,52 @@
+#include "config/row_differences.hpp"
+
+#include "files/run_metadata.hpp"
+
+namespace gambench::host {
+namespace {
+
+std::optional<std::string> value_text(const Config& config, const std::string& key) {
+  for (const auto& entry : config.entries()) {
+    if (entry.name == key) return to_json(entry.value).dump();
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::size_t RowDifferences::factors() const {
+  std::size_t count = 0;
+  for (const auto& d : differences) count += d.reference.has_value() && d.row.has_value();
+  return count;
+}
+
+std::vector<RowDifferences> differences_from_reference(const Experiment& experiment) {
+  const auto find = [&](const std::string& id) -> const ExperimentVariant* {
+    for (const auto& variant : experiment.variants) {
+      if (variant.id == id) return &variant;
+    }
+    return nullptr;
+  };
+  std::vector<RowDifferences> rows;
+  for (const auto& variant : experiment.variants) {
+    const ExperimentVariant* reference = find(variant.reference);
+    if (reference == nullptr) continue;
+    RowDifferences row{variant.id, reference->id, {}};
+    if (variant.policy != reference->policy) {
+      row.differences.push_back({"policy", "\"" + reference->policy + "\"", "\"" + variant.policy + "\""});
+    }
+    for (const auto& entry : variant.config.entries()) {
+      const auto mine = value_text(variant.config, entry.name), theirs = value_text(reference->config, entry.name);
+      if (mine != theirs) row.differences.push_back({entry.name, theirs, mine});
+    }
+    for (const auto& entry : reference->config.entries()) {
+      if (!variant.config.contains(entry.name)) {
+        row.differences.push_back({entry.name, value_text(reference->config, entry.name), std::nullopt});
+      }
+    }
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+}  // namespace gambench::host

@@ -1,0 +1,180 @@
+#include "evaluation/training_run.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <unistd.h>
+
+#include <gambench/atomic_write.hpp>
+
+#include <gambench/content_hash.hpp>
+#include "config/config_loader.hpp"
+#include "config/output_paths.hpp"
+#include "files/demo_file.hpp"
+#include "files/run_metadata.hpp"
+
+namespace gambench::host {
+
+std::string file_content_key(const std::vector<std::filesystem::path>& files) {
+  Fnv1a hash;
+  for (const auto& file : files) {
+    std::ifstream in(file, std::ios::binary);
+    char buffer[65536];
+    while (in.read(buffer, sizeof(buffer)) || in.gcount() > 0) {
+      hash.update(std::string_view(buffer, static_cast<std::size_t>(in.gcount())));
+    }
+  }
+  return hash.hex();
+}
+
+Dataset read_demo_files(const std::vector<std::filesystem::path>& files) {
+  Dataset data;
+  for (const auto& file : files) {
+    Dataset part = read_demo_file(file);
+    for (auto& demo : part.demos) data.demos.push_back(std::move(demo));
+  }
+  data.key = file_content_key(files);
+  return data;
+}
+
+double remaining_seconds(double seconds_since_first_report, std::int64_t first_step, std::int64_t step,
+                         std::int64_t total) {
+  if (step <= first_step) return -1;
+  return seconds_since_first_report * static_cast<double>(total - step) / static_cast<double>(step - first_step);
+}
+
+void ConsoleProgress::report(const ProgressUpdate& update) {
+  if (update.stage != stage_) {
+    if (!stage_.empty()) std::cerr << "\n";
+    stage_ = update.stage;
+    first_step_ = update.step;
+    start_ = std::chrono::steady_clock::now();
+  }
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  const double eta = remaining_seconds(elapsed, first_step_, update.step, update.total);
+  // On a terminal the line updates in place; in a log file each report is a line.
+  std::cerr << (isatty(STDERR_FILENO) ? "\r" : "") << update.stage << " " << update.step << "/" << update.total;
+  for (const auto& metric : update.metrics) std::cerr << " " << metric.name << " " << metric.value;
+  std::cerr << " | " << static_cast<long long>(update.samples_per_second) << " samples/s, eta ";
+  if (eta < 0) {
+    std::cerr << "?";
+  } else {
+    std::cerr << static_cast<int>(eta) << " s";
+  }
+  std::cerr << (isatty(STDERR_FILENO) ? "   " : "\n") << std::flush;
+}
+
+ConsoleProgress::~ConsoleProgress() {
+  if (!stage_.empty() && isatty(STDERR_FILENO)) std::cerr << "\n";
+}
+
+namespace {
+
+// host.json: what trained the checkpoint, on which data, and its training metrics.
+std::string checkpoint_record(const std::string& policy_name, const PluginRegistry& plugins, const RunContext& context,
+                              const Dataset& data, const std::vector<std::filesystem::path>& files,
+                              const TrainSummary& summary) {
+  nlohmann::json file_names = nlohmann::json::array();
+  for (const auto& f : files) file_names.push_back(f.string());
+  nlohmann::json metrics = nlohmann::json::object();
+  for (const auto& m : summary.metrics) metrics[m.name] = m.value;
+  return nlohmann::json{{"policy", policy_name},
+                        {"plugin_fingerprint", plugins.find(PluginKind::policy, policy_name)->fingerprint},
+                        {"context", context_block(context)},
+                        {"data", {{"files", file_names}, {"key", data.key}, {"demos", data.demos.size()}}},
+                        {"metrics", metrics}}
+      .dump(2);
+}
+
+}  // namespace
+
+TrainedCheckpoint train_checkpoint(const PluginRegistry& plugins, const std::string& policy_name, const Config& config,
+                                   const std::vector<std::filesystem::path>& files, const std::filesystem::path& out,
+                                   const std::string& command, Progress& progress, bool force) {
+  RunContext context;
+  const std::string subject = "policy '" + policy_name + "'";
+  check_output_path(out, OutputKind::checkpoint_directory, files, force, "--out " + out.string());
+  const Dataset data = read_demo_files(files);
+  std::size_t steps = 0, held_out = 0;
+  for (const auto& demo : data.demos) {
+    if (demo.held_out) {
+      ++held_out;
+    } else {
+      steps += demo.actions.size();
+    }
+  }
+  std::cerr << "training " << policy_name << " on " << data.demos.size() - held_out << " demos (" << steps
+            << " steps) from " << files.size() << " file(s)";
+  if (held_out > 0) std::cerr << "; " << held_out << " held out, measured after training";
+  std::cerr << "\n";
+  auto created = plugins.create_policy(policy_name);
+  if (!created.ok()) throw std::runtime_error(created.error().message());
+  auto policy = std::move(created).value();
+  TrainedCheckpoint result;
+  try {
+    result.summary = policy->train(data, config, progress);
+  } catch (const ConfigError& e) {
+    throw located(e, config, "--policy " + policy_name, subject);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(subject + " train() failed: " + e.what());
+  }
+  const std::filesystem::path temporary = temporary_path_for(out);
+  std::filesystem::remove_all(temporary);
+  std::filesystem::create_directories(temporary);
+  context.end = std::chrono::system_clock::now();
+  context.command = command;
+  context.config = to_json(config);
+  try {
+    policy->save(temporary.string());
+    write_file_atomically(temporary / kCheckpointRecord, checkpoint_record(policy_name, plugins, context, data, files,
+                                                                           result.summary));
+  } catch (const std::exception& e) {
+    std::error_code ignored;
+    std::filesystem::remove_all(temporary, ignored);
+    throw std::runtime_error(subject + ": cannot write the checkpoint " + out.string() + ": " + e.what() +
+                             (std::filesystem::exists(out) ? "; what was there before is kept" : ""));
+  }
+  // Only a checkpoint, an empty folder or (with force) what the user chose is here.
+  std::filesystem::remove_all(out);
+  rename_into_place(temporary, out);
+  result.seconds = std::chrono::duration<double>(context.end - context.start).count();
+  return result;
+}
+
+std::shared_ptr<Policy> load_trained_policy(const PluginRegistry& plugins, const std::string& name,
+                                            const std::filesystem::path& checkpoint) {
+  auto created = plugins.create_policy(name);
+  if (!created.ok()) throw ConfigErrors({{"--policy " + name, created.error().details}});
+  auto policy = std::move(created).value();
+  try {
+    policy->load(checkpoint.string());
+  } catch (const std::exception& e) {
+    throw ConfigErrors({{"--checkpoint " + checkpoint.string(), e.what()}});
+  }
+  return policy;
+}
+
+void check_checkpoint(const std::filesystem::path& dir, const std::string& policy_name, const std::string& option) {
+  if (!std::filesystem::is_directory(dir)) {
+    throw ConfigErrors({{option, std::filesystem::exists(dir) ? "is not a directory (a checkpoint is a folder)"
+                                                              : "no such directory"}});
+  }
+  const std::filesystem::path record_path = dir / kCheckpointRecord;
+  if (!std::filesystem::exists(record_path)) {
+    throw ConfigErrors({{option, "is not a gambench checkpoint: it has no " + std::string(kCheckpointRecord) +
+                                     " ('gambench train' writes one)"}});
+  }
+  std::ifstream in(record_path);
+  const nlohmann::json record = nlohmann::json::parse(in, nullptr, false);
+  if (record.is_discarded() || !record.is_object() || !record.contains("policy") || !record.at("policy").is_string()) {
+    throw ConfigErrors({{record_path.string(), "unreadable checkpoint record: expected a JSON object naming its "
+                                               "\"policy\" (written by 'gambench train')"}});
+  }
+  const std::string trained = record.at("policy").get<std::string>();
+  if (trained != policy_name) {
+    throw ConfigErrors({{option, "is a checkpoint of policy '" + trained + "', not of '" + policy_name + "'"}});
+  }
+}
+
+}  // namespace gambench::host

@@ -1,0 +1,71 @@
+// A policy trained on demonstration files and saved as a checkpoint directory, with
+// the host's own record beside the plugin's (commit, fingerprint, data, config, wall
+// time). Shared by `gambench train` and the cells of `gambench run`.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <gambench/policy.hpp>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "plugin_loading/plugin_registry.hpp"
+
+namespace gambench::host {
+
+// FNV-1a over the files' bytes, 16 hex digits: the data key a checkpoint records.
+std::string file_content_key(const std::vector<std::filesystem::path>& files);
+
+// Every demo of every file, keyed by file_content_key.
+Dataset read_demo_files(const std::vector<std::filesystem::path>& files);
+
+// Seconds left in a stage, from the time since its first report (at `first_step`):
+// the time before that report is not known here. Negative while there is no rate yet.
+double remaining_seconds(double seconds_since_first_report, std::int64_t first_step, std::int64_t step,
+                         std::int64_t total);
+
+// Prints one updating line on stderr: stage, step, loss terms, samples/s, ETA.
+class ConsoleProgress final : public Progress {
+ public:
+  void report(const ProgressUpdate& update) override;
+  bool stop_requested() const override { return false; }
+  ~ConsoleProgress() override;
+
+ private:
+  std::string stage_;
+  std::int64_t first_step_ = 0;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+struct TrainedCheckpoint {
+  TrainSummary summary;
+  double seconds = 0;
+};
+
+// Trains `policy_name` with `config` on the files and saves to `out` through a
+// temporary sibling renamed into place, so a killed run leaves no half checkpoint.
+// Before any work, `out` is checked: never one of the files, only a checkpoint (or
+// empty folder) is replaced unless `force`, and its folder must be writable. Plugin
+// ConfigErrors are located against `config`; other plugin failures name the call
+// (train() or save()).
+TrainedCheckpoint train_checkpoint(const PluginRegistry& plugins, const std::string& policy_name, const Config& config,
+                                   const std::vector<std::filesystem::path>& files, const std::filesystem::path& out,
+                                   const std::string& command, Progress& progress, bool force = false);
+
+// The host's record of a checkpoint (host.json): written by train_checkpoint.
+inline constexpr const char* kCheckpointRecord = "host.json";
+
+// Checks that `dir` is a checkpoint the host wrote for `policy_name` before a plugin's
+// load() sees it: the folder exists, holds a readable host.json, and that record names
+// the same policy. Throws ConfigErrors located at `option` otherwise.
+void check_checkpoint(const std::filesystem::path& dir, const std::string& policy_name, const std::string& option);
+
+// A new object of policy `name` with `checkpoint` loaded: what eval, analyze and every
+// cell evaluate. A ConfigErrors naming "--policy NAME" when the plugin cannot make one,
+// or "--checkpoint DIR" with the plugin's message when its load() fails.
+std::shared_ptr<Policy> load_trained_policy(const PluginRegistry& plugins, const std::string& name,
+                                            const std::filesystem::path& checkpoint);
+
+}  // namespace gambench::host

@@ -1,0 +1,64 @@
+#include "process/progress_line.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <unistd.h>
+
+namespace gambench::host {
+
+std::string format_progress(const std::string& label, std::size_t done, std::size_t total, const std::string& unit,
+                            const std::string& detail, double elapsed) {
+  std::string text = label + " " + std::to_string(done) + "/" + std::to_string(total) + " " + unit;
+  if (!detail.empty()) text += ", " + detail;
+  const double rate = elapsed > 0 ? static_cast<double>(done) / elapsed : 0;
+  char rate_text[32];
+  std::snprintf(rate_text, sizeof(rate_text), rate >= 10 ? "%.0f" : "%.2f", rate);
+  text += std::string(" | ") + rate_text + " " + unit + "/s, eta ";
+  if (done == 0 || rate <= 0) return text + "?";
+  return text + std::to_string(std::lround(static_cast<double>(total - std::min(done, total)) / rate)) + " s";
+}
+
+ProgressLine::ProgressLine(std::ostream& out, bool terminal, double log_every_seconds, Clock clock)
+    : out_(&out), terminal_(terminal), log_every_(log_every_seconds), clock_(std::move(clock)) {
+  if (!clock_) {
+    clock_ = [] {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+    };
+  }
+  start_ = clock_();  // the rate counts the time to the first item too
+}
+
+ProgressLine ProgressLine::on_stderr() { return ProgressLine(std::cerr, isatty(STDERR_FILENO) != 0); }
+
+ProgressLine::~ProgressLine() { finish(); }
+
+void ProgressLine::update(const std::string& label, std::size_t done, std::size_t total, const std::string& unit,
+                          const std::string& detail) {
+  const double now = clock_();
+  const std::string text = format_progress(label, done, total, unit, detail, now - start_);
+  if (terminal_) {
+    *out_ << "\r" << text << "\033[K" << std::flush;
+    open_ = true;
+    return;
+  }
+  const bool last = done >= total;
+  if (last || last_logged_ < 0 || now - last_logged_ >= log_every_) {
+    *out_ << text << "\n" << std::flush;
+    last_logged_ = now;
+  }
+}
+
+void ProgressLine::note(const std::string& line) {
+  if (open_) *out_ << "\r\033[K";
+  *out_ << line << "\n" << std::flush;
+  open_ = false;  // redrawn by the next update
+}
+
+void ProgressLine::finish() {
+  if (open_) *out_ << "\n" << std::flush;
+  open_ = false;
+}
+
+}  // namespace gambench::host
