@@ -72,7 +72,8 @@ if(GAMBENCH_BUILD_POLICIES)
   add_test(NAME ablation_smoke_pipeline
     COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/pipeline_smoke.sh" "$<TARGET_FILE:gambench>"
             "${PROJECT_SOURCE_DIR}/experiments/ablation.toml")
-  set_tests_properties(ablation_smoke_pipeline PROPERTIES LABELS integration TIMEOUT 1800)
+  # COST: ctest starts the longest tests first, so two jobs do not end on them alone.
+  set_tests_properties(ablation_smoke_pipeline PROPERTIES LABELS integration TIMEOUT 1800 COST 300)
 
   # Every experiment file of experiments/ parses against the real plugins, at full and
   # smoke scale.
@@ -89,12 +90,12 @@ if(GAMBENCH_BUILD_POLICIES)
   add_test(NAME slurm_executor_matches_local
     COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/slurm_pipeline.sh" "$<TARGET_FILE:gambench>"
             "${PROJECT_SOURCE_DIR}/experiments/ablation.toml")
-  set_tests_properties(slurm_executor_matches_local PROPERTIES LABELS integration TIMEOUT 1800)
+  set_tests_properties(slurm_executor_matches_local PROPERTIES LABELS integration TIMEOUT 1800 COST 600)
 
   # A task written as a file only, through check, expert, collect, train and eval.
   add_test(NAME task_file_runs_through_the_cli
     COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/task_file_cli.sh" "$<TARGET_FILE:gambench>")
-  set_tests_properties(task_file_runs_through_the_cli PROPERTIES LABELS integration TIMEOUT 900)
+  set_tests_properties(task_file_runs_through_the_cli PROPERTIES LABELS integration TIMEOUT 900 COST 60)
 endif()
 
 if(TARGET regression)
