@@ -49,7 +49,7 @@ class AnalyzeCommand : public ::testing::Test {
 };
 
 TEST_F(AnalyzeCommand, RecordsEveryFullChunkWithItsEmbeddingAndCanonicalShape) {
-  if (!GAMBENCH_TEST_HAVE_SAF_TOOL) GTEST_SKIP() << "canonical shapes need gambench-saf, built with the policies";
+  GAMBENCH_SKIP_WITHOUT_SAF_TOOL();
   const CommandRun r = train_and_analyze("");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   // fixture_task: 4 grid episodes of 20 steps, chunks of 4: five per episode.
@@ -83,7 +83,7 @@ TEST_F(AnalyzeCommand, APolicyWithoutAnEmbeddingIsRefusedByName) {
 // A results folder keeps each analysis's chunk file; re-drawing needs nothing else (the
 // checkpoint and the plugins are gone) and gives the same numbers.
 TEST_F(AnalyzeCommand, AnAnalysisRedrawsFromItsChunkFileAlone) {
-  if (!GAMBENCH_TEST_HAVE_SAF_TOOL) GTEST_SKIP() << "canonical shapes need gambench-saf, built with the policies";
+  GAMBENCH_SKIP_WITHOUT_SAF_TOOL();
   const CommandRun r = train_and_analyze("", " --task fixture_task --task fixture_task_b");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const fs::path results = dir_ / "results", kept = results / "representation" / "fixture";

@@ -153,13 +153,11 @@ std::vector<std::vector<double>> read_rows(const fs::path& path) {
   return rows;
 }
 
-// gambench-saf is built with the torch policies (SAF lives in their core); a build
-// without them (the sanitize preset) has no tool to run.
 class CliSaf : public gambench::test::ScratchDirectoryTest {
  protected:
   void SetUp() override {
     gambench::test::ScratchDirectoryTest::SetUp();
-    if (!GAMBENCH_TEST_HAVE_SAF_TOOL) GTEST_SKIP() << "gambench-saf is not built without the policies";
+    GAMBENCH_SKIP_WITHOUT_SAF_TOOL();
   }
 };
 

@@ -11,6 +11,11 @@
 #include <string>
 #include <sys/wait.h>
 
+// gambench-saf (SAF's canonical shapes) is built with the torch policies; a build
+// without them (the sanitize preset) skips the tests that run it.
+#define GAMBENCH_SKIP_WITHOUT_SAF_TOOL() \
+  if (!GAMBENCH_TEST_HAVE_SAF_TOOL) GTEST_SKIP() << "gambench-saf is built with the policies, not in this build"
+
 namespace gambench::test {
 
 struct CommandRun {

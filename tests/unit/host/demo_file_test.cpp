@@ -10,47 +10,14 @@
 
 #include <chrono>
 
+#include "../../plugins/synthetic_demos.hpp"
+
 namespace gambench::host {
 namespace {
 
 using ::testing::HasSubstr;
 
 namespace fs = std::filesystem;
-
-Dataset synthetic(bool with_images) {
-  Dataset dataset;
-  for (int d = 0; d < 2; ++d) {
-    Demo demo;
-    demo.task = "stack_block";
-    demo.instruction = "stack the green block on the yellow block";
-    demo.spec.task = "stack_block";
-    demo.spec.index = 1000000;
-    demo.spec.seed = 40 + d;
-    demo.spec.parameters = {{"source_x", 0.3 + d}, {"source_y", -0.1}};
-    demo.spec.shift = {ShiftKind::camera, 0.5};
-    demo.strategy = d ? "faces_y_low" : "faces_x_high";
-    demo.speed_scale = 1.1 + d;
-    demo.control_hz = 5;
-    for (int i = 0; i < 4 + d; ++i) {
-      Observation o;
-      o.instruction = demo.instruction;
-      o.proprio.end_effector = {{0.1 * i, 0.2, 0.3}, {0.0, 3.0, 0.01 * i}};
-      o.proprio.gripper = i % 2 ? -1.0 : 1.0;
-      o.proprio.joint_positions = {0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.02, 0.02};
-      o.objects = {{"source", {{0.3, 0.0, 0.015}, {0, 0, 0.1 * i}}}, {"target", {{0.3, 0.1, 0.015}, {0, 0, 0}}}};
-      if (with_images) {
-        o.rgb = {3, 2, std::vector<std::uint8_t>(18, static_cast<std::uint8_t>(10 * i + d))};
-        std::vector<std::uint8_t> wrist(2 * 4 * 3);
-        for (std::size_t p = 0; p < wrist.size(); ++p) wrist[p] = static_cast<std::uint8_t>(100 + 7 * i + p);
-        o.wrist_rgb = {2, 4, wrist};  // another size than the scene camera's
-      }
-      demo.observations.push_back(o);
-      demo.actions.push_back({{0.1 * i, 0.2, 0.3 - 0.01 * i}, {0.0, 3.0, 0.0}, i > 2 ? -1.0 : 1.0});
-    }
-    dataset.demos.push_back(demo);
-  }
-  return dataset;
-}
 
 class DemoFile : public ::testing::Test {
  protected:
@@ -72,7 +39,7 @@ class DemoFile : public ::testing::Test {
 };
 
 TEST_F(DemoFile, RoundTripKeepsEveryField) {
-  const Dataset original = synthetic(true);
+  const Dataset original = test::synthetic_demos(true);
   write_demo_file(dir_ / "d.hdf5", {"stack_block", original.demos[0].instruction, {}, {}}, original);
   const Dataset back = read_demo_file(dir_ / "d.hdf5");
   ASSERT_EQ(back.demos.size(), 2u);
@@ -108,7 +75,7 @@ TEST_F(DemoFile, RoundTripKeepsEveryField) {
 }
 
 TEST_F(DemoFile, HeldOutDemosRoundTripAsRobomimicsValidMask) {
-  Dataset original = synthetic(false);
+  Dataset original = test::synthetic_demos(false);
   write_demo_file(dir_ / "none.hdf5", {"t", "i", {}, {}}, original);
   {
     H5::H5File file((dir_ / "none.hdf5").string(), H5F_ACC_RDONLY);
@@ -130,7 +97,7 @@ TEST_F(DemoFile, HeldOutDemosRoundTripAsRobomimicsValidMask) {
 }
 
 TEST_F(DemoFile, AVariableLengthValidMaskIsReadAndAnUnknownDemoInItIsNamed) {
-  write_demo_file(dir_ / "d.hdf5", {"t", "i", {}, {}}, synthetic(false));
+  write_demo_file(dir_ / "d.hdf5", {"t", "i", {}, {}}, test::synthetic_demos(false));
   auto write_valid = [&](std::vector<const char*> names) {
     H5::H5File file((dir_ / "d.hdf5").string(), H5F_ACC_RDWR);
     if (file.nameExists("/mask")) file.unlink("/mask");
@@ -148,7 +115,7 @@ TEST_F(DemoFile, AVariableLengthValidMaskIsReadAndAnUnknownDemoInItIsNamed) {
 }
 
 TEST_F(DemoFile, TruncatedFileIsRefusedNamingIt) {
-  write_demo_file(dir_ / "d.hdf5", {"t", "i", {}, {}}, synthetic(false));
+  write_demo_file(dir_ / "d.hdf5", {"t", "i", {}, {}}, test::synthetic_demos(false));
   const auto size = fs::file_size(dir_ / "d.hdf5");
   fs::resize_file(dir_ / "d.hdf5", size / 2);
   const std::string error = error_reading(dir_ / "d.hdf5");
@@ -160,7 +127,7 @@ TEST_F(DemoFile, TruncatedFileIsRefusedNamingIt) {
 // crashed libhdf5 (H5HG_read) in about one file in four. Each file now reads, or fails
 // with an error naming it; none kills the process, and a crash names what it read.
 TEST_F(DemoFile, FlippedBitsInTheGlobalHeapNeverKillTheReader) {
-  write_demo_file(dir_ / "d.hdf5", {"stack_block", "stack the green block", {}, {}}, synthetic(false));
+  write_demo_file(dir_ / "d.hdf5", {"stack_block", "stack the green block", {}, {}}, test::synthetic_demos(false));
   std::string bytes;
   {
     std::ifstream in(dir_ / "d.hdf5", std::ios::binary);
@@ -194,7 +161,7 @@ TEST_F(DemoFile, FlippedBitsInTheGlobalHeapNeverKillTheReader) {
 // A corrupt dimension (found by the byte-flip fuzz as std::bad_alloc, unnamed) is
 // refused before anything is allocated, naming the dataset and its claimed shape.
 TEST_F(DemoFile, ADatasetClaimingTooManyValuesIsRefusedNamingIt) {
-  write_demo_file(dir_ / "d.hdf5", {"t", "i", {}, {}}, synthetic(false));
+  write_demo_file(dir_ / "d.hdf5", {"t", "i", {}, {}}, test::synthetic_demos(false));
   {
     H5::H5File file((dir_ / "d.hdf5").string(), H5F_ACC_RDWR);
     file.unlink("/data/demo_0/actions");
@@ -212,7 +179,7 @@ TEST_F(DemoFile, ADatasetClaimingTooManyValuesIsRefusedNamingIt) {
 // here: the instruction with a byte that is not UTF-8.
 TEST_F(DemoFile, AStringThatIsNotUtf8IsRefusedNamingTheFile) {
   const fs::path file = dir_ / "d.hdf5";
-  write_demo_file(file, {"t", "i", {}, {}}, synthetic(false));
+  write_demo_file(file, {"t", "i", {}, {}}, test::synthetic_demos(false));
   {
     H5::H5File h5(file.string(), H5F_ACC_RDWR);
     H5::Group data = h5.openGroup("/data");
