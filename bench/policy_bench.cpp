@@ -8,7 +8,7 @@
 #include <map>
 #include <string_view>
 
-#include "../tests/plugins/silent_progress.hpp"
+#include "../tests/support/silent_progress.hpp"
 #include "config/config_loader.hpp"
 #include "evaluation/rollout.hpp"
 

@@ -13,7 +13,7 @@
 #include <iostream>
 #include <map>
 
-#include "../tests/plugins/silent_progress.hpp"
+#include "../tests/support/silent_progress.hpp"
 #include "config/config_loader.hpp"
 #include "evaluation/rollout.hpp"
 

@@ -35,6 +35,7 @@ add_library(gambench_host STATIC
   src/config/experiment.cpp
   src/config/output_paths.cpp
   src/config/row_differences.cpp
+  src/config/scale_overrides.cpp
   src/config/shift_name.cpp
   src/config/task_file_check.cpp
   # files/: files the host reads and writes
@@ -44,6 +45,7 @@ add_library(gambench_host STATIC
   src/files/png_file.cpp
   src/files/run_metadata.cpp
   # process/: child processes, time limits, progress
+  src/process/progress_channel.cpp
   src/process/progress_line.cpp
   src/process/saf_tool_runner.cpp
   src/process/subprocess.cpp
@@ -56,6 +58,7 @@ add_library(gambench_host STATIC
   src/evaluation/episode_watch.cpp
   src/evaluation/evaluation.cpp
   src/evaluation/expert_check.cpp
+  src/evaluation/journalled_evaluation.cpp
   src/evaluation/open_loop.cpp
   src/evaluation/rollout.cpp
   src/evaluation/training_run.cpp

@@ -4,7 +4,7 @@
 //   demo_seed_writer OUT.hdf5
 #include <cstdio>
 
-#include "../plugins/synthetic_demos.hpp"
+#include "../support/synthetic_demos.hpp"
 #include "files/demo_file.hpp"
 
 int main(int argc, char** argv) {

@@ -12,8 +12,9 @@ add_executable(host_unit_tests
   host/results_summary_test.cpp
   host/open_loop_test.cpp
   host/action_trace_test.cpp
-  host/training_progress_test.cpp
   host/job_progress_test.cpp
+  host/scale_overrides_test.cpp
+  host/run_metadata_test.cpp
   host/slurm_executor_test.cpp
   host/content_hash_test.cpp
   host/subprocess_test.cpp)

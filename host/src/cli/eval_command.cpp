@@ -11,9 +11,8 @@
 #include "config/config_loader.hpp"
 #include "config/output_paths.hpp"
 #include "evaluation/action_trace.hpp"
-#include "evaluation/episode_journal.hpp"
-#include "evaluation/episode_watch.hpp"
 #include "evaluation/evaluation.hpp"
+#include "evaluation/journalled_evaluation.hpp"
 #include "evaluation/open_loop.hpp"
 #include "evaluation/training_run.hpp"
 #include "files/demo_file.hpp"
@@ -113,16 +112,16 @@ int evaluate(const GlobalOptions& options, const EvalOptions& eval) {
     throw host::ConfigErrors({host::ConfigDiagnostic{"--shift", e.what()}});
   }
   request.task_overrides = eval.task_overrides;
-  std::optional<host::EpisodeJournal> journal;
-  std::string crash_note = "give --out FILE to keep finished episodes";
-  if (!eval.out.empty()) {
-    journal.emplace(host::journal_path_for(eval.out), journal_header(eval, request), eval.resume);
-    if (!journal->finished().empty()) {
-      std::cerr << "resuming: " << journal->finished().size() << " episode(s) already finished in "
-                << journal->path().string() << "\n";
-    }
-    crash_note = "the finished episodes are in " + journal->path().string() +
-                 "; the same command with --resume runs the rest";
+  host::JournalledEvaluation evaluation(
+      {.path = eval.out.empty() ? std::filesystem::path() : host::journal_path_for(eval.out),
+       .header = journal_header(eval, request),
+       .resume = eval.resume,
+       .how_to_continue = "the same command with --resume runs the rest",
+       .without_journal = "give --out FILE to keep finished episodes"},
+      eval.limits);
+  if (evaluation.finished_before() > 0) {
+    std::cerr << "resuming: " << evaluation.finished_before() << " episode(s) already finished in "
+              << evaluation.journal()->path().string() << "\n";
   }
   std::optional<host::ActionTraceWriter> trace;
   host::EvaluationStepObserver on_step;
@@ -132,15 +131,7 @@ int evaluate(const GlobalOptions& options, const EvalOptions& eval) {
       trace->write(episode, spec, step);
     };
   }
-  host::EpisodeWatch watch(eval.limits, crash_note);
-  host::EvaluationSafeguards safeguards;
-  safeguards.watch = &watch;
-  if (journal) {
-    safeguards.journal = &*journal;
-    safeguards.finished = journal->finished();
-  }
-  const auto records =
-      host::evaluate_policy(registry, *policy, request, host::episode_counter_on_stderr(), on_step, safeguards);
+  const auto records = evaluation.run(registry, *policy, request, on_step);
   if (trace) trace->finish();
   TextColumns table({"TASK", "SUCCESS", "GRASP", "STRICT", "FAILED EPISODES"});
   nlohmann::json episodes = nlohmann::json::array();
@@ -162,7 +153,7 @@ int evaluate(const GlobalOptions& options, const EvalOptions& eval) {
     context.command = "gambench eval --policy " + eval.policy + " --checkpoint " + eval.checkpoint.string();
     context.seeds = request.noise_seeds;
     host::write_json_result(eval.out, context, {{"policy", eval.policy}, {"episodes", episodes}});
-    journal->remove();
+    evaluation.remove_journal();
     std::cout << "wrote " << eval.out.string() << "\n";
   }
   if (trace) std::cout << "wrote " << eval.trace.string() << "\n";

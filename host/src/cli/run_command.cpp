@@ -10,6 +10,7 @@
 
 #include "cli/command.hpp"
 #include "config/config_loader.hpp"
+#include "config/scale_overrides.hpp"
 #include "files/run_metadata.hpp"
 #include "pipeline/experiment_run.hpp"
 #include "pipeline/experiment_status.hpp"
@@ -27,21 +28,17 @@ namespace fs = std::filesystem;
 
 struct PipelineOptions {
   fs::path file;
-  bool smoke = false;
-  std::vector<std::string> overrides;
+  // A run that cannot afford the full size says so in its tables, which print the
+  // demos and seeds used.
+  host::ScaleOverrides scale;
+  std::string scale_json;  // gambench cell --scale: what `run` hands its children
   fs::path cache = ".gambench-cache";
   fs::path results = "results";
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::string variant;
   std::string suite;  // gambench cell --suite, in an experiment with [[suite]] tables
   std::int64_t training_seed = 0;
-  // Scale overrides (0 / empty: the file's): a run that cannot afford the full size
-  // says so in its tables, which print the demos and seeds used.
-  std::int64_t demos_per_task = 0;
-  std::vector<std::int64_t> training_seeds, noise_seeds;
   bool from_cache = false;  // write the tables from finished cells only; run nothing
-  // Time limits given on the command line (else the file's [limits]).
-  std::optional<double> call_timeout, episode_timeout, cell_timeout;
   std::string executor = "local";
   bool detach = false, demos_locally = false;
   std::optional<std::string> slurm_partition, slurm_time, slurm_mem;
@@ -56,13 +53,7 @@ fs::path self_executable() { return fs::read_symlink("/proc/self/exe"); }
 host::PipelinePlan plan_of(const GlobalOptions& global, const PipelineOptions& options,
                            host::PluginRegistry& registry) {
   registry = load_plugins(global);
-  host::Experiment experiment = host::load_experiment(options.file, registry, options.smoke, options.overrides);
-  if (options.demos_per_task > 0) experiment.demos_per_task = options.demos_per_task;
-  if (!options.training_seeds.empty()) experiment.training_seeds = options.training_seeds;
-  if (!options.noise_seeds.empty()) experiment.noise_seeds = options.noise_seeds;
-  if (options.call_timeout) experiment.limits.call_seconds = *options.call_timeout;
-  if (options.episode_timeout) experiment.limits.episode_seconds = *options.episode_timeout;
-  if (options.cell_timeout) experiment.limits.cell_seconds = *options.cell_timeout;
+  host::Experiment experiment = host::load_experiment_at_scale(options.file, registry, options.scale);
   if (options.slurm_partition) experiment.slurm.partition = *options.slurm_partition;
   if (options.slurm_time) experiment.slurm.time = *options.slurm_time;
   if (options.slurm_cpus) experiment.slurm.cpus = *options.slurm_cpus;
@@ -72,39 +63,9 @@ host::PipelinePlan plan_of(const GlobalOptions& global, const PipelineOptions& o
   return host::plan_pipeline(experiment, registry, fs::absolute(options.cache), options.results);
 }
 
-// The options a child `gambench cell` needs to plan the same experiment.
-std::vector<std::string> scale_arguments(const PipelineOptions& o) {
-  std::vector<std::string> args;
-  if (o.smoke) args.push_back("--smoke");
-  for (const auto& s : o.overrides) {
-    args.push_back("--set");
-    args.push_back(s);
-  }
-  if (o.demos_per_task > 0) {
-    args.push_back("--demos-per-task");
-    args.push_back(std::to_string(o.demos_per_task));
-  }
-  for (auto [flag, seeds] : {std::pair{"--training-seeds", &o.training_seeds}, std::pair{"--noise-seeds", &o.noise_seeds}}) {
-    if (seeds->empty()) continue;
-    std::string list;
-    for (auto seed : *seeds) list += (list.empty() ? "" : ",") + std::to_string(seed);
-    args.push_back(flag);
-    args.push_back(list);
-  }
-  for (auto [flag, value] : {std::pair{"--call-timeout", &o.call_timeout}, std::pair{"--episode-timeout", &o.episode_timeout}}) {
-    if (!*value) continue;
-    std::ostringstream text;
-    text << **value;
-    args.push_back(flag);
-    args.push_back(text.str());
-  }
-  return args;
-}
-
 std::string command_line(const PipelineOptions& o, const char* verb) {
-  std::string text = std::string("gambench ") + verb + " " + o.file.string();
-  for (const auto& a : scale_arguments(o)) text += " " + a;
-  return text;
+  const std::string scale = host::describe_scale(o.scale);
+  return std::string("gambench ") + verb + " " + o.file.string() + (scale.empty() ? "" : " " + scale);
 }
 
 host::ChildInvocation invocation_of(const GlobalOptions& global, const PipelineOptions& options,
@@ -114,7 +75,7 @@ host::ChildInvocation invocation_of(const GlobalOptions& global, const PipelineO
   for (const auto& dir : global.plugin_dirs) invocation.plugin_dirs.push_back(fs::absolute(dir));
   for (const auto& dir : global.task_dirs) invocation.task_dirs.push_back(fs::absolute(dir));
   invocation.experiment_file = host::snapshot_experiment_file(options.file, plan.cache);
-  invocation.scale_arguments = scale_arguments(options);
+  invocation.scale = options.scale;
   return invocation;
 }
 
@@ -181,7 +142,13 @@ int list_cells(const GlobalOptions& global, const PipelineOptions& options) {
   return kExitOk;
 }
 
-int run_single_cell(const GlobalOptions& global, const PipelineOptions& options) {
+int run_single_cell(const GlobalOptions& global, PipelineOptions options) {
+  if (!options.scale_json.empty()) {
+    if (!options.scale.empty()) {
+      throw host::ConfigErrors({host::ConfigDiagnostic{"--scale", "give the scale as --scale or as flags, not both"}});
+    }
+    options.scale = host::parse_scale_overrides(options.scale_json, "--scale");
+  }
   if (options.list) return list_cells(global, options);
   if (options.variant.empty() || !options.training_seed_given) {
     throw host::ConfigErrors({host::ConfigDiagnostic{"gambench cell", "give --variant ID and --training-seed S (or --list)"}});
@@ -236,17 +203,19 @@ int run_summary(const GlobalOptions& global, const fs::path& results_root) {
 
 void add_pipeline_options(CLI::App* command, PipelineOptions& o) {
   command->add_option("file", o.file, "experiment TOML file")->required()->check(CLI::ExistingFile);
-  command->add_flag("--smoke", o.smoke, "the file's [smoke] scale: minutes, not hours");
-  command->add_option("--set", o.overrides, "key=value override for every variant's config (repeatable)");
+  command->add_flag("--smoke", o.scale.smoke, "the file's [smoke] scale: minutes, not hours");
+  command->add_option("--set", o.scale.settings, "key=value override for every variant's config (repeatable)");
   command->add_option("--cache", o.cache, "cache of demos, checkpoints and cell results (default .gambench-cache)");
-  command->add_option("--demos-per-task", o.demos_per_task, "override the file's demonstrations per task")
+  command->add_option("--demos-per-task", o.scale.demos_per_task, "override the file's demonstrations per task")
       ->check(CLI::Range(1, 100000));
-  command->add_option("--training-seeds", o.training_seeds, "override the training seeds, e.g. 0,1")->delimiter(',');
-  command->add_option("--noise-seeds", o.noise_seeds, "override the evaluation noise seeds, e.g. 0")->delimiter(',');
-  command->add_option("--call-timeout", o.call_timeout,
+  command->add_option("--training-seeds", o.scale.training_seeds, "override the training seeds, e.g. 0,1")
+      ->delimiter(',');
+  command->add_option("--noise-seeds", o.scale.noise_seeds, "override the evaluation noise seeds, e.g. 0")
+      ->delimiter(',');
+  command->add_option("--call-timeout", o.scale.call_seconds,
                       "seconds one policy.act() may take (default: the file's [limits] call_seconds, else 300)")
       ->check(CLI::PositiveNumber);
-  command->add_option("--episode-timeout", o.episode_timeout,
+  command->add_option("--episode-timeout", o.scale.episode_seconds,
                       "seconds one episode may take (default: [limits] episode_seconds, else 1800)")
       ->check(CLI::PositiveNumber);
 }
@@ -260,7 +229,7 @@ void add_pipeline_commands(CLI::App& app, const GlobalOptions& options, Runner& 
   run_command->add_option("--jobs", run_options->jobs, "cells run at once as child processes (default: cores)")
       ->check(CLI::Range(1, 256));
   run_command->add_option("--results", run_options->results, "where results/<experiment>/ goes (default results)");
-  run_command->add_option("--cell-timeout", run_options->cell_timeout,
+  run_command->add_option("--cell-timeout", run_options->scale.cell_seconds,
                           "seconds one cell may take before it is killed (default: [limits] cell_seconds, else "
                           "43200)")
       ->check(CLI::PositiveNumber);
@@ -290,6 +259,8 @@ void add_pipeline_commands(CLI::App& app, const GlobalOptions& options, Runner& 
   auto* cell_command = app.add_subcommand("cell", "run one cell of an experiment (what 'run' starts per cell)");
   add_pipeline_options(cell_command, *cell_options);
   cell_command->add_option("--variant", cell_options->variant, "variant id");
+  cell_command->add_option("--scale", cell_options->scale_json,
+                           "the scale overrides as JSON, in place of the flags above (what 'run' passes its cells)");
   cell_command->add_option("--suite", cell_options->suite, "suite id of the cell (experiments with [[suite]] tables)");
   cell_command->add_option("--training-seed", cell_options->training_seed, "training seed of the cell")
       ->each([cell_options](const std::string&) { cell_options->training_seed_given = true; });

@@ -1,6 +1,7 @@
 #include "config/experiment.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <set>
 
 #include "config/config_loader.hpp"
@@ -199,271 +200,347 @@ std::vector<ExperimentSuite> read_suites(const toml::node& node, const PluginReg
   return suites;
 }
 
-}  // namespace
+// Reads an experiment file step by step. Every step reports what it finds wrong and
+// goes on, so one run names every problem; only a missing name, reference, column set
+// or variant list stops the reading early.
+class ExperimentReader final {
+ public:
+  ExperimentReader(const std::filesystem::path& path, const PluginRegistry& plugins, bool smoke,
+                   const std::vector<std::string>& overrides)
+      : root_(parse_toml_file(path)), file_location_(path.string() + ":1:1"), plugins_(plugins),
+        overrides_(overrides) {
+    experiment_.source = path;
+    experiment_.smoke = smoke;
+  }
 
-Experiment load_experiment(const std::filesystem::path& path, const PluginRegistry& plugins, bool smoke,
-                           const std::vector<std::string>& overrides) {
-  const toml::table root = parse_toml_file(path);
-  const std::string file_location = path.string() + ":1:1";
-  std::vector<ConfigDiagnostic> diagnostics;
+  Experiment read() {
+    check_top_level_keys();
+    read_sections();
+    read_columns();
+    read_settings();
+    apply_smoke_scale();
+    check_columns_and_seeds();
+    read_variants();
+    check_smoke_keys_used();
+    read_claims();
+    read_representation();
+    resolve_references();
+    throw_if_any(std::move(diagnostics_));
+    return std::move(experiment_);
+  }
 
-  for (auto&& [key, node] : root) {
-    const std::string name(key.str());
-    bool known = false;
-    for (const auto& top : kTopLevelKeys) known = known || top == name;
-    if (!known) {
+ private:
+  Config validated(const std::string& key, const ConfigSchema& schema) {
+    return validate_table(section(root_, key, diagnostics_), schema, file_location_, "[" + key + "]", diagnostics_);
+  }
+
+  void check_top_level_keys() {
+    for (auto&& [key, node] : root_) {
+      const std::string name(key.str());
+      if (std::find(kTopLevelKeys.begin(), kTopLevelKeys.end(), name) != kTopLevelKeys.end()) continue;
       std::string message = "unknown top-level key '" + name + "'";
       if (auto guess = nearest(name, kTopLevelKeys)) message += " (did you mean '" + *guess + "'?)";
-      diagnostics.push_back({location_of(key.source()), message});
+      diagnostics_.push_back({location_of(key.source()), message});
     }
   }
 
-  Experiment experiment;
-  experiment.source = path;
-  experiment.smoke = smoke;
-  const Config meta = validate_table(section(root, "experiment", diagnostics), experiment_schema(),
-                                     file_location, "[experiment]", diagnostics);
-  const Config data = validate_table(section(root, "data", diagnostics), data_schema(), file_location, "[data]",
-                                     diagnostics);
-  const Config smoke_config = validate_table(section(root, "smoke", diagnostics), smoke_schema(), file_location,
-                                             "[smoke]", diagnostics);
-  const Config limits = validate_table(section(root, "limits", diagnostics), limits_schema(), file_location,
-                                       "[limits]", diagnostics);
-  if (limits.contains("call_seconds")) experiment.limits.call_seconds = limits.real("call_seconds");
-  if (limits.contains("episode_seconds")) experiment.limits.episode_seconds = limits.real("episode_seconds");
-  if (limits.contains("cell_seconds")) experiment.limits.cell_seconds = limits.real("cell_seconds");
-  const Config slurm = validate_table(section(root, "slurm", diagnostics), slurm_schema(), file_location, "[slurm]",
-                                      diagnostics);
-  const Config representation = validate_table(section(root, "representation", diagnostics), representation_schema(),
-                                               file_location, "[representation]", diagnostics);
-  if (slurm.contains("partition")) experiment.slurm.partition = slurm.string("partition");
-  if (slurm.contains("time")) experiment.slurm.time = slurm.string("time");
-  if (slurm.contains("cpus")) experiment.slurm.cpus = slurm.integer("cpus");
-  if (slurm.contains("mem")) experiment.slurm.mem = slurm.string("mem");
-  if (slurm.contains("sbatch_args")) experiment.slurm.sbatch_args = slurm.string_list("sbatch_args");
-  // A key that failed validation is reported and absent; the rest is still checked.
-  const toml::node* suites_node = root.get("suite");
-  const toml::node* tasks_node = root.at_path("experiment.tasks").node();
-  if (suites_node != nullptr) experiment.suites = read_suites(*suites_node, plugins, diagnostics);
-  if (smoke && smoke_config.contains("tasks_per_suite") && smoke_config.integer("tasks_per_suite") > 0) {
-    const auto keep = static_cast<std::size_t>(smoke_config.integer("tasks_per_suite"));
-    for (auto& suite : experiment.suites) suite.tasks.resize(std::min(keep, suite.tasks.size()));
+  // The plain sections; [limits] and [slurm] go straight into the experiment.
+  void read_sections() {
+    meta_ = validated("experiment", experiment_schema());
+    data_ = validated("data", data_schema());
+    smoke_config_ = validated("smoke", smoke_schema());
+    const Config limits = validated("limits", limits_schema());
+    if (limits.contains("call_seconds")) experiment_.limits.call_seconds = limits.real("call_seconds");
+    if (limits.contains("episode_seconds")) experiment_.limits.episode_seconds = limits.real("episode_seconds");
+    if (limits.contains("cell_seconds")) experiment_.limits.cell_seconds = limits.real("cell_seconds");
+    const Config slurm = validated("slurm", slurm_schema());
+    representation_ = validated("representation", representation_schema());
+    SlurmSettings& settings = experiment_.slurm;
+    if (slurm.contains("partition")) settings.partition = slurm.string("partition");
+    if (slurm.contains("time")) settings.time = slurm.string("time");
+    if (slurm.contains("cpus")) settings.cpus = slurm.integer("cpus");
+    if (slurm.contains("mem")) settings.mem = slurm.string("mem");
+    if (slurm.contains("sbatch_args")) settings.sbatch_args = slurm.string_list("sbatch_args");
   }
-  if (suites_node != nullptr && tasks_node != nullptr) {
-    diagnostics.push_back({location_of(*tasks_node), "give either [experiment] tasks or [[suite]] tables, not both"});
-  }
-  if (suites_node == nullptr && tasks_node == nullptr) {
-    diagnostics.push_back({file_location, "[experiment] needs 'tasks' (or [[suite]] tables)"});
-  }
-  if (!meta.contains("name") || !meta.contains("reference") || (suites_node == nullptr && tasks_node == nullptr)) {
-    throw_if_any(std::move(diagnostics));
-  }
-  experiment.name = meta.string("name");
-  experiment.title = meta.string("title");
-  experiment.question = meta.string("question");
-  if (tasks_node != nullptr && meta.contains("tasks")) experiment.tasks = meta.string_list("tasks");
-  for (const auto& suite : experiment.suites) {
-    experiment.tasks.insert(experiment.tasks.end(), suite.tasks.begin(), suite.tasks.end());
-  }
-  experiment.reference = meta.string("reference");
-  if (meta.contains("observation")) experiment.observation = meta.string("observation");
-  if (meta.contains("training_seeds")) experiment.training_seeds = meta.integer_list("training_seeds");
-  if (meta.contains("noise_seeds")) experiment.noise_seeds = meta.integer_list("noise_seeds");
-  if (meta.contains("shifts")) experiment.shifts = meta.string_list("shifts");
-  if (data.contains("demos_per_task")) experiment.demos_per_task = data.integer("demos_per_task");
-  if (data.contains("held_out_demos_per_task")) experiment.held_out_demos_per_task = data.integer("held_out_demos_per_task");
-  if (data.contains("seed")) experiment.data_seed = data.integer("seed");
-  if (data.contains("image_size")) experiment.image_size = data.integer("image_size");
-  if (data.contains("wrist_camera")) experiment.wrist_camera = data.boolean("wrist_camera");
-  for (std::size_t i = 0; i < experiment.shifts.size(); ++i) {
-    try {
-      parse_shift(experiment.shifts[i]);
-    } catch (const std::invalid_argument& e) {
-      diagnostics.push_back({location_of(*root.at_path("experiment.shifts").as_array()->get(i)), e.what()});
+
+  // The columns: [experiment] tasks or [[suite]] tables, never both. Without a name,
+  // a reference or columns nothing further can be checked, so the reading stops.
+  void read_columns() {
+    suites_node_ = root_.get("suite");
+    tasks_node_ = root_.at_path("experiment.tasks").node();
+    if (suites_node_ != nullptr) experiment_.suites = read_suites(*suites_node_, plugins_, diagnostics_);
+    if (experiment_.smoke && smoke_config_.contains("tasks_per_suite") && smoke_config_.integer("tasks_per_suite") > 0) {
+      const auto keep = static_cast<std::size_t>(smoke_config_.integer("tasks_per_suite"));
+      for (auto& suite : experiment_.suites) suite.tasks.resize(std::min(keep, suite.tasks.size()));
     }
+    if (suites_node_ != nullptr && tasks_node_ != nullptr) {
+      diagnostics_.push_back({location_of(*tasks_node_), "give either [experiment] tasks or [[suite]] tables, not both"});
+    }
+    const bool no_columns = suites_node_ == nullptr && tasks_node_ == nullptr;
+    if (no_columns) diagnostics_.push_back({file_location_, "[experiment] needs 'tasks' (or [[suite]] tables)"});
+    if (!meta_.contains("name") || !meta_.contains("reference") || no_columns) throw_if_any(std::move(diagnostics_));
   }
-  if (meta.contains("shifts") && experiment.shifts.empty()) {
-    diagnostics.push_back({file_location, "'shifts' lists no shift (use [\"none\"])"});
+
+  void read_settings() {
+    Experiment& e = experiment_;
+    e.name = meta_.string("name");
+    e.title = meta_.string("title");
+    e.question = meta_.string("question");
+    if (tasks_node_ != nullptr && meta_.contains("tasks")) e.tasks = meta_.string_list("tasks");
+    for (const auto& suite : e.suites) e.tasks.insert(e.tasks.end(), suite.tasks.begin(), suite.tasks.end());
+    e.reference = meta_.string("reference");
+    if (meta_.contains("observation")) e.observation = meta_.string("observation");
+    if (meta_.contains("training_seeds")) e.training_seeds = meta_.integer_list("training_seeds");
+    if (meta_.contains("noise_seeds")) e.noise_seeds = meta_.integer_list("noise_seeds");
+    if (meta_.contains("shifts")) e.shifts = meta_.string_list("shifts");
+    if (data_.contains("demos_per_task")) e.demos_per_task = data_.integer("demos_per_task");
+    if (data_.contains("held_out_demos_per_task")) e.held_out_demos_per_task = data_.integer("held_out_demos_per_task");
+    if (data_.contains("seed")) e.data_seed = data_.integer("seed");
+    if (data_.contains("image_size")) e.image_size = data_.integer("image_size");
+    if (data_.contains("wrist_camera")) e.wrist_camera = data_.boolean("wrist_camera");
+    check_shifts_and_frames();
   }
-  if (experiment.observation == "rgb" && experiment.image_size == 0 && data.contains("image_size")) {
-    diagnostics.push_back({file_location, "rgb experiments need [data] image_size > 0 (frames to record)"});
-  }
-  if (experiment.wrist_camera && experiment.image_size == 0) {
-    diagnostics.push_back({file_location, "[data] wrist_camera = true records frames at image_size, which is 0; set "
-                                          "[data] image_size > 0"});
-  }
-  if (smoke) {
-    if (smoke_config.contains("training_seeds")) experiment.training_seeds = smoke_config.integer_list("training_seeds");
-    if (smoke_config.contains("noise_seeds")) experiment.noise_seeds = smoke_config.integer_list("noise_seeds");
-    if (smoke_config.contains("demos_per_task")) experiment.demos_per_task = smoke_config.integer("demos_per_task");
-    if (smoke_config.contains("held_out_demos_per_task")) {
-      experiment.held_out_demos_per_task = smoke_config.integer("held_out_demos_per_task");
+
+  void check_shifts_and_frames() {
+    const Experiment& e = experiment_;
+    for (std::size_t i = 0; i < e.shifts.size(); ++i) {
+      try {
+        parse_shift(e.shifts[i]);
+      } catch (const std::invalid_argument& error) {
+        diagnostics_.push_back({location_of(*root_.at_path("experiment.shifts").as_array()->get(i)), error.what()});
+      }
+    }
+    if (meta_.contains("shifts") && e.shifts.empty()) {
+      diagnostics_.push_back({file_location_, "'shifts' lists no shift (use [\"none\"])"});
+    }
+    if (e.observation == "rgb" && e.image_size == 0 && data_.contains("image_size")) {
+      diagnostics_.push_back({file_location_, "rgb experiments need [data] image_size > 0 (frames to record)"});
+    }
+    if (e.wrist_camera && e.image_size == 0) {
+      diagnostics_.push_back({file_location_, "[data] wrist_camera = true records frames at image_size, which is 0; "
+                                              "set [data] image_size > 0"});
     }
   }
 
-  if (tasks_node != nullptr) {
-    if (meta.contains("tasks") && experiment.tasks.empty()) {
-      diagnostics.push_back({location_of(*tasks_node), "'tasks' lists no task"});
+  void apply_smoke_scale() {
+    if (!experiment_.smoke) return;
+    Experiment& e = experiment_;
+    if (smoke_config_.contains("training_seeds")) e.training_seeds = smoke_config_.integer_list("training_seeds");
+    if (smoke_config_.contains("noise_seeds")) e.noise_seeds = smoke_config_.integer_list("noise_seeds");
+    if (smoke_config_.contains("demos_per_task")) e.demos_per_task = smoke_config_.integer("demos_per_task");
+    if (smoke_config_.contains("held_out_demos_per_task")) {
+      e.held_out_demos_per_task = smoke_config_.integer("held_out_demos_per_task");
     }
-    check_task_names(*tasks_node, plugins, diagnostics);
-  }
-  if (meta.contains("training_seeds") && experiment.training_seeds.empty()) {
-    diagnostics.push_back({file_location, "no training seed"});
-  }
-  if (meta.contains("noise_seeds") && experiment.noise_seeds.empty()) {
-    diagnostics.push_back({file_location, "no noise seed"});
   }
 
-  const toml::node* variants_node = root.get("variant");
-  const toml::array* variants = variants_node != nullptr ? variants_node->as_array() : nullptr;
-  if (variants == nullptr || variants->empty() || !variants->is_array_of_tables()) {
-    diagnostics.push_back({variants_node != nullptr ? location_of(*variants_node) : file_location,
-                           "expected one or more [[variant]] tables"});
-    throw_if_any(std::move(diagnostics));
+  void check_columns_and_seeds() {
+    if (tasks_node_ != nullptr) {
+      if (meta_.contains("tasks") && experiment_.tasks.empty()) {
+        diagnostics_.push_back({location_of(*tasks_node_), "'tasks' lists no task"});
+      }
+      check_task_names(*tasks_node_, plugins_, diagnostics_);
+    }
+    if (meta_.contains("training_seeds") && experiment_.training_seeds.empty()) {
+      diagnostics_.push_back({file_location_, "no training seed"});
+    }
+    if (meta_.contains("noise_seeds") && experiment_.noise_seeds.empty()) {
+      diagnostics_.push_back({file_location_, "no noise seed"});
+    }
   }
 
-  std::set<std::string> ids, smoke_keys_used;
-  struct RowReference {
-    std::string variant, reference;
-    const toml::node* node;
-  };
-  std::vector<RowReference> reference_nodes;
-  for (const toml::node& element : *variants) {
-    const toml::table& table = *element.as_table();
+  void read_variants() {
+    const toml::node* variants_node = root_.get("variant");
+    const toml::array* variants = variants_node != nullptr ? variants_node->as_array() : nullptr;
+    if (variants == nullptr || variants->empty() || !variants->is_array_of_tables()) {
+      diagnostics_.push_back({variants_node != nullptr ? location_of(*variants_node) : file_location_,
+                              "expected one or more [[variant]] tables"});
+      throw_if_any(std::move(diagnostics_));
+    }
+    for (const toml::node& element : *variants) {
+      if (auto variant = read_variant(*element.as_table())) experiment_.variants.push_back(std::move(*variant));
+    }
+  }
+
+  // One [[variant]]: its fields, then its policy's config with the experiment's
+  // observation, the [smoke] settings and the --set overrides applied in that order.
+  std::optional<ExperimentVariant> read_variant(const toml::table& table) {
     const std::string where = location_of(table);
-    const Config fields = validate_table(table, variant_schema(), where, "[[variant]]", diagnostics, {}, {"config"});
-    if (!fields.contains("id") || !fields.contains("policy")) continue;
-
+    const Config fields = validate_table(table, variant_schema(), where, "[[variant]]", diagnostics_, {}, {"config"});
+    if (!fields.contains("id") || !fields.contains("policy")) return std::nullopt;
     ExperimentVariant variant;
     variant.id = fields.string("id");
     variant.label = fields.string("label").empty() ? variant.id : fields.string("label");
     variant.policy = fields.string("policy");
     variant.reference = fields.string("reference");
     variant.paper = fields.real_list("paper");
-    const std::size_t columns = experiment.suites.empty() ? experiment.tasks.size() * experiment.shifts.size()
-                                                          : experiment.suites.size();
-    if (!variant.paper.empty() && variant.paper.size() != columns) {
-      diagnostics.push_back({location_of(*table.get("paper")), "'paper' gives " + std::to_string(variant.paper.size()) +
-                                                                   " rate(s); the table has " + std::to_string(columns) +
-                                                                   " column(s)"});
+    check_paper_rates(variant, table);
+    if (!variant.reference.empty()) reference_nodes_.push_back({variant.id, variant.reference, table.get("reference")});
+    if (!ids_.insert(variant.id).second) {
+      diagnostics_.push_back({location_of(*table.get("id")), "duplicate variant id '" + variant.id + "'"});
     }
-    if (!variant.reference.empty()) reference_nodes.push_back({variant.id, variant.reference, table.get("reference")});
-    if (!ids.insert(variant.id).second) {
-      diagnostics.push_back({location_of(*table.get("id")), "duplicate variant id '" + variant.id + "'"});
-    }
-    const PluginRecord* record = plugins.find(PluginKind::policy, variant.policy);
+    const PluginRecord* record = plugins_.find(PluginKind::policy, variant.policy);
     if (record == nullptr) {
-      diagnostics.push_back({location_of(*table.get("policy")), unknown_plugin(PluginKind::policy, variant.policy, plugins)});
-      continue;
+      diagnostics_.push_back(
+          {location_of(*table.get("policy")), unknown_plugin(PluginKind::policy, variant.policy, plugins_)});
+      return std::nullopt;
     }
-    const std::string subject = "policy '" + variant.policy + "' (variant '" + variant.id + "')";
+    variant.config = variant_config(table, *record, "policy '" + variant.policy + "' (variant '" + variant.id + "')");
+    return variant;
+  }
+
+  void check_paper_rates(const ExperimentVariant& variant, const toml::table& table) {
+    const Experiment& e = experiment_;
+    const std::size_t columns = e.suites.empty() ? e.tasks.size() * e.shifts.size() : e.suites.size();
+    if (variant.paper.empty() || variant.paper.size() == columns) return;
+    diagnostics_.push_back({location_of(*table.get("paper")), "'paper' gives " + std::to_string(variant.paper.size()) +
+                                                                  " rate(s); the table has " + std::to_string(columns) +
+                                                                  " column(s)"});
+  }
+
+  Config variant_config(const toml::table& table, const PluginRecord& record, const std::string& subject) {
     static const toml::table no_config;
     const toml::table* config_table = &no_config;
     if (const toml::node* config_node = table.get("config")) {
       if (config_node->is_table()) {
         config_table = config_node->as_table();
       } else {
-        diagnostics.push_back({location_of(*config_node), "'config' must be a table"});
+        diagnostics_.push_back({location_of(*config_node), "'config' must be a table"});
       }
     }
-    variant.config = validate_table(*config_table, record->schema, where, subject, diagnostics);
-    if (record->schema.find("observation") != nullptr && !experiment.observation.empty()) {
-      apply_override(variant.config, record->schema, "observation=" + experiment.observation,
-                     subject + " from [experiment] observation", diagnostics);
+    Config config = validate_table(*config_table, record.schema, location_of(table), subject, diagnostics_);
+    if (record.schema.find("observation") != nullptr && !experiment_.observation.empty()) {
+      apply_override(config, record.schema, "observation=" + experiment_.observation,
+                     subject + " from [experiment] observation", diagnostics_);
     }
-    if (smoke) {
+    if (experiment_.smoke) {
       // A [smoke] key applies to the variants whose policy has it (GAM's tokenizer
-      // keys are not the baseline's); a key no variant has is reported below.
-      for (const auto& assignment : smoke_config.string_list("set")) {
+      // keys are not the baseline's); a key no variant has is reported afterwards.
+      for (const auto& assignment : smoke_config_.string_list("set")) {
         const std::string key = assignment.substr(0, assignment.find('='));
-        if (record->schema.find(key) == nullptr) continue;
-        smoke_keys_used.insert(key);
-        apply_override(variant.config, record->schema, assignment, subject + " from [smoke] set", diagnostics);
+        if (record.schema.find(key) == nullptr) continue;
+        smoke_keys_used_.insert(key);
+        apply_override(config, record.schema, assignment, subject + " from [smoke] set", diagnostics_);
       }
     }
-    for (const auto& assignment : overrides) {
-      apply_override(variant.config, record->schema, assignment, subject, diagnostics);
-    }
-    experiment.variants.push_back(std::move(variant));
+    for (const auto& assignment : overrides_) apply_override(config, record.schema, assignment, subject, diagnostics_);
+    return config;
   }
-  if (smoke) {
-    for (const auto& assignment : smoke_config.string_list("set")) {
+
+  void check_smoke_keys_used() {
+    if (!experiment_.smoke) return;
+    for (const auto& assignment : smoke_config_.string_list("set")) {
       const std::string key = assignment.substr(0, assignment.find('='));
-      if (!smoke_keys_used.contains(key)) {
-        diagnostics.push_back({location_of(*root.at_path("smoke.set").node()),
-                               "[smoke] set '" + assignment + "': no variant's policy has the key '" + key + "'"});
-      }
+      if (smoke_keys_used_.contains(key)) continue;
+      diagnostics_.push_back({location_of(*root_.at_path("smoke.set").node()),
+                              "[smoke] set '" + assignment + "': no variant's policy has the key '" + key + "'"});
     }
   }
-  auto check_variant_id = [&](const std::string& id, const toml::node& where, const std::string& what) {
-    if (ids.empty() || ids.contains(id)) return;
-    std::vector<std::string> known(ids.begin(), ids.end());
+
+  void check_variant_id(const std::string& id, const toml::node& where, const std::string& what) {
+    if (ids_.empty() || ids_.contains(id)) return;
+    std::vector<std::string> known(ids_.begin(), ids_.end());
     std::string message = what + " '" + id + "' is not a variant id";
     if (auto guess = nearest(id, known)) message += " (did you mean '" + *guess + "'?)";
-    diagnostics.push_back({location_of(where), message});
-  };
-  if (const toml::node* claims_node = root.get("claim")) {
+    diagnostics_.push_back({location_of(where), message});
+  }
+
+  void read_claims() {
+    const toml::node* claims_node = root_.get("claim");
+    if (claims_node == nullptr) return;
     const toml::array* claims = claims_node->as_array();
     if (claims == nullptr || !claims->is_array_of_tables()) {
-      diagnostics.push_back({location_of(*claims_node), "expected [[claim]] tables"});
-    } else {
-      for (const toml::node& element : *claims) {
-        const toml::table& table = *element.as_table();
-        const Config fields = validate_table(table, claim_schema(), location_of(table), "[[claim]]", diagnostics);
-        if (!fields.contains("text") || !fields.contains("better") || !fields.contains("worse")) continue;
-        ExperimentClaim claim{fields.string("text"), fields.string("better"), fields.string("worse"),
-                              fields.string("suite")};
-        if (!claim.suite.empty() && std::none_of(experiment.suites.begin(), experiment.suites.end(),
-                                                 [&](const ExperimentSuite& s) { return s.id == claim.suite; })) {
-          diagnostics.push_back({location_of(*table.get("suite")), "[[claim]] suite '" + claim.suite +
-                                                                       "' is not a [[suite]] id of this experiment"});
-        }
-        check_variant_id(claim.better, *table.get("better"), "[[claim]] better");
-        check_variant_id(claim.worse, *table.get("worse"), "[[claim]] worse");
-        if (claim.better == claim.worse) {
-          diagnostics.push_back({location_of(table), "[[claim]] compares '" + claim.better + "' with itself"});
-        }
-        experiment.claims.push_back(std::move(claim));
+      diagnostics_.push_back({location_of(*claims_node), "expected [[claim]] tables"});
+      return;
+    }
+    for (const toml::node& element : *claims) read_claim(*element.as_table());
+  }
+
+  void read_claim(const toml::table& table) {
+    const Config fields = validate_table(table, claim_schema(), location_of(table), "[[claim]]", diagnostics_);
+    if (!fields.contains("text") || !fields.contains("better") || !fields.contains("worse")) return;
+    ExperimentClaim claim{fields.string("text"), fields.string("better"), fields.string("worse"), fields.string("suite")};
+    const auto& suites = experiment_.suites;
+    if (!claim.suite.empty() &&
+        std::none_of(suites.begin(), suites.end(), [&](const ExperimentSuite& s) { return s.id == claim.suite; })) {
+      diagnostics_.push_back({location_of(*table.get("suite")),
+                              "[[claim]] suite '" + claim.suite + "' is not a [[suite]] id of this experiment"});
+    }
+    check_variant_id(claim.better, *table.get("better"), "[[claim]] better");
+    check_variant_id(claim.worse, *table.get("worse"), "[[claim]] worse");
+    if (claim.better == claim.worse) {
+      diagnostics_.push_back({location_of(table), "[[claim]] compares '" + claim.better + "' with itself"});
+    }
+    experiment_.claims.push_back(std::move(claim));
+  }
+
+  void read_representation() {
+    check_variant_id(experiment_.reference, *root_.at_path("experiment.reference").node(), "reference");
+    RepresentationSettings& settings = experiment_.representation;
+    if (representation_.contains("variants")) {
+      settings.variants = representation_.string_list("variants");
+      const toml::array* listed = root_.at_path("representation.variants").as_array();
+      for (std::size_t i = 0; i < settings.variants.size(); ++i) {
+        check_variant_id(settings.variants[i], *listed->get(i), "[representation] variant");
       }
     }
-  }
-  check_variant_id(experiment.reference, *root.at_path("experiment.reference").node(), "reference");
-  if (representation.contains("variants")) {
-    experiment.representation.variants = representation.string_list("variants");
-    const toml::array* listed = root.at_path("representation.variants").as_array();
-    for (std::size_t i = 0; i < experiment.representation.variants.size(); ++i) {
-      check_variant_id(experiment.representation.variants[i], *listed->get(i), "[representation] variant");
+    if (!settings.variants.empty() && !experiment_.suites.empty()) {
+      diagnostics_.push_back({location_of(*root_.at_path("representation.variants").node()),
+                              "[representation] analyses one checkpoint per variant; an experiment with [[suite]] "
+                              "tables has one per suite (not supported)"});
+    }
+    if (representation_.contains("noise_seeds")) settings.noise_seeds = representation_.integer("noise_seeds");
+    // At smoke scale the analysis follows the smoke's seeds.
+    const auto& seeds = experiment_.training_seeds;
+    if (!seeds.empty()) settings.training_seed = seeds.front();
+    if (!representation_.contains("training_seed") || representation_.integer("training_seed") < 0 ||
+        experiment_.smoke) {
+      return;
+    }
+    settings.training_seed = representation_.integer("training_seed");
+    if (std::find(seeds.begin(), seeds.end(), settings.training_seed) == seeds.end()) {
+      diagnostics_.push_back({location_of(*root_.at_path("representation.training_seed").node()),
+                              "[representation] training_seed " + std::to_string(settings.training_seed) +
+                                  " is not one of the experiment's training seeds"});
     }
   }
-  if (!experiment.representation.variants.empty() && !experiment.suites.empty()) {
-    diagnostics.push_back({location_of(*root.at_path("representation.variants").node()),
-                           "[representation] analyses one checkpoint per variant; an experiment with [[suite]] "
-                           "tables has one per suite (not supported)"});
-  }
-  if (representation.contains("noise_seeds")) experiment.representation.noise_seeds = representation.integer("noise_seeds");
-  // At smoke scale the analysis follows the smoke's seeds.
-  if (!experiment.training_seeds.empty()) experiment.representation.training_seed = experiment.training_seeds.front();
-  if (representation.contains("training_seed") && representation.integer("training_seed") >= 0 && !smoke) {
-    experiment.representation.training_seed = representation.integer("training_seed");
-    if (std::find(experiment.training_seeds.begin(), experiment.training_seeds.end(),
-                  experiment.representation.training_seed) == experiment.training_seeds.end()) {
-      diagnostics.push_back({location_of(*root.at_path("representation.training_seed").node()),
-                             "[representation] training_seed " +
-                                 std::to_string(experiment.representation.training_seed) +
-                                 " is not one of the experiment's training seeds"});
+
+  // Each row's reference is a variant other than itself; [experiment] reference is the
+  // default of every other row.
+  void resolve_references() {
+    for (const auto& [variant, reference, node] : reference_nodes_) {
+      check_variant_id(reference, *node, "[[variant]] reference");
+      if (reference == variant) {
+        diagnostics_.push_back({location_of(*node), "variant '" + variant + "' names itself as its reference"});
+      }
+    }
+    for (auto& variant : experiment_.variants) {
+      if (variant.reference.empty() && variant.id != experiment_.reference) variant.reference = experiment_.reference;
     }
   }
-  for (const auto& [variant, reference, node] : reference_nodes) {
-    check_variant_id(reference, *node, "[[variant]] reference");
-    if (reference == variant) {
-      diagnostics.push_back({location_of(*node), "variant '" + variant + "' names itself as its reference"});
-    }
-  }
-  for (auto& variant : experiment.variants) {
-    if (variant.reference.empty() && variant.id != experiment.reference) variant.reference = experiment.reference;
-  }
-  throw_if_any(std::move(diagnostics));
-  return experiment;
+
+  struct RowReference {
+    std::string variant, reference;
+    const toml::node* node;
+  };
+
+  const toml::table root_;
+  const std::string file_location_;
+  const PluginRegistry& plugins_;
+  const std::vector<std::string>& overrides_;
+  std::vector<ConfigDiagnostic> diagnostics_;
+  Experiment experiment_;
+  Config meta_, data_, smoke_config_, representation_;
+  const toml::node* suites_node_ = nullptr;
+  const toml::node* tasks_node_ = nullptr;
+  std::set<std::string> ids_, smoke_keys_used_;
+  std::vector<RowReference> reference_nodes_;
+};
+
+}  // namespace
+
+Experiment load_experiment(const std::filesystem::path& path, const PluginRegistry& plugins, bool smoke,
+                           const std::vector<std::string>& overrides) {
+  return ExperimentReader(path, plugins, smoke, overrides).read();
 }
 
 }  // namespace gambench::host

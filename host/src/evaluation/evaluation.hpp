@@ -48,8 +48,8 @@ std::vector<EpisodeRecord> evaluate_policy(
 std::vector<std::pair<std::string, std::string>> tasks_without_a_measurement(const std::vector<EpisodeRecord>& records);
 
 // The on_episode of a command: "evaluate N/M episodes, K successes" on stderr, in place
-// on a terminal and a line per 24-episode grid in a log file (where `gambench run`
-// reads a cell's progress back); an episode's error on a line of its own.
+// on a terminal and a line per 24-episode grid in a log file (and published to a
+// parent `gambench run`); an episode's error on a line of its own.
 std::function<void(const EpisodeRecord&, std::size_t done, std::size_t total)> episode_counter_on_stderr();
 
 }  // namespace gambench::host

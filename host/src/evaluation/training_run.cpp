@@ -1,5 +1,6 @@
 #include "evaluation/training_run.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -38,35 +39,21 @@ Dataset read_demo_files(const std::vector<std::filesystem::path>& files) {
   return data;
 }
 
-double remaining_seconds(double seconds_since_first_report, std::int64_t first_step, std::int64_t step,
-                         std::int64_t total) {
-  if (step <= first_step) return -1;
-  return seconds_since_first_report * static_cast<double>(total - step) / static_cast<double>(step - first_step);
-}
-
 void ConsoleProgress::report(const ProgressUpdate& update) {
+  const auto step = static_cast<std::size_t>(std::max<std::int64_t>(update.step, 0));
   if (update.stage != stage_) {
-    if (!stage_.empty()) std::cerr << "\n";
     stage_ = update.stage;
-    first_step_ = update.step;
-    start_ = std::chrono::steady_clock::now();
+    line_.restart(step);
   }
-  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  const double eta = remaining_seconds(elapsed, first_step_, update.step, update.total);
-  // On a terminal the line updates in place; in a log file each report is a line.
-  std::cerr << (isatty(STDERR_FILENO) ? "\r" : "") << update.stage << " " << update.step << "/" << update.total;
-  for (const auto& metric : update.metrics) std::cerr << " " << metric.name << " " << metric.value;
-  std::cerr << " | " << static_cast<long long>(update.samples_per_second) << " samples/s, eta ";
-  if (eta < 0) {
-    std::cerr << "?";
-  } else {
-    std::cerr << static_cast<int>(eta) << " s";
+  std::string detail;
+  char number[32];
+  for (const auto& metric : update.metrics) {
+    std::snprintf(number, sizeof(number), "%.4g", metric.value);
+    detail += (detail.empty() ? "" : " ") + metric.name + " " + number;
   }
-  std::cerr << (isatty(STDERR_FILENO) ? "   " : "\n") << std::flush;
-}
-
-ConsoleProgress::~ConsoleProgress() {
-  if (!stage_.empty() && isatty(STDERR_FILENO)) std::cerr << "\n";
+  std::snprintf(number, sizeof(number), "%.0f", update.samples_per_second);
+  detail += std::string(detail.empty() ? "" : ", ") + number + " samples/s";
+  line_.update(update.stage, step, static_cast<std::size_t>(std::max<std::int64_t>(update.total, 0)), "steps", detail);
 }
 
 namespace {

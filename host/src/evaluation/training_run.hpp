@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "plugin_loading/plugin_registry.hpp"
+#include "process/progress_line.hpp"
 
 namespace gambench::host {
 
@@ -21,22 +22,16 @@ std::string file_content_key(const std::vector<std::filesystem::path>& files);
 // Every demo of every file, keyed by file_content_key.
 Dataset read_demo_files(const std::vector<std::filesystem::path>& files);
 
-// Seconds left in a stage, from the time since its first report (at `first_step`):
-// the time before that report is not known here. Negative while there is no rate yet.
-double remaining_seconds(double seconds_since_first_report, std::int64_t first_step, std::int64_t step,
-                         std::int64_t total);
-
-// Prints one updating line on stderr: stage, step, loss terms, samples/s, ETA.
+// Training's progress on stderr through the one progress format: per stage, its step,
+// loss terms and samples/s, with the rate timed from the stage's first report.
 class ConsoleProgress final : public Progress {
  public:
   void report(const ProgressUpdate& update) override;
   bool stop_requested() const override { return false; }
-  ~ConsoleProgress() override;
 
  private:
   std::string stage_;
-  std::int64_t first_step_ = 0;
-  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  ProgressLine line_ = ProgressLine::on_stderr();
 };
 
 struct TrainedCheckpoint {

@@ -319,6 +319,180 @@ void write_demo_file(const std::filesystem::path& path, const DemoFileInfo& info
 
 namespace {
 
+// What /data says about every demo of the file.
+struct FileAttributes {
+  bool delta = true;         // robomimic's delta actions, converted to absolute waypoints
+  bool upside_down = false;  // frames stored bottom row first (OpenGL)
+  std::string instruction, task;
+  std::optional<double> control_hz;
+};
+
+// LIBERO and robosuite keep the control rate in env_args.env_kwargs.control_freq; our
+// files also write it per demo. A rate that is only assumed would let a policy run at
+// the wrong speed in closed loop.
+std::optional<double> control_rate_of_env_args(const std::string& text) {
+  const nlohmann::json args = nlohmann::json::parse(text, nullptr, false);
+  if (!args.is_object()) return std::nullopt;
+  const nlohmann::json kwargs = args.value("env_kwargs", nlohmann::json::object());
+  if (kwargs.is_object() && kwargs.contains("control_freq") && kwargs.at("control_freq").is_number()) {
+    return kwargs.at("control_freq").get<double>();
+  }
+  if (args.contains("control_hz") && args.at("control_hz").is_number()) return args.at("control_hz").get<double>();
+  return std::nullopt;
+}
+
+FileAttributes file_attributes(Reader& reader, const H5::Group& data) {
+  FileAttributes file;
+  file.delta = reader.string_attribute(data, "action_convention").value_or("delta") == "delta";
+  file.upside_down = reader.string_attribute(data, "macros_image_convention").value_or("") == "opengl";
+  file.instruction = reader.string_attribute(data, "instruction").value_or("");
+  if (file.instruction.empty()) {
+    if (auto info = reader.string_attribute(data, "problem_info")) {
+      file.instruction = nlohmann::json::parse(*info).value("language_instruction", "");
+    }
+  }
+  file.task = reader.string_attribute(data, "task").value_or("");
+  if (auto env_args = reader.string_attribute(data, "env_args")) file.control_hz = control_rate_of_env_args(*env_args);
+  return file;
+}
+
+// The demo_<i> groups in index order.
+std::vector<std::string> demo_names_of(Reader& reader, const H5::Group& data) {
+  std::vector<std::string> names;
+  for (hsize_t i = 0; i < data.getNumObjs(); ++i) {
+    const std::string name = data.getObjnameByIdx(i);
+    if (name.rfind("demo_", 0) == 0) names.push_back(name);
+  }
+  std::sort(names.begin(), names.end(), [](const std::string& a, const std::string& b) {
+    return std::stol(a.substr(5)) < std::stol(b.substr(5));
+  });
+  if (names.empty()) reader.fail("/data holds no demo_<i> groups");
+  return names;
+}
+
+// The demos /mask/valid holds out of training, each one /data holds.
+std::set<std::string> held_out_names(Reader& reader, const std::vector<std::string>& demo_names) {
+  std::set<std::string> held_out;
+  if (!reader.exists("/mask/valid")) return held_out;
+  for (const auto& name : reader.string_list("/mask/valid")) {
+    if (std::find(demo_names.begin(), demo_names.end(), name) == demo_names.end()) {
+      reader.fail("/mask/valid names " + name + ", which /data does not hold");
+    }
+    held_out.insert(name);
+  }
+  return held_out;
+}
+
+// One demo's datasets, row-major, as stored.
+struct DemoArrays {
+  std::size_t n = 0;
+  Matrix actions, ee_pos, ee_ori, gripper, joints, objects;
+  std::vector<hsize_t> gripper_dims, joint_dims, object_dims;
+  std::vector<std::string> object_names;
+  Frames agentview, eye_in_hand;
+};
+
+DemoArrays read_demo_arrays(Reader& reader, const std::string& base) {
+  DemoArrays arrays;
+  std::vector<hsize_t> dims;
+  arrays.actions = reader.read(base + "/actions", dims);
+  if (dims.size() != 2 || dims[1] != 7) reader.fail("dataset " + base + "/actions must be N x 7");
+  const std::size_t n = arrays.n = dims[0];
+  arrays.ee_pos = reader.read_columns(base + "/obs/ee_pos", n, 3);
+  arrays.ee_ori = reader.read_columns(base + "/obs/ee_ori", n, 3);
+  arrays.gripper = reader.read(base + "/obs/gripper_states", arrays.gripper_dims);
+  if (arrays.gripper_dims.size() != 2 || arrays.gripper_dims[0] != n) {
+    reader.fail("dataset " + base + "/obs/gripper_states must have N rows");
+  }
+  if (reader.exists(base + "/obs/joint_states")) arrays.joints = reader.read(base + "/obs/joint_states", arrays.joint_dims);
+  if (reader.exists(base + "/obs/object_state")) {
+    arrays.objects = reader.read(base + "/obs/object_state", arrays.object_dims);
+    H5::Group obs = reader.file.openGroup(base + "/obs");
+    std::stringstream names(reader.string_attribute(obs, "object_names").value_or(""));
+    for (std::string item; std::getline(names, item, ',');) arrays.object_names.push_back(item);
+  }
+  arrays.agentview = reader.frames(base + "/obs/agentview_rgb", n);
+  arrays.eye_in_hand = reader.frames(base + "/obs/eye_in_hand_rgb", n);
+  return arrays;
+}
+
+Observation observation_at(const DemoArrays& arrays, std::size_t i, const FileAttributes& file) {
+  Observation o;
+  o.instruction = file.instruction;
+  for (std::size_t k = 0; k < 3; ++k) {
+    o.proprio.end_effector.position[k] = arrays.ee_pos[3 * i + k];
+    o.proprio.end_effector.rotation[k] = arrays.ee_ori[3 * i + k];
+  }
+  o.proprio.gripper = arrays.gripper[arrays.gripper_dims[1] * i];
+  if (!arrays.joints.empty()) {
+    const auto row = static_cast<std::ptrdiff_t>(arrays.joint_dims[1] * i);
+    o.proprio.joint_positions.assign(arrays.joints.begin() + row,
+                                     arrays.joints.begin() + row + static_cast<std::ptrdiff_t>(arrays.joint_dims[1]));
+  }
+  for (std::size_t k = 0; k < arrays.object_names.size() && 6 * (k + 1) <= arrays.object_dims[1]; ++k) {
+    ObjectState object;
+    object.name = arrays.object_names[k];
+    const std::size_t at = arrays.object_dims[1] * i + 6 * k;
+    for (std::size_t c = 0; c < 3; ++c) {
+      object.pose.position[c] = arrays.objects[at + c];
+      object.pose.rotation[c] = arrays.objects[at + 3 + c];
+    }
+    o.objects.push_back(object);
+  }
+  if (!arrays.agentview.values.empty()) o.rgb = frame_at(arrays.agentview, i, file.upside_down);
+  if (!arrays.eye_in_hand.values.empty()) o.wrist_rgb = frame_at(arrays.eye_in_hand, i, file.upside_down);
+  return o;
+}
+
+Action action_at(const DemoArrays& arrays, std::size_t i, bool delta) {
+  Action a;
+  if (delta) {
+    // Delta files: the absolute waypoint of step i is the pose observed at i + 1 (the
+    // last step holds); robosuite's gripper is -1 open, +1 closed.
+    const std::size_t next = std::min(i + 1, arrays.n - 1);
+    for (std::size_t k = 0; k < 3; ++k) {
+      a.position[k] = arrays.ee_pos[3 * next + k];
+      a.rotation[k] = arrays.ee_ori[3 * next + k];
+    }
+    a.gripper = -arrays.actions[7 * i + 6];
+  } else {
+    for (std::size_t k = 0; k < 3; ++k) {
+      a.position[k] = arrays.actions[7 * i + k];
+      a.rotation[k] = arrays.actions[7 * i + 3 + k];
+    }
+    a.gripper = arrays.actions[7 * i + 6];
+  }
+  return a;
+}
+
+Demo read_demo(Reader& reader, const std::string& name, const FileAttributes& file, bool held_out) {
+  const std::string base = "/data/" + name;
+  const DemoArrays arrays = read_demo_arrays(reader, base);
+  Demo demo;
+  demo.task = file.task;
+  demo.instruction = file.instruction;
+  H5::Group group = reader.file.openGroup(base);
+  if (auto spec = reader.string_attribute(group, "episode_spec")) demo.spec = episode_spec_from_json(*spec);
+  demo.strategy = reader.string_attribute(group, "strategy").value_or("");
+  demo.speed_scale = reader.number_attribute(group, "speed_scale").value_or(1.0);
+  demo.held_out = held_out;
+  const std::optional<double> control_hz = reader.number_attribute(group, "control_hz");
+  if (!control_hz && !file.control_hz) {
+    reader.fail("control rate unknown: " + base + " has no control_hz attribute and /data's env_args has no "
+                "env_kwargs.control_freq");
+  }
+  demo.control_hz = control_hz ? *control_hz : *file.control_hz;
+  if (!(demo.control_hz > 0) || !std::isfinite(demo.control_hz)) {
+    reader.fail(base + ": control rate " + std::to_string(demo.control_hz) + " Hz is not a positive number");
+  }
+  for (std::size_t i = 0; i < arrays.n; ++i) {
+    demo.observations.push_back(observation_at(arrays, i, file));
+    demo.actions.push_back(action_at(arrays, i, file.delta));
+  }
+  demo.convention = ActionConvention::absolute;  // delta files are converted above
+  return demo;
+}
+
 Dataset read_demo_file_here(const std::filesystem::path& path, const std::function<void(const std::string&)>& on_read) {
   H5::Exception::dontPrint();
   if (!std::filesystem::is_regular_file(path)) throw DemoFileError(path.string() + ": no such file");
@@ -332,140 +506,11 @@ Dataset read_demo_file_here(const std::filesystem::path& path, const std::functi
   try {
     if (!reader.exists("/data")) reader.fail("missing group /data (not a robomimic/LIBERO demonstration file)");
     H5::Group data = reader.file.openGroup("/data");
-    const std::string convention = reader.string_attribute(data, "action_convention").value_or("delta");
-    const bool delta = convention == "delta";
-    const bool upside_down = reader.string_attribute(data, "macros_image_convention").value_or("") == "opengl";
-    std::string instruction = reader.string_attribute(data, "instruction").value_or("");
-    if (instruction.empty()) {
-      if (auto info = reader.string_attribute(data, "problem_info")) {
-        instruction = nlohmann::json::parse(*info).value("language_instruction", "");
-      }
-    }
-    const std::string task = reader.string_attribute(data, "task").value_or("");
-    // LIBERO and robosuite keep the control rate in env_args.env_kwargs.control_freq;
-    // our files also write it per demo. A rate that is only assumed would let a policy
-    // run at the wrong speed in closed loop.
-    std::optional<double> file_control_hz;
-    if (auto env_args = reader.string_attribute(data, "env_args")) {
-      const nlohmann::json args = nlohmann::json::parse(*env_args, nullptr, false);
-      if (args.is_object()) {
-        const nlohmann::json kwargs = args.value("env_kwargs", nlohmann::json::object());
-        if (kwargs.is_object() && kwargs.contains("control_freq") && kwargs.at("control_freq").is_number()) {
-          file_control_hz = kwargs.at("control_freq").get<double>();
-        } else if (args.contains("control_hz") && args.at("control_hz").is_number()) {
-          file_control_hz = args.at("control_hz").get<double>();
-        }
-      }
-    }
-    std::vector<std::string> demo_names;
-    for (hsize_t i = 0; i < data.getNumObjs(); ++i) {
-      const std::string name = data.getObjnameByIdx(i);
-      if (name.rfind("demo_", 0) == 0) demo_names.push_back(name);
-    }
-    std::sort(demo_names.begin(), demo_names.end(), [](const std::string& a, const std::string& b) {
-      return std::stol(a.substr(5)) < std::stol(b.substr(5));
-    });
-    if (demo_names.empty()) reader.fail("/data holds no demo_<i> groups");
-
-    std::set<std::string> held_out;
-    if (reader.exists("/mask/valid")) {
-      for (const auto& name : reader.string_list("/mask/valid")) {
-        if (std::find(demo_names.begin(), demo_names.end(), name) == demo_names.end()) {
-          reader.fail("/mask/valid names " + name + ", which /data does not hold");
-        }
-        held_out.insert(name);
-      }
-    }
-
+    const FileAttributes file = file_attributes(reader, data);
+    const std::vector<std::string> demo_names = demo_names_of(reader, data);
+    const std::set<std::string> held_out = held_out_names(reader, demo_names);
     Dataset dataset;
-    for (const auto& name : demo_names) {
-      const std::string base = "/data/" + name;
-      std::vector<hsize_t> dims;
-      const Matrix actions = reader.read(base + "/actions", dims);
-      if (dims.size() != 2 || dims[1] != 7) reader.fail("dataset " + base + "/actions must be N x 7");
-      const std::size_t n = dims[0];
-      const Matrix ee_pos = reader.read_columns(base + "/obs/ee_pos", n, 3);
-      const Matrix ee_ori = reader.read_columns(base + "/obs/ee_ori", n, 3);
-      std::vector<hsize_t> gdims;
-      const Matrix gripper = reader.read(base + "/obs/gripper_states", gdims);
-      if (gdims.size() != 2 || gdims[0] != n) reader.fail("dataset " + base + "/obs/gripper_states must have N rows");
-      Matrix joints;
-      std::vector<hsize_t> jdims;
-      if (reader.exists(base + "/obs/joint_states")) joints = reader.read(base + "/obs/joint_states", jdims);
-      Matrix objects;
-      std::vector<hsize_t> odims;
-      std::vector<std::string> object_names;
-      if (reader.exists(base + "/obs/object_state")) {
-        objects = reader.read(base + "/obs/object_state", odims);
-        H5::Group obs = reader.file.openGroup(base + "/obs");
-        std::stringstream names(reader.string_attribute(obs, "object_names").value_or(""));
-        std::string item;
-        while (std::getline(names, item, ',')) object_names.push_back(item);
-      }
-      const Frames agentview = reader.frames(base + "/obs/agentview_rgb", n);
-      const Frames eye_in_hand = reader.frames(base + "/obs/eye_in_hand_rgb", n);
-
-      Demo demo;
-      demo.task = task;
-      demo.instruction = instruction;
-      H5::Group group = reader.file.openGroup(base);
-      if (auto spec = reader.string_attribute(group, "episode_spec")) demo.spec = episode_spec_from_json(*spec);
-      demo.strategy = reader.string_attribute(group, "strategy").value_or("");
-      demo.speed_scale = reader.number_attribute(group, "speed_scale").value_or(1.0);
-      demo.held_out = held_out.count(name) > 0;
-      const std::optional<double> control_hz = reader.number_attribute(group, "control_hz");
-      if (!control_hz && !file_control_hz) {
-        reader.fail("control rate unknown: " + base + " has no control_hz attribute and /data's env_args has no "
-                    "env_kwargs.control_freq");
-      }
-      demo.control_hz = control_hz ? *control_hz : *file_control_hz;
-      if (!(demo.control_hz > 0) || !std::isfinite(demo.control_hz)) {
-        reader.fail(base + ": control rate " + std::to_string(demo.control_hz) + " Hz is not a positive number");
-      }
-      for (std::size_t i = 0; i < n; ++i) {
-        Observation o;
-        o.instruction = instruction;
-        for (int k = 0; k < 3; ++k) {
-          o.proprio.end_effector.position[static_cast<std::size_t>(k)] = ee_pos[3 * i + static_cast<std::size_t>(k)];
-          o.proprio.end_effector.rotation[static_cast<std::size_t>(k)] = ee_ori[3 * i + static_cast<std::size_t>(k)];
-        }
-        o.proprio.gripper = gripper[gdims[1] * i];
-        if (!joints.empty()) o.proprio.joint_positions.assign(joints.begin() + static_cast<std::ptrdiff_t>(jdims[1] * i),
-                                                             joints.begin() + static_cast<std::ptrdiff_t>(jdims[1] * (i + 1)));
-        for (std::size_t k = 0; k < object_names.size() && 6 * (k + 1) <= odims[1]; ++k) {
-          ObjectState object;
-          object.name = object_names[k];
-          for (int c = 0; c < 3; ++c) {
-            object.pose.position[static_cast<std::size_t>(c)] = objects[odims[1] * i + 6 * k + static_cast<std::size_t>(c)];
-            object.pose.rotation[static_cast<std::size_t>(c)] = objects[odims[1] * i + 6 * k + 3 + static_cast<std::size_t>(c)];
-          }
-          o.objects.push_back(object);
-        }
-        if (!agentview.values.empty()) o.rgb = frame_at(agentview, i, upside_down);
-        if (!eye_in_hand.values.empty()) o.wrist_rgb = frame_at(eye_in_hand, i, upside_down);
-        demo.observations.push_back(std::move(o));
-        Action a;
-        if (delta) {
-          // Delta files: the absolute waypoint of step i is the pose observed at i + 1
-          // (the last step holds); robosuite's gripper is -1 open, +1 closed.
-          const std::size_t next = std::min(i + 1, n - 1);
-          for (int k = 0; k < 3; ++k) {
-            a.position[static_cast<std::size_t>(k)] = ee_pos[3 * next + static_cast<std::size_t>(k)];
-            a.rotation[static_cast<std::size_t>(k)] = ee_ori[3 * next + static_cast<std::size_t>(k)];
-          }
-          a.gripper = -actions[7 * i + 6];
-        } else {
-          for (int k = 0; k < 3; ++k) {
-            a.position[static_cast<std::size_t>(k)] = actions[7 * i + static_cast<std::size_t>(k)];
-            a.rotation[static_cast<std::size_t>(k)] = actions[7 * i + 3 + static_cast<std::size_t>(k)];
-          }
-          a.gripper = actions[7 * i + 6];
-        }
-        demo.actions.push_back(a);
-      }
-      demo.convention = ActionConvention::absolute;  // delta files are converted above
-      dataset.demos.push_back(std::move(demo));
-    }
+    for (const auto& name : demo_names) dataset.demos.push_back(read_demo(reader, name, file, held_out.contains(name)));
     return dataset;
   } catch (const H5::Exception& e) {
     reader.fail("HDF5 error while reading " + reader.reading + " (truncated?): " + e.getDetailMsg());

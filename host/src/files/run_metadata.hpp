@@ -15,6 +15,10 @@ const char* git_commit();
 bool git_dirty();
 
 std::string host_name();
+// What the work ran on, as google/benchmark's context names it: the CPU model, the
+// logical CPUs and those this process may use, OMP_NUM_THREADS (null when unset) and
+// the 1-minute load average (a loaded machine explains a slow cell).
+nlohmann::json machine_block();
 std::string iso8601_utc(std::chrono::system_clock::time_point time);
 
 struct RunContext {
@@ -28,7 +32,7 @@ struct RunContext {
 inline constexpr int kResultSchemaVersion = 1;
 
 // The context block written before the data in every JSON result (schema version,
-// commit, build fingerprint, host, start/end/wall time, configuration, seeds).
+// commit, build fingerprint, host, machine, start/end/wall time, configuration, seeds).
 nlohmann::json context_block(const RunContext& context);
 
 nlohmann::json to_json(const ConfigValue& value);

@@ -9,16 +9,17 @@
 #include <fstream>
 #include <iterator>
 #include <map>
-#include <regex>
 #include <stdexcept>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <thread>
 #include <sstream>
+#include <string_view>
 #include <unistd.h>
 
 #include "evaluation/episode_watch.hpp"
 #include "files/run_metadata.hpp"
+#include "process/progress_channel.hpp"
 
 namespace gambench::host {
 namespace {
@@ -28,10 +29,30 @@ namespace {
 volatile std::sig_atomic_t g_signal = 0;
 void remember_signal(int signal) { g_signal = signal; }
 
+
+// This process's environment with the job's progress file named in it.
+std::vector<std::string> child_environment(const Job& job) {
+  const std::string prefix = std::string(kProgressFileVariable) + "=";
+  std::vector<std::string> variables;
+  for (char** variable = ::environ; *variable != nullptr; ++variable) {
+    if (std::string_view(*variable).substr(0, prefix.size()) != prefix) variables.emplace_back(*variable);
+  }
+  variables.push_back(prefix + progress_file_of(job).string());
+  return variables;
+}
+
 pid_t start(const Job& job) {
   std::filesystem::create_directories(job.log.parent_path());
+  std::error_code ignored;
+  std::filesystem::remove(progress_file_of(job), ignored);  // an earlier attempt's last report
   // Formatted before fork: the child only makes async-signal-safe calls until exec.
   const std::string banner = "== " + job.name + ": " + iso8601_utc(std::chrono::system_clock::now()) + " ==\n";
+  const std::vector<std::string> environment = child_environment(job);
+  std::vector<char*> argv, envp;
+  for (const auto& a : job.argv) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  for (const auto& v : environment) envp.push_back(const_cast<char*>(v.c_str()));
+  envp.push_back(nullptr);
   const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
   if (pid < 0) throw std::runtime_error("fork failed for job " + job.name);
@@ -46,10 +67,7 @@ pid_t start(const Job& job) {
       ::dup2(fd, STDERR_FILENO);
       ::close(fd);
     }
-    std::vector<char*> argv;
-    for (const auto& a : job.argv) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    ::execv(argv[0], argv.data());
+    ::execve(argv[0], argv.data(), envp.data());
     ::_exit(127);
   }
   return pid;
@@ -147,20 +165,11 @@ std::string describe_failure(const JobResult& result, const Job& job) {
   return "exit " + std::to_string(result.exit_code);
 }
 
-std::string progress_of(const std::filesystem::path& log) {
-  std::ifstream in(log, std::ios::binary | std::ios::ate);
-  if (!in) return {};
-  // Only the end of the file: a log grows to thousands of lines.
-  const std::streamoff size = in.tellg(), window = 4096;
-  in.seekg(std::max<std::streamoff>(0, size - window));
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
-  const auto line_break = text.find_last_of("\n\r");
-  const std::string line = line_break == std::string::npos ? text : text.substr(line_break + 1);
-  static const std::regex report(R"(^(\S+) (\d+)/(\d+)\b.*?(, eta [^,|]+)?$)");
-  std::smatch m;
-  if (!std::regex_match(line, m, report)) return {};
-  return m[1].str() + " " + m[2].str() + "/" + m[3].str() + m[4].str();
+std::filesystem::path progress_file_of(const Job& job) { return job.log.string() + ".progress.json"; }
+
+std::string progress_of(const Job& job) {
+  const auto report = read_progress_file(progress_file_of(job));
+  return report ? describe_progress(*report) : "";
 }
 
 std::string tail_of(const std::filesystem::path& file, int lines) {

@@ -16,6 +16,9 @@ struct Job {
   double time_limit_seconds = 0;   // killed when it runs longer (0: no limit)
 };
 
+// Where a job's child publishes its progress (GAMBENCH_PROGRESS_FILE): beside its log.
+std::filesystem::path progress_file_of(const Job& job);
+
 struct JobResult {
   std::string name;
   int exit_code = 0;    // -signal when killed by a signal
@@ -36,10 +39,9 @@ using JobStatus =
 // with the finished results and running names.
 std::vector<JobResult> run_jobs(const std::vector<Job>& jobs, int parallel, const JobStatus& status);
 
-// Where a running job is, from the last line of its log when that line is a progress
-// report ("policy 1400/3000 cls 3.9 ... | 72 samples/s, eta 1463 s"): "policy
-// 1400/3000, eta 1463 s". Empty when the last line is anything else.
-std::string progress_of(const std::filesystem::path& log);
+// Where a running job is, from the report its child published last: "policy
+// 1400/3000, eta 1463 s". Empty before the first report, or when the file holds none.
+std::string progress_of(const Job& job);
 
 // The last `lines` lines of a text file (for a failed job's log).
 std::string tail_of(const std::filesystem::path& file, int lines);

@@ -9,9 +9,8 @@
 
 #include <gambench/atomic_write.hpp>
 #include <gambench/content_hash.hpp>
-#include "evaluation/episode_journal.hpp"
-#include "evaluation/episode_watch.hpp"
 #include "evaluation/evaluation.hpp"
+#include "evaluation/journalled_evaluation.hpp"
 #include "evaluation/training_run.hpp"
 #include "files/file_lock.hpp"
 #include "files/run_metadata.hpp"
@@ -197,19 +196,18 @@ CellRunOutcome run_cell(const PipelinePlan& plan, const CellPlan& cell, const Pl
   request.shifts.clear();
   for (const auto& shift : plan.experiment.shifts) request.shifts.push_back(parse_shift(shift));
   // The cell key fixes the evaluation, so a journal under it always resumes.
-  EpisodeJournal journal(journal_path_for(cell.result), {{"cell_key", cell.cell_key}}, true);
-  if (!journal.finished().empty()) {
-    std::cerr << "cell " << cell.name() << ": resuming after " << journal.finished().size()
-              << " finished episode(s) in " << journal.path().string() << "\n";
+  JournalSettings journal;
+  journal.path = journal_path_for(cell.result);
+  journal.header = {{"cell_key", cell.cell_key}};
+  journal.resume = true;
+  journal.how_to_continue = "a rerun continues after them";
+  JournalledEvaluation evaluation(journal, plan.experiment.limits);
+  if (evaluation.finished_before() > 0) {
+    std::cerr << "cell " << cell.name() << ": resuming after " << evaluation.finished_before()
+              << " finished episode(s) in " << evaluation.journal()->path().string() << "\n";
   }
-  EpisodeWatch watch(plan.experiment.limits,
-                     "the finished episodes are in " + journal.path().string() + "; a rerun continues after them");
-  EvaluationSafeguards safeguards;
-  safeguards.finished = journal.finished();
-  safeguards.journal = &journal;
-  safeguards.watch = &watch;
   const auto start = std::chrono::steady_clock::now();
-  const auto records = evaluate_policy(plugins, *policy, request, episode_counter_on_stderr(), {}, safeguards);
+  const auto records = evaluation.run(plugins, *policy, request);
   nlohmann::json episodes = nlohmann::json::array();
   for (const auto& record : records) episodes.push_back(to_json(record));
   context.end = std::chrono::system_clock::now();
@@ -227,7 +225,7 @@ CellRunOutcome run_cell(const PipelinePlan& plan, const CellPlan& cell, const Pl
                      {"train", train},
                      {"evaluation_seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()},
                      {"episodes", episodes}});
-  journal.remove();
+  evaluation.remove_journal();
   return CellRunOutcome::computed;
 }
 

@@ -194,7 +194,7 @@ std::vector<std::string> ChildInvocation::cell_argv(const PipelinePlan& plan, co
     argv.push_back("--suite");
     argv.push_back(cell.suite);
   }
-  argv.insert(argv.end(), scale_arguments.begin(), scale_arguments.end());
+  if (!scale.empty()) argv.insert(argv.end(), {"--scale", scale_overrides_json(scale)});
   return argv;
 }
 
@@ -226,7 +226,7 @@ JobStatus progress_printer(const std::string& noun, std::size_t total, std::size
       for (const auto& name : running) {
         line += " " + name;
         const auto job = std::find_if(jobs.begin(), jobs.end(), [&](const Job& j) { return j.name == name; });
-        const std::string progress = job == jobs.end() ? "" : progress_of(job->log);
+        const std::string progress = job == jobs.end() ? "" : progress_of(*job);
         if (!progress.empty()) line += " (" + progress + ")";
       }
     }

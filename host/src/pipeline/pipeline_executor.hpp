@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "config/scale_overrides.hpp"
 #include "pipeline/pipeline.hpp"
 
 namespace gambench::host {
@@ -68,7 +69,7 @@ struct ChildInvocation {
   std::vector<std::filesystem::path> plugin_dirs;   // absolute
   std::vector<std::filesystem::path> task_dirs;     // absolute
   std::filesystem::path experiment_file;            // absolute
-  std::vector<std::string> scale_arguments;         // --smoke, --set, seeds, time limits
+  ScaleOverrides scale;                             // handed to each cell as --scale JSON
 
   std::vector<std::string> collect_argv(const PipelinePlan& plan, const DemoSet& demos) const;
   std::vector<std::string> cell_argv(const PipelinePlan& plan, const CellPlan& cell) const;

@@ -1,5 +1,7 @@
 #include "process/progress_line.hpp"
 
+#include "process/progress_channel.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -8,16 +10,24 @@
 
 namespace gambench::host {
 
+ProgressRate progress_rate(std::size_t done, std::size_t total, double elapsed, std::size_t first_done) {
+  ProgressRate rate;
+  if (done <= first_done || elapsed <= 0) return rate;
+  rate.per_second = static_cast<double>(done - first_done) / elapsed;
+  rate.eta_seconds = static_cast<double>(total - std::min(done, total)) / rate.per_second;
+  return rate;
+}
+
 std::string format_progress(const std::string& label, std::size_t done, std::size_t total, const std::string& unit,
-                            const std::string& detail, double elapsed) {
+                            const std::string& detail, double elapsed, std::size_t first_done) {
   std::string text = label + " " + std::to_string(done) + "/" + std::to_string(total) + " " + unit;
   if (!detail.empty()) text += ", " + detail;
-  const double rate = elapsed > 0 ? static_cast<double>(done) / elapsed : 0;
+  const ProgressRate rate = progress_rate(done, total, elapsed, first_done);
   char rate_text[32];
-  std::snprintf(rate_text, sizeof(rate_text), rate >= 10 ? "%.0f" : "%.2f", rate);
+  std::snprintf(rate_text, sizeof(rate_text), rate.per_second >= 10 ? "%.0f" : "%.2f", rate.per_second);
   text += std::string(" | ") + rate_text + " " + unit + "/s, eta ";
-  if (done == 0 || rate <= 0) return text + "?";
-  return text + std::to_string(std::lround(static_cast<double>(total - std::min(done, total)) / rate)) + " s";
+  if (rate.eta_seconds < 0) return text + "?";
+  return text + std::to_string(std::lround(rate.eta_seconds)) + " s";
 }
 
 ProgressLine::ProgressLine(std::ostream& out, bool terminal, double log_every_seconds, Clock clock)
@@ -37,7 +47,8 @@ ProgressLine::~ProgressLine() { finish(); }
 void ProgressLine::update(const std::string& label, std::size_t done, std::size_t total, const std::string& unit,
                           const std::string& detail) {
   const double now = clock_();
-  const std::string text = format_progress(label, done, total, unit, detail, now - start_);
+  publish_progress({label, done, total, progress_rate(done, total, now - start_, first_done_).eta_seconds});
+  const std::string text = format_progress(label, done, total, unit, detail, now - start_, first_done_);
   if (terminal_) {
     *out_ << "\r" << text << "\033[K" << std::flush;
     open_ = true;
@@ -54,6 +65,13 @@ void ProgressLine::note(const std::string& line) {
   if (open_) *out_ << "\r\033[K";
   *out_ << line << "\n" << std::flush;
   open_ = false;  // redrawn by the next update
+}
+
+void ProgressLine::restart(std::size_t first_done) {
+  finish();
+  start_ = clock_();
+  last_logged_ = -1;
+  first_done_ = first_done;
 }
 
 void ProgressLine::finish() {

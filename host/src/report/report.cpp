@@ -256,116 +256,151 @@ TextTable seed_table(const std::vector<Row>& rows, const std::vector<Column>& co
   return table;
 }
 
-}  // namespace
-
-ReportSummary write_report(const fs::path& results_dir, const std::string& command) {
-  RunContext context;
-  context.command = command;
-  const json experiment = read_json_file(results_dir / "experiment.json");
-  const ColumnLayout layout = column_layout(experiment);
-  const std::vector<Column>& columns = layout.columns;
-  auto stratum_of = [&](const std::string& task, const std::string& shift) -> std::size_t {
-    for (std::size_t s = 0; s < layout.strata.size(); ++s) {
-      if (layout.strata[s].first == task && layout.strata[s].second == shift) return s;
-    }
-    throw std::runtime_error("episode of task '" + task + "' under shift '" + shift + "' is not in a column of " +
-                             (results_dir / "experiment.json").string());
-  };
-
+// The rows in the experiment's order, each with its reference (results recorded
+// before rows named their own compare with the experiment's).
+struct RowSet {
   std::vector<Row> rows;
-  std::map<std::string, std::size_t> row_index;
-  // Results recorded before rows named their own reference compare with the experiment's.
+  std::map<std::string, std::size_t> index;  // by variant id
+  Row& of(const std::string& id) { return rows.at(index.at(id)); }
+  const Row& of(const std::string& id) const { return rows.at(index.at(id)); }
+};
+
+RowSet rows_of(const json& experiment, std::size_t columns) {
+  RowSet set;
   const std::string default_reference = experiment.at("reference");
   for (const auto& r : experiment.at("rows")) {
-    row_index[r.at("id")] = rows.size();
     const std::string id = r.at("id");
+    set.index[id] = set.rows.size();
     const std::string reference = r.contains("reference") ? r.at("reference").get<std::string>()
                                   : id == default_reference ? ""
                                                             : default_reference;
-    rows.push_back({id, r.at("label"), r.value("paper", std::vector<double>{}), reference,
-                    std::vector<OutcomeTally>(columns.size()), {}, 0, 0, 0, {}});
+    set.rows.push_back({id, r.at("label"), r.value("paper", std::vector<double>{}), reference,
+                        std::vector<OutcomeTally>(columns), {}, 0, 0, 0, {}});
   }
-  std::string episodes_text;
+  return set;
+}
+
+// What the cells' files add up to, beside the rows' tallies.
+struct CellsRead {
+  std::string episodes_text;  // episodes.jsonl
   std::vector<std::string> missing;
-  std::set<std::pair<std::string, bool>> cell_commits;  // where the cells were computed, and whether dirty
-  json cell_summaries = json::array();
-  ReportSummary summary;
+  std::set<std::pair<std::string, bool>> commits;  // where the cells were computed, and whether dirty
+  json summaries = json::array();
+  std::size_t expected = 0, found = 0;
+};
+
+std::size_t stratum_of(const ColumnLayout& layout, const std::string& task, const std::string& shift,
+                       const fs::path& experiment_file) {
+  for (std::size_t s = 0; s < layout.strata.size(); ++s) {
+    if (layout.strata[s].first == task && layout.strata[s].second == shift) return s;
+  }
+  throw std::runtime_error("episode of task '" + task + "' under shift '" + shift + "' is not in a column of " +
+                           experiment_file.string());
+}
+
+// One cell's timing, held-out metrics and episodes into its row.
+void add_cell(const json& cell, const json& result, const ColumnLayout& layout, const fs::path& experiment_file,
+              const std::string& name, Row& row, CellsRead& read) {
+  const json& data = result.at("data");
+  const json& context = result.at("context");
+  read.commits.insert({context.value("git_commit", "unknown").substr(0, 7), context.value("git_dirty", false)});
+  const std::int64_t seed = cell.at("training_seed");
+  ++row.cells;
+  row.train_seconds += data.at("train").value("train_wall_seconds", 0.0);
+  row.eval_seconds += data.value("evaluation_seconds", 0.0);
+  const json metrics = data.at("train").value("metrics", json::object());
+  for (std::size_t i = 0; i < kHeldOutMetricCount; ++i) {
+    if (!metrics.contains(kHeldOutMetrics[i].name)) continue;
+    row.held_out[i].first += metrics.at(kHeldOutMetrics[i].name).get<double>();
+    ++row.held_out[i].second;
+  }
+  read.summaries.push_back({{"cell", name}, {"file", cell.at("file")}, {"train", data.at("train")},
+                            {"evaluation_seconds", data.value("evaluation_seconds", 0.0)}, {"context", context}});
+  for (const auto& episode : data.at("episodes")) {
+    const std::size_t stratum = stratum_of(layout, episode.at("task"), episode.at("shift"), experiment_file);
+    row.counts[layout.column_of[stratum]].add(episode.at("success").get<bool>(), episode.at("grasped").get<bool>(),
+                                              episode.at("success_strict").get<bool>());
+    row.success[{seed, stratum, episode.at("seed").get<std::uint64_t>(), episode.at("index").get<std::uint64_t>()}] =
+        episode.at("success").get<bool>();
+    json line = episode;
+    line["variant"] = row.id;
+    line["training_seed"] = seed;
+    line["cell_key"] = cell.at("cell_key");
+    read.episodes_text += line.dump() + "\n";
+  }
+}
+
+CellsRead read_cells(const fs::path& results_dir, const json& experiment, const ColumnLayout& layout, RowSet& rows) {
+  CellsRead read;
   for (const auto& cell : experiment.at("cells")) {
-    ++summary.cells_expected;
+    ++read.expected;
     const fs::path file = results_dir / cell.at("file").get<std::string>();
     const std::string name =
         cell_name(cell.at("variant"), cell.value("suite", ""), cell.at("training_seed").get<std::int64_t>());
     if (!fs::exists(file)) {
-      missing.push_back(name);
+      read.missing.push_back(name);
       continue;
     }
-    ++summary.cells_found;
-    const json result = read_json_file(file);
-    const json& data = result.at("data");
-    const json& cell_context = result.at("context");
-    cell_commits.insert({cell_context.value("git_commit", "unknown").substr(0, 7), cell_context.value("git_dirty", false)});
-    Row& row = rows.at(row_index.at(cell.at("variant")));
-    const std::int64_t seed = cell.at("training_seed");
-    ++row.cells;
-    row.train_seconds += data.at("train").value("train_wall_seconds", 0.0);
-    row.eval_seconds += data.value("evaluation_seconds", 0.0);
-    const json metrics = data.at("train").value("metrics", json::object());
-    for (std::size_t i = 0; i < kHeldOutMetricCount; ++i) {
-      if (!metrics.contains(kHeldOutMetrics[i].name)) continue;
-      row.held_out[i].first += metrics.at(kHeldOutMetrics[i].name).get<double>();
-      ++row.held_out[i].second;
-    }
-    cell_summaries.push_back({{"cell", name}, {"file", cell.at("file")}, {"train", data.at("train")},
-                              {"evaluation_seconds", data.value("evaluation_seconds", 0.0)},
-                              {"context", result.at("context")}});
-    for (const auto& episode : data.at("episodes")) {
-      const std::size_t stratum = stratum_of(episode.at("task"), episode.at("shift"));
-      row.counts[layout.column_of[stratum]].add(episode.at("success").get<bool>(), episode.at("grasped").get<bool>(),
-                                                episode.at("success_strict").get<bool>());
-      row.success[{seed, stratum, episode.at("seed").get<std::uint64_t>(), episode.at("index").get<std::uint64_t>()}] =
-          episode.at("success").get<bool>();
-      json line = episode;
-      line["variant"] = row.id;
-      line["training_seed"] = seed;
-      line["cell_key"] = cell.at("cell_key");
-      episodes_text += line.dump() + "\n";
-    }
+    ++read.found;
+    add_cell(cell, read_json_file(file), layout, results_dir / "experiment.json", name, rows.of(cell.at("variant")),
+             read);
   }
+  return read;
+}
 
-  // Paired exact McNemar of each row against its reference, per column.
-  TextTable mcnemar;
-  mcnemar.header = {"Variant", "against"};
-  for (const auto& c : columns) mcnemar.header.push_back(c.header);
-  std::vector<std::vector<json>> p_values(rows.size(), std::vector<json>(columns.size()));
-  for (std::size_t r = 0; r < rows.size(); ++r) {
-    if (rows[r].reference.empty()) continue;
-    const Row& ref = rows.at(row_index.at(rows[r].reference));
-    std::vector<std::string> line{rows[r].label, ref.label};
+// Paired exact McNemar of each row against its reference, per column: the table, and
+// each p-value with its counts (null where a row has no reference).
+struct McNemarResults {
+  TextTable table;
+  std::vector<std::vector<json>> p_values;  // [row][column]
+};
+
+// The pairs of `row` and `reference` in column c, and those only one of them solved.
+struct PairCounts {
+  std::int64_t only_row = 0, only_reference = 0, pairs = 0;
+};
+
+PairCounts pair_counts(const Row& row, const Row& reference, const ColumnOfStratum& column_of, std::size_t c) {
+  PairCounts counts;
+  for (const auto& [key, solved] : row.success) {
+    if (column_of[std::get<1>(key)] != c) continue;
+    const auto other = reference.success.find(key);
+    if (other == reference.success.end()) continue;
+    ++counts.pairs;
+    counts.only_row += solved && !other->second;
+    counts.only_reference += !solved && other->second;
+  }
+  return counts;
+}
+
+McNemarResults mcnemar_results(const RowSet& set, const ColumnLayout& layout) {
+  const auto& columns = layout.columns;
+  McNemarResults out;
+  out.table.header = {"Variant", "against"};
+  for (const auto& c : columns) out.table.header.push_back(c.header);
+  out.p_values.assign(set.rows.size(), std::vector<json>(columns.size()));
+  for (std::size_t r = 0; r < set.rows.size(); ++r) {
+    const Row& row = set.rows[r];
+    if (row.reference.empty()) continue;
+    const Row& ref = set.of(row.reference);
+    std::vector<std::string> line{row.label, ref.label};
     for (std::size_t c = 0; c < columns.size(); ++c) {
-      std::int64_t only_row = 0, only_ref = 0, pairs = 0;
-      for (const auto& [key, solved] : rows[r].success) {
-        if (layout.column_of[std::get<1>(key)] != c) continue;
-        const auto other = ref.success.find(key);
-        if (other == ref.success.end()) continue;
-        ++pairs;
-        only_row += solved && !other->second;
-        only_ref += !solved && other->second;
-      }
+      const auto [only_row, only_ref, pairs] = pair_counts(row, ref, layout.column_of, c);
       if (pairs == 0) {
         line.push_back("no pairs");
         continue;
       }
       const double p = mcnemar_exact_p(only_row, only_ref);
-      p_values[r][c] = {{"p", p},
-                        {"reference", ref.id},
-                        {"only_row", only_row},
-                        {"only_reference", only_ref},
-                        {"pairs", pairs}};
+      out.p_values[r][c] = {
+          {"p", p}, {"reference", ref.id}, {"only_row", only_row}, {"only_reference", only_ref}, {"pairs", pairs}};
       line.push_back(format_p_value(p) + " (" + std::to_string(only_row) + "/" + std::to_string(only_ref) + ")");
     }
-    mcnemar.rows.push_back(line);
+    out.table.rows.push_back(line);
   }
+  return out;
+}
 
+TextTable timing_table(const std::vector<Row>& rows) {
   TextTable timing;
   timing.header = {"Variant", "cells", "train wall s (mean)", "eval wall s (mean)"};
   for (const auto& row : rows) {
@@ -373,10 +408,21 @@ ReportSummary write_report(const fs::path& results_dir, const std::string& comma
                            row.cells ? format_fixed(row.train_seconds / row.cells, 0) : "-",
                            row.cells ? format_fixed(row.eval_seconds / row.cells, 0) : "-"});
   }
+  return timing;
+}
 
-  const auto spreads = seed_spreads(rows, layout.column_of, columns.size());
+// Everything the Markdown report is drawn from.
+struct ReportParts {
+  const json& experiment;
+  const RowSet& rows;
+  const std::vector<Column>& columns;
+  const std::vector<std::vector<SeedSpread>>& spreads;
+  const McNemarResults& mcnemar;
+  const CellsRead& cells;
+};
 
-  std::ostringstream md;
+void write_title_and_rates(std::ostream& md, const ReportParts& parts) {
+  const json& experiment = parts.experiment;
   const bool smoke = experiment.at("smoke");
   md << "# " << (experiment.value("title", "").empty() ? experiment.at("name").get<std::string>() : experiment.value("title", ""))
      << (smoke ? " — SMOKE RUN" : "") << "\n\n";
@@ -394,29 +440,33 @@ ReportSummary write_report(const fs::path& results_dir, const std::string& comma
      << list(experiment.at("noise_seeds")) << "]. Policies observe `" << experiment.value("observation", "state")
      << "`; trained on " << experiment.at("demos_per_task") << " expert demonstrations per task. "
      << "Bold: best in its column, where its interval does not overlap the runner-up's.\n\n";
-  md << render_markdown(rate_table(rows, columns, &OutcomeTally::success)) << "\n";
+  md << render_markdown(rate_table(parts.rows.rows, parts.columns, &OutcomeTally::success)) << "\n";
   md << "## Success by training seed\n\n"
      << "Success in % of each training seed, in seed order, and in brackets a 95% bootstrap interval that resamples "
         "training seeds and grid configurations (each with replacement, within each task; the Average weighs tasks "
         "equally). The Wilson intervals above treat every episode as independent, but the episodes of one "
         "configuration under different noise seeds are correlated and training seeds differ, so those intervals "
         "are too narrow; this one accounts for both. With one training seed it resamples configurations only.\n\n"
-     << render_markdown(seed_table(rows, columns, spreads)) << "\n";
-  const TextTable against_paper = paper_table(rows, columns);
+     << render_markdown(seed_table(parts.rows.rows, parts.columns, parts.spreads)) << "\n";
+  const TextTable against_paper = paper_table(parts.rows.rows, parts.columns);
   if (!against_paper.rows.empty()) {
     md << "## Against the paper\n\n"
        << "Our success in % / the paper's, per column; the Average is ours over every episode and the paper's "
           "mean over its columns. The paper's numbers come from its own robot, scenes, data and model.\n\n"
        << render_markdown(against_paper) << "\n";
   }
-  md << "## Grasp rate\n\n" << render_markdown(rate_table(rows, columns, &OutcomeTally::grasp)) << "\n";
+}
+
+void write_other_measures(std::ostream& md, const ReportParts& parts) {
+  const std::vector<Row>& rows = parts.rows.rows;
+  md << "## Grasp rate\n\n" << render_markdown(rate_table(rows, parts.columns, &OutcomeTally::grasp)) << "\n";
   md << "## Strict success (released and resting on the target)\n\n"
-     << render_markdown(rate_table(rows, columns, &OutcomeTally::strict)) << "\n";
+     << render_markdown(rate_table(rows, parts.columns, &OutcomeTally::strict)) << "\n";
   md << "## Paired exact McNemar p-value against each row's reference\n\n"
      << "Each row against the row it differs from in the factor its label names (`gambench check` lists the "
         "keys). Same episodes (training seed, grid index, noise seed) in both rows; in brackets the discordant "
         "pairs (solved by this row only / by the reference only).\n\n"
-     << render_markdown(mcnemar) << "\n";
+     << render_markdown(parts.mcnemar.table) << "\n";
   const TextTable held_out = held_out_table(rows);
   if (!held_out.rows.empty()) {
     md << "## Held-out demos\n\n"
@@ -427,61 +477,95 @@ ReportSummary write_report(const fs::path& results_dir, const std::string& comma
           "recorded ones. `-` where a row's policy reports none.\n\n"
        << render_markdown(held_out) << "\n";
   }
-  md << "## Wall time\n\n" << render_markdown(timing) << "\n";
-  if (!missing.empty()) {
+  md << "## Wall time\n\n" << render_markdown(timing_table(rows)) << "\n";
+  if (!parts.cells.missing.empty()) {
     md << "**Missing cells** (not finished or failed; see the run's log):";
-    for (const auto& m : missing) md << " " << m;
+    for (const auto& m : parts.cells.missing) md << " " << m;
     md << "\n\n";
   }
-  context.end = std::chrono::system_clock::now();
-  const json block = context_block(context);
+}
+
+// One line that starts with "Commit": everything on it changes from run to run.
+void write_commit_line(std::ostream& md, const json& block, const std::string& command, const CellsRead& cells) {
   std::string computed_at;
-  for (const auto& [commit, dirty] : cell_commits) {
+  for (const auto& [commit, dirty] : cells.commits) {
     computed_at += (computed_at.empty() ? "`" : ", `") + commit + "`" + (dirty ? " (dirty)" : "");
   }
-  // One line that starts with "Commit": everything on it changes from run to run.
   md << "Commit `" << block.value("git_commit", "") << "`" << (block.value("git_dirty", false) ? " (dirty)" : "")
      << ", build `" << block.value("build_fingerprint", "") << "`. Generated by `" << command << "` at "
-     << block.value("end_time", "") << " from " << summary.cells_found << "/" << summary.cells_expected << " cells"
+     << block.value("end_time", "") << " from " << cells.found << "/" << cells.expected << " cells"
      << (computed_at.empty() ? "" : ", computed at commit " + computed_at) << ".\n";
-  summary.markdown = md.str();
+}
 
+TextTable csv_table(const ReportParts& parts) {
   TextTable csv;
   csv.header = {"variant", "label",   "task",        "shift",       "n",      "success", "success_rate",
                 "success_low", "success_high", "grasp", "grasp_rate", "strict", "mcnemar_reference", "mcnemar_p",
                 "success_by_training_seed", "bootstrap_low", "bootstrap_high"};
+  const std::vector<Row>& rows = parts.rows.rows;
   for (std::size_t r = 0; r < rows.size(); ++r) {
-    for (std::size_t c = 0; c < columns.size(); ++c) {
+    for (std::size_t c = 0; c < parts.columns.size(); ++c) {
       const OutcomeTally& k = rows[r].counts[c];
       const Interval w = wilson_interval(k.success, k.n);
-      const SeedSpread& spread = spreads[r][c];
-      csv.rows.push_back({rows[r].id, rows[r].label, columns[c].name, columns[c].shift, std::to_string(k.n),
-                          std::to_string(k.success), k.n ? format_fixed(100.0 * k.success / k.n, 2) : "",
+      const SeedSpread& spread = parts.spreads[r][c];
+      const json& p = parts.mcnemar.p_values[r][c];
+      csv.rows.push_back({rows[r].id, rows[r].label, parts.columns[c].name, parts.columns[c].shift,
+                          std::to_string(k.n), std::to_string(k.success),
+                          k.n ? format_fixed(100.0 * k.success / k.n, 2) : "",
                           k.n ? format_fixed(100.0 * w.low, 2) : "", k.n ? format_fixed(100.0 * w.high, 2) : "",
                           std::to_string(k.grasp), k.n ? format_fixed(100.0 * k.grasp / k.n, 2) : "",
                           std::to_string(k.strict), rows[r].reference,
-                          p_values[r][c].is_null() ? "" : format_fixed(p_values[r][c]["p"].get<double>(), 6),
-                          spread.per_seed, k.n ? format_fixed(100.0 * spread.bootstrap.low, 2) : "",
+                          p.is_null() ? "" : format_fixed(p["p"].get<double>(), 6), spread.per_seed,
+                          k.n ? format_fixed(100.0 * spread.bootstrap.low, 2) : "",
                           k.n ? format_fixed(100.0 * spread.bootstrap.high, 2) : ""});
     }
   }
-  write_file_atomically(results_dir / "table.md", summary.markdown);
-  write_file_atomically(results_dir / "table.csv", render_csv(csv));
-  write_file_atomically(results_dir / "episodes.jsonl", episodes_text);
+  return csv;
+}
+
+json report_json(const ReportParts& parts, const json& block) {
   json counts = json::array();
+  const std::vector<Row>& rows = parts.rows.rows;
   for (std::size_t r = 0; r < rows.size(); ++r) {
-    for (std::size_t c = 0; c < columns.size(); ++c) {
+    for (std::size_t c = 0; c < parts.columns.size(); ++c) {
       const OutcomeTally& k = rows[r].counts[c];
-      counts.push_back({{"variant", rows[r].id}, {"task", columns[c].name}, {"shift", columns[c].shift}, {"n", k.n},
-                        {"success", k.success}, {"grasp", k.grasp}, {"strict", k.strict},
-                        {"mcnemar", p_values[r][c]}, {"seeds", spreads[r][c].record}});
+      counts.push_back({{"variant", rows[r].id}, {"task", parts.columns[c].name}, {"shift", parts.columns[c].shift},
+                        {"n", k.n}, {"success", k.success}, {"grasp", k.grasp}, {"strict", k.strict},
+                        {"mcnemar", parts.mcnemar.p_values[r][c]}, {"seeds", parts.spreads[r][c].record}});
     }
   }
-  write_file_atomically(results_dir / "report.json",
-                        json{{"context", block},
-                             {"data", {{"experiment", experiment}, {"counts", counts}, {"missing_cells", missing},
-                                       {"cells", cell_summaries}}}}
-                                .dump(2) + "\n");
+  return json{{"context", block},
+              {"data", {{"experiment", parts.experiment}, {"counts", counts}, {"missing_cells", parts.cells.missing},
+                        {"cells", parts.cells.summaries}}}};
+}
+
+}  // namespace
+
+ReportSummary write_report(const fs::path& results_dir, const std::string& command) {
+  RunContext context;
+  context.command = command;
+  const json experiment = read_json_file(results_dir / "experiment.json");
+  const ColumnLayout layout = column_layout(experiment);
+  RowSet rows = rows_of(experiment, layout.columns.size());
+  const CellsRead cells = read_cells(results_dir, experiment, layout, rows);
+  const McNemarResults mcnemar = mcnemar_results(rows, layout);
+  const auto spreads = seed_spreads(rows.rows, layout.column_of, layout.columns.size());
+  const ReportParts parts{experiment, rows, layout.columns, spreads, mcnemar, cells};
+
+  std::ostringstream md;
+  write_title_and_rates(md, parts);
+  write_other_measures(md, parts);
+  context.end = std::chrono::system_clock::now();
+  const json block = context_block(context);
+  write_commit_line(md, block, command, cells);
+  ReportSummary summary;
+  summary.markdown = md.str();
+  summary.cells_found = cells.found;
+  summary.cells_expected = cells.expected;
+  write_file_atomically(results_dir / "table.md", summary.markdown);
+  write_file_atomically(results_dir / "table.csv", render_csv(csv_table(parts)));
+  write_file_atomically(results_dir / "episodes.jsonl", cells.episodes_text);
+  write_file_atomically(results_dir / "report.json", report_json(parts, block).dump(2) + "\n");
   return summary;
 }
 

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <sys/wait.h>
@@ -16,21 +17,21 @@ namespace {
 namespace fs = std::filesystem;
 
 using gambench::test::CommandRun;
-using gambench::test::contains;
+using ::testing::HasSubstr;
 using gambench::test::run;
 using gambench::test::test_temp_path;
 
 TEST(Cli, NoSubcommandIsAUsageError) {
   const CommandRun r = run("");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_TRUE(contains(r.output, "A subcommand is required")) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("A subcommand is required")) << r.output;
 }
 
 TEST(Cli, HelpExitsZero) {
   const CommandRun r = run("--help");
   EXPECT_EQ(r.exit_code, 0);
-  EXPECT_TRUE(contains(r.output, "plugins")) << r.output;
-  EXPECT_TRUE(contains(r.output, "check")) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("plugins")) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("check")) << r.output;
 }
 
 TEST(Cli, PluginsShowsEachBrokenPluginRefusedAtItsStage) {
@@ -38,16 +39,16 @@ TEST(Cli, PluginsShowsEachBrokenPluginRefusedAtItsStage) {
   EXPECT_EQ(r.exit_code, 0) << r.output;
   for (const char* stage : {"missing_symbol", "abi_mismatch", "fingerprint_mismatch", "create_failed",
                             "duplicate_name", "dlopen"}) {
-    EXPECT_TRUE(contains(r.output, stage)) << stage << " not shown:\n" << r.output;
+    EXPECT_THAT(r.output, HasSubstr(stage)) << stage << " not shown:\n" << r.output;
   }
-  EXPECT_TRUE(contains(r.output, "Refused (8)")) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("Refused (8)")) << r.output;
 }
 
 TEST(Cli, PluginsJsonListsLoadedPlugins) {
   const CommandRun r = run(std::string("plugins --json --plugin-dir ") + GAMBENCH_TEST_FIXTURE_PLUGIN_DIR);
   EXPECT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_TRUE(contains(r.output, "\"name\": \"fixture_policy\"")) << r.output;
-  EXPECT_TRUE(contains(r.output, "\"kind\": \"task\"")) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("\"name\": \"fixture_policy\"")) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("\"kind\": \"task\"")) << r.output;
 }
 
 class CliCheck : public ::testing::Test {
@@ -74,8 +75,8 @@ config = { horizon = 4 }
 TEST_F(CliCheck, ValidFileIsSummarised) {
   const CommandRun r = run("check " + write(kExperiment).string() + fixture_dir());
   EXPECT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_TRUE(contains(r.output, "1 variant(s) x 3 training seed(s) = 3 cell(s)")) << r.output;
-  EXPECT_TRUE(contains(r.output, "horizon (")) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("1 variant(s) x 3 training seed(s) = 3 cell(s)")) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("horizon (")) << r.output;
 }
 
 TEST_F(CliCheck, EachRowsDifferenceFromTheReferenceIsShown) {
@@ -92,7 +93,7 @@ config = { horizon = 4 }
 )";
   const CommandRun r = run("check " + write(text).string() + fixture_dir());
   EXPECT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_TRUE(contains(r.output, "Each row against its reference (default 'a'):\n  wide against a: one factor\n"
+  EXPECT_THAT(r.output, HasSubstr("Each row against its reference (default 'a'):\n  wide against a: one factor\n"
                                  "    model.width: 64 -> 32\n"
                                  "  same against a: no difference (note: this row repeats its reference)\n"))
       << r.output;
@@ -106,7 +107,7 @@ TEST_F(CliCheck, CellListPrintsEveryCellOnALineAndACellNeedsItsVariant) {
   EXPECT_EQ(listed.output, "a 0 missing\na 1 missing\na 2 missing\n");
   const CommandRun bare = run("cell " + file + " --cache " + cache + fixture_dir());
   EXPECT_EQ(bare.exit_code, 2) << bare.output;
-  EXPECT_TRUE(contains(bare.output, "give --variant ID and --training-seed S (or --list)")) << bare.output;
+  EXPECT_THAT(bare.output, HasSubstr("give --variant ID and --training-seed S (or --list)")) << bare.output;
 }
 
 TEST_F(CliCheck, MisspelledKeyExitsTwoWithLocationAndSuggestion) {
@@ -115,7 +116,7 @@ TEST_F(CliCheck, MisspelledKeyExitsTwoWithLocationAndSuggestion) {
   const fs::path path = write(text);
   const CommandRun r = run("check " + path.string() + fixture_dir());
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_TRUE(contains(r.output, path.string() + ":4:1: unknown key 'refrence' for [experiment] (did you mean "
+  EXPECT_THAT(r.output, HasSubstr(path.string() + ":4:1: unknown key 'refrence' for [experiment] (did you mean "
                                                  "'reference'?)"))
       << r.output;
 }
@@ -124,14 +125,14 @@ TEST_F(CliCheck, MalformedTomlExitsTwoWithLocation) {
   const fs::path path = write("[experiment\nname = 1\n");
   const CommandRun r = run("check " + path.string() + fixture_dir());
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_TRUE(contains(r.output, path.string() + ":1:")) << r.output;
-  EXPECT_TRUE(contains(r.output, "TOML syntax error")) << r.output;
+  EXPECT_THAT(r.output, HasSubstr(path.string() + ":1:")) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("TOML syntax error")) << r.output;
 }
 
 TEST_F(CliCheck, BadSetExitsTwo) {
   const CommandRun r = run("check " + write(kExperiment).string() + fixture_dir() + " --set model.width=-3");
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_TRUE(contains(r.output, "--set model.width=-3: key 'model.width' must be >= 1")) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("--set model.width=-3: key 'model.width' must be >= 1")) << r.output;
 }
 
 }  // namespace
@@ -174,8 +175,8 @@ TEST_F(CliSaf, CanonicaliseThenInvertReproducesTheInput) {
   const CommandRun forward =
       run("saf --in " + (dir_ / "chunk.csv").string() + " --out " + (dir_ / "canonical.csv").string());
   ASSERT_EQ(forward.exit_code, 0) << forward.output;
-  EXPECT_TRUE(contains(forward.output, "mu:")) << forward.output;
-  EXPECT_TRUE(contains(forward.output, "sigma:")) << forward.output;
+  EXPECT_THAT(forward.output, HasSubstr("mu:")) << forward.output;
+  EXPECT_THAT(forward.output, HasSubstr("sigma:")) << forward.output;
   const CommandRun inverse = run("saf --inverse --in " + (dir_ / "canonical.csv").string() + " --out " +
                                  (dir_ / "restored.csv").string());
   ASSERT_EQ(inverse.exit_code, 0) << inverse.output;
@@ -209,7 +210,7 @@ TEST_F(CliSaf, HeadingAxesKeepTheTableNormalAndAnUnknownBasisIsRefused) {
   const CommandRun bad = run("saf --axes sideways --in " + (dir_ / "chunk.csv").string() + " --out " +
                              (dir_ / "o.csv").string());
   EXPECT_NE(bad.exit_code, 0) << bad.output;
-  EXPECT_TRUE(contains(bad.output, "--axes")) << bad.output;
+  EXPECT_THAT(bad.output, HasSubstr("--axes")) << bad.output;
   EXPECT_FALSE(fs::exists(dir_ / "o.csv"));
 }
 
@@ -217,7 +218,7 @@ TEST_F(CliSaf, MalformedRowIsRefusedWithFileAndLine) {
   std::ofstream(dir_ / "bad.csv") << "x,y,z,rx,ry,rz,gripper\n0,0,0,0,0,0,1\n0,0,0,0,0\n";
   const CommandRun r = run("saf --in " + (dir_ / "bad.csv").string() + " --out " + (dir_ / "o.csv").string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_TRUE(contains(r.output, (dir_ / "bad.csv").string() + ":3: expected 7 columns")) << r.output;
+  EXPECT_THAT(r.output, HasSubstr((dir_ / "bad.csv").string() + ":3: expected 7 columns")) << r.output;
   EXPECT_FALSE(fs::exists(dir_ / "o.csv"));
 }
 
@@ -225,12 +226,12 @@ TEST_F(CliSaf, NonFiniteValuesAndASingleWaypointAreRefused) {
   std::ofstream(dir_ / "nan.csv") << "0,0,0,0,0,0,1\n0.1,nan,0,0,0,0,1\n0.2,0,0,0,0,0,1\n";
   const CommandRun nan = run("saf --in " + (dir_ / "nan.csv").string() + " --out " + (dir_ / "o.csv").string());
   EXPECT_EQ(nan.exit_code, 2) << nan.output;
-  EXPECT_TRUE(contains(nan.output, (dir_ / "nan.csv").string() + ":2: column 2 (y) is not a finite number: 'nan'"))
+  EXPECT_THAT(nan.output, HasSubstr((dir_ / "nan.csv").string() + ":2: column 2 (y) is not a finite number: 'nan'"))
       << nan.output;
   std::ofstream(dir_ / "one.csv") << "0.3,0.1,0.2,0,3.1,0,1\n";
   const CommandRun one = run("saf --in " + (dir_ / "one.csv").string() + " --out " + (dir_ / "o.csv").string());
   EXPECT_EQ(one.exit_code, 2) << one.output;
-  EXPECT_TRUE(contains(one.output, "a chunk needs at least 2 waypoints to define its frame, got 1")) << one.output;
+  EXPECT_THAT(one.output, HasSubstr("a chunk needs at least 2 waypoints to define its frame, got 1")) << one.output;
   EXPECT_FALSE(fs::exists(dir_ / "o.csv"));
 }
 
@@ -239,7 +240,7 @@ TEST_F(CliSaf, InvertingAFileWithoutAFrameIsRefused) {
   const CommandRun r =
       run("saf --inverse --in " + (dir_ / "plain.csv").string() + " --out " + (dir_ / "o.csv").string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_TRUE(contains(r.output, "no '# saf' frame lines")) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("no '# saf' frame lines")) << r.output;
 }
 
 }  // namespace
@@ -251,12 +252,12 @@ TEST(CliCollect, WritesTheDemoFileLayoutAndRefusesAnUnknownTask) {
   fs::remove(out);
   const CommandRun r = run("collect --task stack_block --episodes 2 --seed 5 --image-size 16 --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_TRUE(contains(r.output, "2 demos")) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("2 demos")) << r.output;
   ASSERT_TRUE(fs::exists(out));
   EXPECT_FALSE(fs::exists(out.string() + ".tmp." + std::to_string(0)));
   const CommandRun bad = run("collect --task stack_blok --episodes 1 --out " + out.string() + "x");
   EXPECT_EQ(bad.exit_code, 2) << bad.output;
-  EXPECT_TRUE(contains(bad.output, "no task plugin named 'stack_blok'")) << bad.output;
+  EXPECT_THAT(bad.output, HasSubstr("no task plugin named 'stack_blok'")) << bad.output;
   EXPECT_FALSE(fs::exists(out.string() + "x"));
   fs::remove(out);
 }
@@ -268,7 +269,7 @@ TEST(CliRender, WritesAPngOfTheScene) {
   EXPECT_GT(fs::file_size(out), 100u);
   const CommandRun bad = run("render --task put_carrot --episode 24 --out " + out.string());
   EXPECT_EQ(bad.exit_code, 1) << bad.output;
-  EXPECT_TRUE(contains(bad.output, "--episode 24 is outside task 'put_carrot''s grid of 24 episodes")) << bad.output;
+  EXPECT_THAT(bad.output, HasSubstr("--episode 24 is outside task 'put_carrot''s grid of 24 episodes")) << bad.output;
   fs::remove(out);
 }
 

@@ -35,7 +35,6 @@ inline CommandRun run(const std::string& arguments) {
   return {WIFEXITED(status) ? WEXITSTATUS(status) : WIFSIGNALED(status) ? 128 + WTERMSIG(status) : -1, output};
 }
 
-inline bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
 // A temporary path of the running test's own: ctest runs tests as parallel processes.
 inline std::filesystem::path test_temp_path(const std::string& stem) {

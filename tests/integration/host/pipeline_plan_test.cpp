@@ -14,6 +14,7 @@
 #include "pipeline/experiment_status.hpp"
 #include "pipeline/pipeline_executor.hpp"
 #include "report/result_tables.hpp"
+#include "../../support/expect_throws_message.hpp"
 
 namespace gambench::host {
 namespace {
@@ -134,13 +135,9 @@ TEST_F(PipelinePlanning, SuitesExpandToACellPerVariantSuiteAndSeed) {
 
 TEST_F(PipelinePlanning, UnknownCellIsNamedWithTheKnownOnes) {
   const PipelinePlan p = plan("");
-  try {
-    find_cell(p, "c", "", 0);
-    FAIL() << "expected an error";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_EQ(std::string(e.what()),
-              "experiment 'plan_fixture' has no cell c/seed0 (cells: a/seed0, a/seed1, b/seed0, b/seed1)");
-  }
+  GAMBENCH_EXPECT_THROWS_MESSAGE(
+      find_cell(p, "c", "", 0), std::invalid_argument,
+      ::testing::StrEq("experiment 'plan_fixture' has no cell c/seed0 (cells: a/seed0, a/seed1, b/seed0, b/seed1)"));
 }
 
 // What is missing is read from the cache alone, and each child's command line repeats
@@ -166,11 +163,19 @@ TEST_F(PipelinePlanning, MissingWorkComesFromTheCacheAndChildrenRepeatTheScale) 
   EXPECT_EQ(missing.cells[0]->name(), "a/seed0");
   EXPECT_EQ(missing.cells[1]->name(), "b/seed0");
 
-  const ChildInvocation invocation{"/bin/gambench", {"/plugins"}, {"/tasks"}, file, {"--smoke", "--noise-seeds", "0"}};
-  EXPECT_EQ(invocation.cell_argv(p, p.cells[3]),
-            (std::vector<std::string>{"/bin/gambench", "--plugin-dir", "/plugins", "--task-dir", "/tasks", "cell",
-                                      file.string(), "--variant", "b", "--training-seed", "1", "--cache",
-                                      cache.string(), "--smoke", "--noise-seeds", "0"}));
+  ScaleOverrides scale;
+  scale.smoke = true;
+  scale.noise_seeds = {0};
+  const ChildInvocation invocation{"/bin/gambench", {"/plugins"}, {"/tasks"}, file, scale};
+  const auto argv = invocation.cell_argv(p, p.cells[3]);
+  EXPECT_EQ(
+      std::vector<std::string>(argv.begin(), argv.end() - 2),
+      (std::vector<std::string>{"/bin/gambench", "--plugin-dir", "/plugins", "--task-dir", "/tasks", "cell",
+                                file.string(), "--variant", "b", "--training-seed", "1", "--cache", cache.string()}));
+  EXPECT_EQ(argv.end()[-2], "--scale");
+  EXPECT_EQ(parse_scale_overrides(argv.back(), "--scale"), scale);  // the child gets the same value
+  const ChildInvocation file_scale{"/bin/gambench", {}, {}, file, {}};
+  EXPECT_EQ(file_scale.cell_argv(p, p.cells[3]).back(), cache.string());  // no --scale at the file's own
   const auto collect = invocation.collect_argv(p, p.demos[0]);
   EXPECT_EQ(collect.at(5), "collect");
   EXPECT_EQ(collect.back(), p.demos[0].path.string());

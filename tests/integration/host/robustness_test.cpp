@@ -6,6 +6,7 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -19,7 +20,8 @@ namespace {
 
 namespace fs = std::filesystem;
 using gambench::test::CommandRun;
-using gambench::test::contains;
+using ::testing::HasSubstr;
+using ::testing::Not;
 using gambench::test::run;
 
 const std::string kPlugins = std::string(" --plugin-dir ") + GAMBENCH_TEST_FIXTURE_PLUGIN_DIR;
@@ -43,7 +45,7 @@ class Robustness : public gambench::test::ScratchDirectoryTest {
     demos_ = dir_ / "demos.hdf5";
     const CommandRun collected = run("collect --task fixture_task --episodes 2 --out " + demos_.string() + kPlugins);
     ASSERT_EQ(collected.exit_code, 0) << collected.output;
-    EXPECT_TRUE(contains(collected.output, "wrote " + demos_.string() + ": 2 demos")) << collected.output;
+    EXPECT_THAT(collected.output, HasSubstr("wrote " + demos_.string() + ": 2 demos")) << collected.output;
   }
   // A fixture_policy checkpoint with the given extra --set options.
   fs::path checkpoint(const std::string& name, const std::string& sets = "") {
@@ -66,7 +68,7 @@ TEST_F(Robustness, TrainNeverWritesOverItsInput) {
   const CommandRun r = run("train --policy fixture_policy --data " + demos_.string() + " --out " + demos_.string() +
                            " --set horizon=4 --force" + kPlugins);
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_TRUE(contains(r.output, "--out " + demos_.string() + ": is the input " + demos_.string())) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("--out " + demos_.string() + ": is the input " + demos_.string())) << r.output;
   EXPECT_TRUE(fs::is_regular_file(demos_));
   EXPECT_EQ(read_text(demos_), before);
 }
@@ -77,10 +79,10 @@ TEST_F(Robustness, TrainReplacesACheckpointButNoOtherFileUnlessForced) {
   const std::string train = "train --policy fixture_policy --data " + demos_.string() + " --set horizon=4" + kPlugins;
   const CommandRun refused = run(train + " --out " + notes.string());
   EXPECT_EQ(refused.exit_code, 2) << refused.output;
-  EXPECT_TRUE(contains(refused.output, "exists and is not a checkpoint directory; refusing to replace it (give "
+  EXPECT_THAT(refused.output, HasSubstr("exists and is not a checkpoint directory; refusing to replace it (give "
                                        "--force to replace it anyway)"))
       << refused.output;
-  EXPECT_FALSE(contains(refused.output, "training fixture_policy")) << "refused only after the work:\n"
+  EXPECT_THAT(refused.output, Not(HasSubstr("training fixture_policy"))) << "refused only after the work:\n"
                                                                      << refused.output;
   EXPECT_EQ(read_text(notes), "my notes\n");
 
@@ -97,35 +99,35 @@ TEST_F(Robustness, AnOutputThatCannotBeWrittenFailsBeforeTheWork) {
   const CommandRun train = run("train --policy fixture_policy --data " + demos_.string() + " --out " +
                                (file / "ck").string() + " --set horizon=4" + kPlugins);
   EXPECT_EQ(train.exit_code, 2) << train.output;
-  EXPECT_TRUE(contains(train.output, "cannot create the folder " + file.string())) << train.output;
-  EXPECT_FALSE(contains(train.output, "training fixture_policy")) << train.output;
+  EXPECT_THAT(train.output, HasSubstr("cannot create the folder " + file.string())) << train.output;
+  EXPECT_THAT(train.output, Not(HasSubstr("training fixture_policy"))) << train.output;
 
   const fs::path ck = checkpoint("ck");
   fs::create_directories(dir_ / "folder");
   const CommandRun to_directory = eval(ck, "--out " + (dir_ / "folder").string());
   EXPECT_EQ(to_directory.exit_code, 2) << to_directory.output;
-  EXPECT_TRUE(contains(to_directory.output, "--out " + (dir_ / "folder").string() + ": is a directory"))
+  EXPECT_THAT(to_directory.output, HasSubstr("--out " + (dir_ / "folder").string() + ": is a directory"))
       << to_directory.output;
-  EXPECT_FALSE(contains(to_directory.output, "evaluate ")) << to_directory.output;
+  EXPECT_THAT(to_directory.output, Not(HasSubstr("evaluate "))) << to_directory.output;
 
   const CommandRun collect = run("collect --task fixture_task --episodes 1 --out " + (file / "d.hdf5").string() + kPlugins);
   EXPECT_EQ(collect.exit_code, 2) << collect.output;
-  EXPECT_TRUE(contains(collect.output, "cannot create the folder " + file.string())) << collect.output;
-  EXPECT_FALSE(contains(collect.output, "collect fixture_task:")) << collect.output;
+  EXPECT_THAT(collect.output, HasSubstr("cannot create the folder " + file.string())) << collect.output;
+  EXPECT_THAT(collect.output, Not(HasSubstr("collect fixture_task:"))) << collect.output;
   for (const auto& entry : fs::directory_iterator(dir_)) {
-    EXPECT_FALSE(contains(entry.path().filename().string(), ".tmp")) << entry.path();
+    EXPECT_THAT(entry.path().filename().string(), Not(HasSubstr(".tmp"))) << entry.path();
   }
 }
 
 TEST_F(Robustness, EvalChecksTheCheckpointBeforeThePluginLoadsIt) {
   const CommandRun missing = eval(dir_ / "nowhere", "");
   EXPECT_EQ(missing.exit_code, 2) << missing.output;
-  EXPECT_TRUE(contains(missing.output, "--checkpoint " + (dir_ / "nowhere").string() + ": no such directory"))
+  EXPECT_THAT(missing.output, HasSubstr("--checkpoint " + (dir_ / "nowhere").string() + ": no such directory"))
       << missing.output;
   fs::create_directories(dir_ / "empty");
   const CommandRun empty = eval(dir_ / "empty", "");
   EXPECT_EQ(empty.exit_code, 2) << empty.output;
-  EXPECT_TRUE(contains(empty.output, "is not a gambench checkpoint: it has no host.json")) << empty.output;
+  EXPECT_THAT(empty.output, HasSubstr("is not a gambench checkpoint: it has no host.json")) << empty.output;
 
   const fs::path ck = checkpoint("ck");
   nlohmann::json record = nlohmann::json::parse(std::ifstream(ck / "host.json"));
@@ -134,7 +136,7 @@ TEST_F(Robustness, EvalChecksTheCheckpointBeforeThePluginLoadsIt) {
   std::ofstream(ck / "host.json") << record.dump();
   const CommandRun foreign = eval(ck, "");
   EXPECT_EQ(foreign.exit_code, 2) << foreign.output;
-  EXPECT_TRUE(contains(foreign.output, "is a checkpoint of policy 'gam', not of 'fixture_policy'")) << foreign.output;
+  EXPECT_THAT(foreign.output, HasSubstr("is a checkpoint of policy 'gam', not of 'fixture_policy'")) << foreign.output;
 }
 
 TEST_F(Robustness, EvalOfASegfaultingPolicyKeepsItsEpisodesNamesTheCulpritAndResumes) {
@@ -143,7 +145,7 @@ TEST_F(Robustness, EvalOfASegfaultingPolicyKeepsItsEpisodesNamesTheCulpritAndRes
   const std::string options = "--out " + out.string() + " --trace " + trace.string();
   const CommandRun crashed = eval(ck, options);
   EXPECT_EQ(crashed.exit_code, 128 + SIGSEGV) << crashed.output;
-  EXPECT_TRUE(contains(crashed.output, "episode 2 (fixture_task grid 2, noise seed 0, shift none) crashed with "
+  EXPECT_THAT(crashed.output, HasSubstr("episode 2 (fixture_task grid 2, noise seed 0, shift none) crashed with "
                                        "SIGSEGV in policy.act()"))
       << crashed.output;
   EXPECT_FALSE(fs::exists(out));
@@ -158,7 +160,7 @@ TEST_F(Robustness, EvalOfASegfaultingPolicyKeepsItsEpisodesNamesTheCulpritAndRes
 
   const CommandRun again = eval(ck, options);
   EXPECT_EQ(again.exit_code, 2) << again.output;
-  EXPECT_TRUE(contains(again.output, "holds 3 finished episode(s) of an evaluation that did not finish; give "
+  EXPECT_THAT(again.output, HasSubstr("holds 3 finished episode(s) of an evaluation that did not finish; give "
                                      "--resume to continue it"))
       << again.output;
 
@@ -179,17 +181,17 @@ TEST_F(Robustness, EvalOfAHangingPolicyStopsAtItsTimeLimitWithTheEpisodeNamed) {
   const CommandRun call = eval(ck, "--out " + out.string() + " --call-timeout 1");
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(30));
   EXPECT_EQ(call.exit_code, 124) << call.output;
-  EXPECT_TRUE(contains(call.output, "episode 1 (fixture_task grid 1, noise seed 0, shift none) timed out: "
+  EXPECT_THAT(call.output, HasSubstr("episode 1 (fixture_task grid 1, noise seed 0, shift none) timed out: "
                                     "policy.act() ran longer than its limit of 1 s"))
       << call.output;
   const auto journal = json_lines(out.string() + ".partial");
   ASSERT_EQ(journal.size(), 3u);  // header, episode 0, the timed-out episode 1
   EXPECT_EQ(journal[2].at("episode").at("index"), 1);
-  EXPECT_TRUE(contains(journal[2].at("episode").at("error").get<std::string>(), "timed out")) << journal[2];
+  EXPECT_THAT(journal[2].at("episode").at("error").get<std::string>(), HasSubstr("timed out")) << journal[2];
 
   const CommandRun episode = eval(ck, "--episode-timeout 1");
   EXPECT_EQ(episode.exit_code, 124) << episode.output;
-  EXPECT_TRUE(contains(episode.output, "episode 1 (fixture_task grid 1, noise seed 0, shift none) timed out: the "
+  EXPECT_THAT(episode.output, HasSubstr("episode 1 (fixture_task grid 1, noise seed 0, shift none) timed out: the "
                                        "episode ran longer than its limit of 1 s (in policy.act())"))
       << episode.output;
 }
@@ -198,7 +200,7 @@ TEST_F(Robustness, EvalFailsWhenEveryEpisodeOfATaskFailed) {
   const fs::path ck = checkpoint("ck", " --set fault=throw");
   const CommandRun r = eval(ck, "");
   EXPECT_EQ(r.exit_code, 1) << r.output;
-  EXPECT_TRUE(contains(r.output, "every episode of task 'fixture_task' failed with a plugin error, so it measured "
+  EXPECT_THAT(r.output, HasSubstr("every episode of task 'fixture_task' failed with a plugin error, so it measured "
                                  "nothing (first: policy.act(): fixture_policy: the requested fault)"))
       << r.output;
   const fs::path nan = checkpoint("nan", " --set fault=nan --set fault_episode=0");
@@ -216,7 +218,7 @@ TEST_F(Robustness, TrainRefusesNonFiniteDemonstrations) {
   const CommandRun r = run("train --policy fixture_policy --data " + bad.string() + " --out " +
                            (dir_ / "ck").string() + " --set horizon=4" + kPlugins);
   EXPECT_EQ(r.exit_code, 2) << r.output;  // bad input, as a bad option is
-  EXPECT_TRUE(contains(r.output, bad.string() + ": dataset /data/demo_1/actions row 3 column 2 is NaN")) << r.output;
+  EXPECT_THAT(r.output, HasSubstr(bad.string() + ": dataset /data/demo_1/actions row 3 column 2 is NaN")) << r.output;
   EXPECT_FALSE(fs::exists(dir_ / "ck"));
 }
 
@@ -257,7 +259,7 @@ class RunRobustness : public gambench::test::ScratchDirectoryTest {
       if (name.find_first_not_of("0123456789") != std::string::npos) continue;
       std::string cmdline = read_text(entry.path() / "cmdline");
       std::replace(cmdline.begin(), cmdline.end(), '\0', ' ');
-      if (contains(cmdline, cache) && contains(cmdline, part)) pids.push_back(std::stoi(name));
+      if (cmdline.find(cache) != std::string::npos && cmdline.find(part) != std::string::npos) pids.push_back(std::stoi(name));
     }
     return pids;
   }
@@ -266,8 +268,8 @@ class RunRobustness : public gambench::test::ScratchDirectoryTest {
 TEST_F(RunRobustness, ACellThatSegfaultsFailsAloneAndIsNamedWithItsSignal) {
   const CommandRun r = run(run_arguments(experiment({{"good", ""}, {"bad", ", fault = \"segfault\""}}), "--jobs 1"));
   EXPECT_EQ(r.exit_code, 1) << r.output;
-  EXPECT_TRUE(contains(r.output, "cell bad/seed0 failed: died of SIGSEGV (Segmentation fault)")) << r.output;
-  EXPECT_TRUE(contains(r.output, "1/2 cells")) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("cell bad/seed0 failed: died of SIGSEGV (Segmentation fault)")) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("1/2 cells")) << r.output;
 }
 
 TEST_F(RunRobustness, ACellOverItsTimeLimitIsKilledAndTheOthersFinish) {
@@ -275,8 +277,8 @@ TEST_F(RunRobustness, ACellOverItsTimeLimitIsKilledAndTheOthersFinish) {
   const CommandRun r = run(run_arguments(
       experiment({{"good", ""}, {"stuck", ", fault = \"hang\", fault_in = \"train\""}}), "--jobs 2 --cell-timeout 20"));
   EXPECT_EQ(r.exit_code, 1) << r.output;
-  EXPECT_TRUE(contains(r.output, "cell stuck/seed0 failed: exceeded its time limit of 20 s and was killed")) << r.output;
-  EXPECT_TRUE(contains(r.output, "1/2 cells")) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("cell stuck/seed0 failed: exceeded its time limit of 20 s and was killed")) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("1/2 cells")) << r.output;
 }
 
 TEST_F(RunRobustness, KillingRunKillsItsChildren) {
@@ -322,11 +324,11 @@ TEST_F(RunRobustness, ATruncatedCachedCellIsNamedMovedAsideAndComputedAgain) {
 
   const CommandRun second = run(arguments);
   ASSERT_EQ(second.exit_code, 0) << second.output;
-  EXPECT_TRUE(contains(second.output, "cell b/seed0: cached result " + truncated.string() +
+  EXPECT_THAT(second.output, HasSubstr("cell b/seed0: cached result " + truncated.string() +
                                           " is unusable (not valid JSON); moved aside to " + truncated.string() +
                                           ".corrupt; the cell is computed again"))
       << second.output;
-  EXPECT_TRUE(contains(second.output, "1/2 cells already finished (cache)")) << second.output;
+  EXPECT_THAT(second.output, HasSubstr("1/2 cells already finished (cache)")) << second.output;
   EXPECT_TRUE(fs::exists(truncated.string() + ".corrupt"));
   EXPECT_EQ(read_text(dir_ / "results" / "robust" / "episodes.jsonl"), episodes);
 }
@@ -349,7 +351,7 @@ TEST_F(RunRobustness, TwoRunsOverOneCacheComputeNothingTwice) {
          at = log.find("training fixture_policy on", at + 1)) {
       ++trainings;
     }
-    if (contains(entry.path().filename().string(), "fixture_task-")) {
+    if (entry.path().filename().string().rfind("fixture_task-", 0) == 0) {
       for (auto at = log.find("== collect"); at != std::string::npos; at = log.find("== collect", at + 1)) {
         ++collections;
       }

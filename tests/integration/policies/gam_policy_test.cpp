@@ -10,8 +10,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "../../plugins/silent_progress.hpp"
+#include "../../support/silent_progress.hpp"
 #include "policy_test_support.hpp"
+#include "../../support/expect_throws_message.hpp"
 
 namespace gambench::host {
 namespace {
@@ -75,13 +76,7 @@ class GamPolicies : public ::testing::Test {
                              const std::string& key, const std::string& message) {
     auto p = std::move(registry_.create_policy(policy)).value();
     test::SilentProgress progress;
-    try {
-      p->train(data_, config(policy, settings), progress);
-      ADD_FAILURE() << policy << ": expected a ConfigError for " << message;
-    } catch (const ConfigError& e) {
-      EXPECT_EQ(e.key(), key) << policy;
-      EXPECT_EQ(std::string(e.what()), message) << policy;
-    }
+    GAMBENCH_EXPECT_CONFIG_ERROR(p->train(data_, config(policy, settings), progress), key, message) << policy;
   }
   // data_ and one more demo, marked held out.
   static Dataset with_a_held_out_demo() {
@@ -207,12 +202,9 @@ TEST_F(GamPolicies, CheckpointOfAnotherVariantIsRefusedNamingBoth) {
   fs::remove_all(dir);
   trained("gam_no_saf")->save(dir.string());
   auto policy = std::move(registry_.create_policy("gam")).value();
-  try {
-    policy->load(dir.string());
-    FAIL() << "expected a refusal";
-  } catch (const std::exception& e) {
-    EXPECT_EQ(std::string(e.what()), dir.string() + ": checkpoint of policy 'gam_no_saf', cannot be loaded by 'gam'");
-  }
+  GAMBENCH_EXPECT_THROWS_MESSAGE(
+      policy->load(dir.string()), std::exception,
+      ::testing::StrEq(dir.string() + ": checkpoint of policy 'gam_no_saf', cannot be loaded by 'gam'"));
   fs::remove_all(dir);
 }
 
@@ -225,13 +217,10 @@ TEST_F(GamPolicies, CheckpointMissingAConfigKeyIsRefusedNamingIt) {
   manifest["config"].erase("tokenizer.levels");
   std::ofstream(dir / "manifest.json") << manifest.dump();
   auto policy = std::move(registry_.create_policy("gam")).value();
-  try {
-    policy->load(dir.string());
-    FAIL() << "expected a refusal";
-  } catch (const std::exception& e) {
-    EXPECT_EQ(std::string(e.what()), dir.string() + ": checkpoint config key 'tokenizer.levels' is missing; it was "
-                                                    "written by another policy or build");
-  }
+  GAMBENCH_EXPECT_THROWS_MESSAGE(
+      policy->load(dir.string()), std::exception,
+      ::testing::StrEq(dir.string() + ": checkpoint config key 'tokenizer.levels' is missing; it was "
+                                      "written by another policy or build"));
   fs::remove_all(dir);
 }
 
@@ -240,15 +229,11 @@ TEST_F(GamPolicies, EpisodeAtAnotherControlRateIsRefusedNamingBothRates) {
   const double rate = data_.demos[0].control_hz;
   auto policy = saved_and_loaded(*trained("gam"), "gam", "gambench_gam_rate_ckpt");
   EXPECT_NO_THROW(policy->reset({"stack_block", "", 0, rate, 60}));
-  try {
-    policy->reset({"stack_block", "", 0, 2 * rate, 60});
-    FAIL() << "expected a refusal";
-  } catch (const std::invalid_argument& e) {
-    std::ostringstream expected;
-    expected << "gam was trained on demonstrations at " << rate << " Hz, task 'stack_block' runs at " << 2 * rate
-             << " Hz (set the task's control_hz, or retrain)";
-    EXPECT_EQ(std::string(e.what()), expected.str());
-  }
+  std::ostringstream expected;
+  expected << "gam was trained on demonstrations at " << rate << " Hz, task 'stack_block' runs at " << 2 * rate
+           << " Hz (set the task's control_hz, or retrain)";
+  GAMBENCH_EXPECT_THROWS_MESSAGE(policy->reset({"stack_block", "", 0, 2 * rate, 60}), std::invalid_argument,
+                                 ::testing::StrEq(expected.str()));
 }
 
 TEST_F(GamPolicies, DemonstrationsAtDifferentControlRatesAreRefused) {
@@ -256,15 +241,11 @@ TEST_F(GamPolicies, DemonstrationsAtDifferentControlRatesAreRefused) {
   mixed.demos[1].control_hz = 3 * mixed.demos[0].control_hz;
   auto policy = std::move(registry_.create_policy("gam_plain")).value();
   test::SilentProgress progress;
-  try {
-    policy->train(mixed, config("gam_plain", kTiny), progress);
-    FAIL() << "expected a refusal";
-  } catch (const std::invalid_argument& e) {
-    std::ostringstream expected;
-    expected << "demonstrations at different control rates: demo 0 (stack_block) at " << mixed.demos[0].control_hz
-             << " Hz, demo 1 (stack_block) at " << mixed.demos[1].control_hz << " Hz";
-    EXPECT_EQ(std::string(e.what()), expected.str());
-  }
+  std::ostringstream expected;
+  expected << "demonstrations at different control rates: demo 0 (stack_block) at " << mixed.demos[0].control_hz
+           << " Hz, demo 1 (stack_block) at " << mixed.demos[1].control_hz << " Hz";
+  GAMBENCH_EXPECT_THROWS_MESSAGE(policy->train(mixed, config("gam_plain", kTiny), progress), std::invalid_argument,
+                                 ::testing::StrEq(expected.str()));
 }
 
 // A rotation vector turned by `yaw` about the vertical: Rz(yaw) R, through quaternions.
@@ -341,14 +322,9 @@ TEST_F(GamPolicies, GripperFrameObservationsNeedThePoseAnchor) {
   test::SilentProgress progress;
   std::vector<std::string> overrides = kTiny;
   overrides.insert(overrides.end(), {"frame.observations=gripper", "frame.anchor=position"});
-  try {
-    policy->train(data_, config("gam", overrides), progress);
-    FAIL() << "expected a ConfigError";
-  } catch (const ConfigError& e) {
-    EXPECT_EQ(e.key(), "frame.observations");
-    EXPECT_EQ(std::string(e.what()), "frame.observations=gripper needs frame.anchor=pose (it is 'position'); set "
-                                           "frame.observations=world to use another anchor");
-  }
+  GAMBENCH_EXPECT_CONFIG_ERROR(policy->train(data_, config("gam", overrides), progress), "frame.observations",
+                               "frame.observations=gripper needs frame.anchor=pose (it is 'position'); set "
+                               "frame.observations=world to use another anchor");
 }
 
 TEST_F(GamPolicies, RgbPoliciesTrainOnFramesAndAskForThem) {
@@ -378,12 +354,9 @@ TEST_F(GamPolicies, FramesOfAnotherSizeThanTheTrainingFramesAreRefusedNamingBoth
     Observation smaller = data_.demos[0].observations[1];
     smaller.rgb = {16, 16, std::vector<std::uint8_t>(16 * 16 * 3, 0)};
     policy->reset({"stack_block", "", 0, data_.demos[0].control_hz, 60});
-    try {
-      policy->act(smaller);
-      ADD_FAILURE() << name << ": a 16x16 frame was taken";
-    } catch (const std::invalid_argument& e) {
-      EXPECT_EQ(std::string(e.what()), name + " was trained on 32x32 scene camera frames, the observation has 16x16");
-    }
+    GAMBENCH_EXPECT_THROWS_MESSAGE(
+        policy->act(smaller), std::invalid_argument,
+        ::testing::StrEq(name + " was trained on 32x32 scene camera frames, the observation has 16x16"));
   }
 }
 
@@ -453,12 +426,9 @@ TEST_F(GamPolicies, WristCameraPoliciesTrainOnBothFramesAndAskForTheWristOne) {
     EXPECT_THROW(policy->act(without_wrist), std::invalid_argument) << name;
     // Demos without the wrist camera's frames are refused naming the key.
     auto other = std::move(registry_.create_policy(name)).value();
-    try {
-      other->train(data_, config(name, overrides), progress);
-      ADD_FAILURE() << name << ": expected a ConfigError";
-    } catch (const ConfigError& e) {
-      EXPECT_EQ(e.key(), "encoder.wrist_camera") << name;
-    }
+    GAMBENCH_EXPECT_CONFIG_ERROR(other->train(data_, config(name, overrides), progress), "encoder.wrist_camera",
+                                 ::testing::_)
+        << name;
     EXPECT_FALSE(trained(name, {"observation=rgb"})->observes_wrist_camera()) << name;
   }
 }
@@ -547,20 +517,12 @@ TEST_F(GamPolicies, ADatasetWhoseDemosAreAllHeldOutIsRefused) {
   for (auto& demo : all_held_out.demos) demo.held_out = true;
   test::SilentProgress progress;
   auto policy = std::move(registry_.create_policy("regression")).value();
-  try {
-    policy->train(all_held_out, config("regression", kTinyRegression), progress);
-    ADD_FAILURE() << "expected an error";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_THAT(std::string(e.what()), HasSubstr("all 2 demos are marked held out")) << e.what();
-  }
+  GAMBENCH_EXPECT_THROWS_MESSAGE(policy->train(all_held_out, config("regression", kTinyRegression), progress),
+                                 std::invalid_argument, HasSubstr("all 2 demos are marked held out"));
 }
 
 TEST_F(GamPolicies, PolicyEpisodeRunsToTheEndWithFiniteActions) {
-  auto policy = trained("gam");
-  auto task = make_task(registry_, "stack_block", {});
-  const EpisodeOutcome outcome = run_policy_episode(*task, *policy, task->episodes()[0]);
-  EXPECT_TRUE(outcome.error.empty()) << outcome.error;
-  EXPECT_EQ(outcome.steps, 60);
+  test::expect_episode_runs_to_the_end(registry_, *trained("gam"));
 }
 
 }  // namespace

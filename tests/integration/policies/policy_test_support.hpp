@@ -1,5 +1,6 @@
 // What the policy plugins' tests share: a demo set from a task's scripted expert, a
-// policy's config from its schema and overrides, and equality of two action chunks.
+// policy's config from its schema and overrides, equality of two action chunks, and a
+// closed-loop episode that must run to its end.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -45,6 +46,15 @@ inline void expect_same_chunk(const ActionChunk& a, const ActionChunk& b) {
     EXPECT_EQ(a[i].rotation, b[i].rotation) << "waypoint " << i;
     EXPECT_EQ(a[i].gripper, b[i].gripper) << "waypoint " << i;
   }
+}
+
+// The policy drives stack_block's first grid configuration for all of its 60 steps:
+// the rollout ends an episode early, with an error, on a non-finite or malformed action.
+inline void expect_episode_runs_to_the_end(const host::PluginRegistry& registry, Policy& policy) {
+  auto task = host::make_task(registry, "stack_block", {});
+  const host::EpisodeOutcome outcome = host::run_policy_episode(*task, policy, task->episodes()[0]);
+  EXPECT_TRUE(outcome.error.empty()) << outcome.error;
+  EXPECT_EQ(outcome.steps, 60);
 }
 
 }  // namespace gambench::test

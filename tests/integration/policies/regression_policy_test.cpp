@@ -5,8 +5,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "../../plugins/silent_progress.hpp"
+#include "../../support/silent_progress.hpp"
 #include "policy_test_support.hpp"
+#include "../../support/expect_throws_message.hpp"
 
 namespace gambench::host {
 namespace {
@@ -96,13 +97,9 @@ TEST_F(RegressionPolicy, LoadedCheckpointRefusesAnotherControlRate) {
   fs::remove_all(dir);
   const double rate = data_.demos[0].control_hz;
   EXPECT_NO_THROW(loaded->reset({"stack_block", "", 0, rate, 60}));
-  try {
-    loaded->reset({"stack_block", "", 0, rate / 2, 60});
-    FAIL() << "expected a refusal";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_THAT(std::string(e.what()), HasSubstr("regression was trained on demonstrations at ")) << e.what();
-    EXPECT_THAT(std::string(e.what()), HasSubstr("(set the task's control_hz, or retrain)")) << e.what();
-  }
+  GAMBENCH_EXPECT_THROWS_MESSAGE(loaded->reset({"stack_block", "", 0, rate / 2, 60}), std::invalid_argument,
+                                 ::testing::AllOf(HasSubstr("regression was trained on demonstrations at "),
+                                                  HasSubstr("(set the task's control_hz, or retrain)")));
 }
 
 // A top-down grasp at yaw near pi has two rotation vectors, about (0, +pi, 0) and
@@ -146,20 +143,12 @@ TEST_F(RegressionPolicy, CheckpointOfAnotherVariantIsRefusedNamingBoth) {
 TEST_F(RegressionPolicy, RgbModeWithoutFramesInTheDemosIsAConfigError) {
   auto policy = std::move(registry_.create_policy("regression")).value();
   test::SilentProgress progress;
-  try {
-    policy->train(data_, config({"observation=rgb"}), progress);
-    FAIL() << "expected ConfigError";
-  } catch (const ConfigError& e) {
-    EXPECT_EQ(e.key(), "observation");
-  }
+  GAMBENCH_EXPECT_CONFIG_ERROR(policy->train(data_, config({"observation=rgb"}), progress), "observation",
+                               ::testing::_);
 }
 
 TEST_F(RegressionPolicy, PolicyEpisodeRunsToTheEndWithFiniteActions) {
-  auto policy = trained({"train.steps=30"});
-  auto task = make_task(registry_, "stack_block", {});
-  const EpisodeOutcome outcome = run_policy_episode(*task, *policy, task->episodes()[0]);
-  EXPECT_TRUE(outcome.error.empty()) << outcome.error;
-  EXPECT_EQ(outcome.steps, 60);
+  test::expect_episode_runs_to_the_end(registry_, *trained({"train.steps=30"}));
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "evaluation/rollout.hpp"
+#include "../../support/expect_throws_message.hpp"
 
 namespace gambench::host {
 namespace {
@@ -220,27 +221,17 @@ INSTANTIATE_TEST_SUITE_P(AllTasks, TaskPlugins, ::testing::ValuesIn(kTasks));
 TEST(TaskConfig, AWristCameraWithoutFramesIsRefusedNamingTheKey) {
   PluginRegistry registry;
   registry.scan({GAMBENCH_BUILD_PLUGIN_DIR});
-  try {
-    make_task(registry, "put_carrot", {"wrist_camera=true"});
-    FAIL() << "expected a ConfigError";
-  } catch (const std::exception& e) {
-    EXPECT_THAT(std::string(e.what()), HasSubstr("wrist_camera=true renders at image_size, which is 0 (state only); set "
-                                         "image_size > 0 or wrist_camera=false"))
-        << e.what();
-  }
+  GAMBENCH_EXPECT_THROWS_MESSAGE(make_task(registry, "put_carrot", {"wrist_camera=true"}), std::exception,
+                                 HasSubstr("wrist_camera=true renders at image_size, which is 0 (state only); set "
+                                           "image_size > 0 or wrist_camera=false"));
 }
 
 TEST(TaskConfig, BadOverrideNamesTheTaskAndKey) {
   PluginRegistry registry;
   registry.scan({GAMBENCH_BUILD_PLUGIN_DIR});
-  try {
-    make_task(registry, "put_spoon", {"control_hz=3"});
-    FAIL() << "expected ConfigErrors";
-  } catch (const std::exception& e) {
-    EXPECT_THAT(std::string(e.what()), HasSubstr("--task put_spoon: task 'put_spoon': physics_hz (500.000000) must be a "
-                                         "multiple of control_hz (3.000000)"))
-        << e.what();
-  }
+  GAMBENCH_EXPECT_THROWS_MESSAGE(make_task(registry, "put_spoon", {"control_hz=3"}), std::exception,
+                                 HasSubstr("--task put_spoon: task 'put_spoon': physics_hz (500.000000) must be a "
+                                           "multiple of control_hz (3.000000)"));
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include "../../support/expect_throws_message.hpp"
 
 namespace gambench::host {
 namespace {
@@ -115,12 +116,8 @@ TEST(ConfigLoader, SyntaxErrorCitesLineAndColumn) {
 }
 
 TEST(ConfigLoader, MissingFileIsNamed) {
-  try {
-    parse_toml_file("/nonexistent/gambench.toml");
-    FAIL() << "expected ConfigErrors";
-  } catch (const ConfigErrors& e) {
-    EXPECT_EQ(std::string(e.what()), "/nonexistent/gambench.toml: no such file");
-  }
+  GAMBENCH_EXPECT_THROWS_MESSAGE(parse_toml_file("/nonexistent/gambench.toml"), ConfigErrors,
+                                 ::testing::StrEq("/nonexistent/gambench.toml: no such file"));
 }
 
 class Overrides : public ::testing::Test {
@@ -188,12 +185,9 @@ TEST(BuildConfig, ARequiredKeyMayComeFromSetAloneAndKeepsTheSchemaOrder) {
   for (const auto& entry : config.entries()) names.push_back(entry.name);
   EXPECT_EQ(names, (std::vector<std::string>{"model.width", "model.depth", "train.learning_rate", "train.vel_loss",
                                              "observation", "horizon", "seeds"}));
-  try {
-    build_config(test_schema(), {}, {"model.width=8"}, "--policy p", "policy 'p'");
-    FAIL() << "a missing required key was accepted";
-  } catch (const ConfigErrors& e) {
-    EXPECT_EQ(std::string(e.what()), "--policy p: missing required key 'horizon' for policy 'p' (chunk length)");
-  }
+  GAMBENCH_EXPECT_THROWS_MESSAGE(
+      build_config(test_schema(), {}, {"model.width=8"}, "--policy p", "policy 'p'"), ConfigErrors,
+      ::testing::StrEq("--policy p: missing required key 'horizon' for policy 'p' (chunk length)"));
 }
 
 TEST(ConfigErrorsType, JoinsDiagnosticsOnePerLine) {

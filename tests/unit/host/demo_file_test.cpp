@@ -10,7 +10,7 @@
 
 #include <chrono>
 
-#include "../../plugins/synthetic_demos.hpp"
+#include "../../support/synthetic_demos.hpp"
 
 namespace gambench::host {
 namespace {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "../../plugins/stateless_policy.hpp"
+#include "../../support/expect_throws_message.hpp"
 
 namespace gambench::host {
 namespace {
@@ -84,12 +85,8 @@ class Silent final : public test::StatelessPolicy {
 
 TEST(OpenLoop, AnEmptyChunkIsAnErrorNamingThePolicy) {
   Silent silent;
-  try {
-    evaluate_open_loop(silent, "quiet", five_step_demo());
-    FAIL() << "expected an error";
-  } catch (const std::runtime_error& e) {
-    EXPECT_STREQ(e.what(), "policy 'quiet' returned an empty chunk");
-  }
+  GAMBENCH_EXPECT_THROWS_MESSAGE(evaluate_open_loop(silent, "quiet", five_step_demo()), std::runtime_error,
+                                 ::testing::StrEq("policy 'quiet' returned an empty chunk"));
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include "../../support/expect_throws_message.hpp"
 
 namespace gambench::host {
 namespace {
@@ -30,12 +31,7 @@ TEST(PngFile, WrongSizedImageIsRefusedNamingTheFile) {
   Image image;
   image.width = 4;
   image.height = 4;
-  try {
-    write_png("/tmp/x.png", image);
-    FAIL() << "expected invalid_argument";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_THAT(std::string(e.what()), HasSubstr("/tmp/x.png"));
-  }
+  GAMBENCH_EXPECT_THROWS_MESSAGE(write_png("/tmp/x.png", image), std::invalid_argument, HasSubstr("/tmp/x.png"));
 }
 
 }  // namespace

@@ -19,6 +19,36 @@ TEST(ProgressLine, FormatGivesCountsRateAndEta) {
             "expert stack_block 96/96 episodes | 12 episodes/s, eta 0 s");
 }
 
+TEST(ProgressLine, TheEtaCountsOnlyTheItemsTimedSinceTheFirstReport) {
+  // A stage first reported at step 25, 10 s later at step 125: 100 steps per 10 s, 875 to go.
+  EXPECT_DOUBLE_EQ(progress_rate(125, 1000, 10.0, 25).eta_seconds, 87.5);
+  EXPECT_DOUBLE_EQ(progress_rate(125, 1000, 10.0, 25).per_second, 10.0);
+  EXPECT_DOUBLE_EQ(progress_rate(1000, 1000, 10.0, 25).eta_seconds, 0.0);
+  EXPECT_EQ(format_progress("policy", 125, 1000, "steps", "", 10.0, 25), "policy 125/1000 steps | 10 steps/s, eta 88 s");
+}
+
+TEST(ProgressLine, NoEstimateBeforeAnythingIsTimed) {
+  // At a stage's first report nothing has been timed: an estimate of 0 s would be a lie.
+  EXPECT_LT(progress_rate(25, 10000, 0.0, 25).eta_seconds, 0.0);
+  EXPECT_LT(progress_rate(0, 10000, 3.0).eta_seconds, 0.0);
+  EXPECT_LT(progress_rate(30, 10000, 0.0, 25).eta_seconds, 0.0);
+}
+
+TEST(ProgressLine, ARestartedStageTimesItsRateFromItsFirstReport) {
+  std::ostringstream out;
+  double now = 0;
+  {
+    ProgressLine line(out, /*terminal=*/false, 10.0, [&] { return now; });
+    now = 100;  // a first stage took 100 s
+    line.restart(50);
+    line.update("policy", 50, 1050, "steps");
+    now = 110;
+    line.update("policy", 150, 1050, "steps");
+  }
+  EXPECT_THAT(out.str(), HasSubstr("policy 50/1050 steps | 0.00 steps/s, eta ?\n"));
+  EXPECT_THAT(out.str(), HasSubstr("policy 150/1050 steps | 10 steps/s, eta 90 s\n"));
+}
+
 TEST(ProgressLine, ALogGetsALineEveryIntervalAndTheLast) {
   std::ostringstream out;
   double now = 100;

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "report/statistics.hpp"
+#include "../../support/expect_throws_message.hpp"
 
 namespace gambench::host {
 namespace {
@@ -226,12 +227,8 @@ TEST_F(Report, SuiteColumnsPoolTheirTasksAndPairEachTasksEpisodes) {
 }
 
 TEST_F(Report, MissingExperimentFileIsNamed) {
-  try {
-    write_report(dir_, "test");
-    FAIL() << "expected an error";
-  } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()), (dir_ / "experiment.json").string() + ": cannot be read");
-  }
+  GAMBENCH_EXPECT_THROWS_MESSAGE(write_report(dir_, "test"), std::runtime_error,
+                                 ::testing::StrEq((dir_ / "experiment.json").string() + ": cannot be read"));
 }
 
 }  // namespace

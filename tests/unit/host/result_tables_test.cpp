@@ -6,6 +6,7 @@
 
 #include <gambench/atomic_write.hpp>
 #include "plugin_loading/plugin_registry.hpp"
+#include "../../support/expect_throws_message.hpp"
 
 namespace gambench::host {
 namespace {
@@ -26,12 +27,8 @@ TEST(Markdown, RendersHeaderSeparatorAndEscapedCells) {
 
 TEST(Markdown, RefusesRaggedRows) {
   const TextTable table{{"a", "b"}, {{"only one"}}};
-  try {
-    render_markdown(table);
-    FAIL() << "expected invalid_argument";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_EQ(std::string(e.what()), "table row has 1 cells, header has 2");
-  }
+  GAMBENCH_EXPECT_THROWS_MESSAGE(render_markdown(table), std::invalid_argument,
+                                 ::testing::StrEq("table row has 1 cells, header has 2"));
 }
 
 TEST(Csv, QuotesOnlyFieldsThatNeedIt) {

@@ -6,6 +6,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include "../../support/expect_throws_message.hpp"
 
 namespace gambench::host {
 namespace {
@@ -130,25 +131,16 @@ TEST_F(ResultsSummaryTest, AClaimOnASuiteIsJudgedOnThatSuitesEpisodes) {
 }
 
 TEST_F(ResultsSummaryTest, AFolderWithoutExperimentsIsAnErrorNamingIt) {
-  try {
-    write_results_summary(root_, "x", [](const fs::path&) { return "current"; });
-    FAIL() << "expected an error";
-  } catch (const std::runtime_error& e) {
-    EXPECT_THAT(std::string(e.what()), HasSubstr(root_.string() + ": no experiment results in it"))
-        << e.what();
-  }
+  GAMBENCH_EXPECT_THROWS_MESSAGE(write_results_summary(root_, "x", [](const fs::path&) { return "current"; }),
+                                 std::runtime_error, HasSubstr(root_.string() + ": no experiment results in it"));
   EXPECT_FALSE(fs::exists(root_ / "README.md"));
 }
 
 TEST_F(ResultsSummaryTest, AMalformedEpisodeLineIsNamedWithItsLine) {
   write_experiment("broken", 10, 5, false);
   std::ofstream(root_ / "broken" / "episodes.jsonl", std::ios::app) << "{not json\n";
-  try {
-    write_results_summary(root_, "x", [](const fs::path&) { return "current"; });
-    FAIL() << "expected an error";
-  } catch (const std::runtime_error& e) {
-    EXPECT_THAT(std::string(e.what()), HasSubstr("episodes.jsonl:193: not an episode record")) << e.what();
-  }
+  GAMBENCH_EXPECT_THROWS_MESSAGE(write_results_summary(root_, "x", [](const fs::path&) { return "current"; }),
+                                 std::runtime_error, HasSubstr("episodes.jsonl:193: not an episode record"));
 }
 
 }  // namespace

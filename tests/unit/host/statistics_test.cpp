@@ -2,6 +2,7 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include "../../support/expect_throws_message.hpp"
 
 namespace gambench::host {
 namespace {
@@ -51,12 +52,7 @@ TEST(WilsonInterval, NoTrialsIsTheWholeRange) {
 }
 
 TEST(WilsonInterval, RejectsImpossibleCountsWithTheCounts) {
-  try {
-    wilson_interval(11, 10);
-    FAIL() << "expected invalid_argument";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_THAT(std::string(e.what()), HasSubstr("11/10")) << e.what();
-  }
+  GAMBENCH_EXPECT_THROWS_MESSAGE(wilson_interval(11, 10), std::invalid_argument, HasSubstr("11/10"));
 }
 
 TEST(McNemarExact, EqualDiscordanceIsNoEvidence) {

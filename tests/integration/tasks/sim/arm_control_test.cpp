@@ -2,6 +2,7 @@
 #include <random>
 
 #include "arm_scene.hpp"
+#include "../../../support/expect_throws_message.hpp"
 
 namespace gambench::sim {
 namespace {
@@ -50,12 +51,8 @@ TEST(ArmControl, UnreachableTargetIsClampedAndReportedWithoutNaN) {
 
 TEST(ArmControl, NonFiniteTargetIsRefused) {
   ArmScene scene(false);
-  try {
-    scene.controller->apply(Vec3d(std::nan(""), 0, 0.2), Vec3d::Zero(), 1.0, 100);
-    FAIL() << "expected invalid_argument";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "non-finite end-effector target");
-  }
+  GAMBENCH_EXPECT_THROWS_MESSAGE(scene.controller->apply(Vec3d(std::nan(""), 0, 0.2), Vec3d::Zero(), 1.0, 100),
+                                 std::invalid_argument, ::testing::StrEq("non-finite end-effector target"));
 }
 
 // SimplerEnv's convention: the command's sign decides, so a small command still opens

@@ -6,6 +6,7 @@
 #include "state_config.hpp"
 #include "tabletop/tabletop_task.hpp"
 #include "tabletop/task_file.hpp"
+#include "../../../support/expect_throws_message.hpp"
 
 namespace gambench::tabletop {
 namespace {
@@ -209,12 +210,7 @@ TEST_F(GoalRules, EpisodesAreReproducibleFromTheirFields) {
 }
 
 TEST_F(GoalRules, ConfigRefusesAPhysicsRateThatIsNotAMultipleOfTheControlRate) {
-  try {
-    task_.configure(test::state_config(3.0));
-    FAIL() << "expected ConfigError";
-  } catch (const ConfigError& e) {
-    EXPECT_EQ(e.key(), "physics_hz");
-  }
+  GAMBENCH_EXPECT_CONFIG_ERROR(task_.configure(test::state_config(3.0)), "physics_hz", ::testing::_);
 }
 
 }  // namespace

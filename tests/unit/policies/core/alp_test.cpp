@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "test_chunks.hpp"
+#include "../../../support/expect_throws_message.hpp"
 
 namespace gambench::policy_core {
 namespace {
@@ -147,12 +148,9 @@ TEST(VelocityLoss, ZeroWhenStridesMatchAndPositiveOtherwise) {
 }
 
 TEST(Alp, RejectsMismatchedShapesNamingThem) {
-  try {
-    alp_target(torch::zeros({2, 10, 7}, f64()), torch::zeros({3, 10, 7}, f64()));
-    FAIL() << "expected invalid_argument";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_EQ(std::string(e.what()), "alp_target: batch sizes differ: [2, 10, 7] vs [3, 10, 7]");
-  }
+  GAMBENCH_EXPECT_THROWS_MESSAGE(alp_target(torch::zeros({2, 10, 7}, f64()), torch::zeros({3, 10, 7}, f64())),
+                                 std::invalid_argument,
+                                 ::testing::StrEq("alp_target: batch sizes differ: [2, 10, 7] vs [3, 10, 7]"));
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include "policy_core/rotation.hpp"
 #include "test_chunks.hpp"
+#include "../../../support/expect_throws_message.hpp"
 
 namespace gambench::policy_core {
 namespace {
@@ -80,12 +81,9 @@ TEST(Anchor, UprightAnchorKeepsUAboutTheVerticalAndStartsOnThePose) {
 TEST(Anchor, MismatchedShapesAreRefused) {
   const auto chunk = test::straight_chunk(10);
   const auto sigma = torch::ones({1}, f64());
-  try {
-    anchored_frame(chunk, sigma, torch::zeros({2, 6}, f64()));
-    FAIL() << "a pose batch of another size was accepted";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "anchoring needs canonical shapes (B, T, 7), sigma (B) and poses (B, 6)");
-  }
+  GAMBENCH_EXPECT_THROWS_MESSAGE(
+      anchored_frame(chunk, sigma, torch::zeros({2, 6}, f64())), std::invalid_argument,
+      ::testing::StrEq("anchoring needs canonical shapes (B, T, 7), sigma (B) and poses (B, 6)"));
   EXPECT_THROW(anchored_frame(chunk, sigma, torch::zeros({1, 7}, f64())), std::invalid_argument);
   EXPECT_THROW(anchored_frame(chunk, torch::ones({2}, f64()), torch::zeros({1, 6}, f64())), std::invalid_argument);
 }

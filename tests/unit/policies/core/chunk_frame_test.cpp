@@ -5,6 +5,7 @@
 #include "policy_core/rotation.hpp"
 #include "policy_core/saf.hpp"
 #include "test_chunks.hpp"
+#include "../../../support/expect_throws_message.hpp"
 
 namespace gambench::policy_core {
 namespace {
@@ -73,12 +74,9 @@ TEST(ChunkFrame, TheObservedPoseItselfBecomesTheOriginFacingAlongX) {
 
 TEST(ChunkFrame, MisshapenInputsAreRefusedWithTheirShape) {
   EXPECT_THROW(chunks_relative_to_first_pose(torch::zeros({2, 1, 7}, f64())), std::invalid_argument);
-  try {
-    chunks_from_pose_frame(torch::zeros({2, 5, 7}, f64()), torch::zeros({1, 6}, f64()));
-    FAIL() << "expected a refusal";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_EQ(std::string(e.what()), "chunks_from_pose_frame: expected (2, 6) poses, got [1, 6]");
-  }
+  GAMBENCH_EXPECT_THROWS_MESSAGE(chunks_from_pose_frame(torch::zeros({2, 5, 7}, f64()), torch::zeros({1, 6}, f64())),
+                                 std::invalid_argument,
+                                 ::testing::StrEq("chunks_from_pose_frame: expected (2, 6) poses, got [1, 6]"));
 }
 
 }  // namespace

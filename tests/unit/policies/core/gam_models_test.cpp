@@ -7,7 +7,7 @@
 #include <array>
 #include <cmath>
 
-#include "../../../plugins/silent_progress.hpp"
+#include "../../../support/silent_progress.hpp"
 #include "policy_core/alp.hpp"
 #include "policy_core/executor.hpp"
 #include "policy_core/observation_encoder.hpp"
@@ -16,6 +16,7 @@
 #include "policy_core/saf.hpp"
 #include "policy_core/samples.hpp"
 #include "policy_core/tokenizer.hpp"
+#include "../../../support/expect_throws_message.hpp"
 
 namespace gambench::policy_core {
 namespace {
@@ -244,12 +245,8 @@ TEST(Samples, RecoveryCopiesMoveTheObservedPoseAndBlendBackOntoTheDemo) {
     EXPECT_NEAR(moved[8].item<float>(), original[8].item<float>(), 1e-5);
   }
   options.perturb_yaw = -0.1;
-  try {
-    build_samples(three_step_demo(), options, rng);
-    FAIL() << "a negative yaw range was taken";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_THAT(std::string(e.what()), HasSubstr("must not be negative")) << e.what();
-  }
+  GAMBENCH_EXPECT_THROWS_MESSAGE(build_samples(three_step_demo(), options, rng), std::invalid_argument,
+                                 HasSubstr("must not be negative"));
 }
 
 // A scene of an end effector and one object, yawed by `theta` about the vertical
@@ -399,15 +396,10 @@ TEST(ObservationEncoder, ALoadedLayoutOfOtherFeatureSizesIsRefusedWithBothSizes)
   // What loading a checkpoint with 6-D object features does to the buffers and weights.
   torch::NoGradGuard no_grad;
   encoder->object->weight.set_(torch::zeros({16, 6}));
-  try {
-    encoder->check_loaded_layout("old_ck");
-    FAIL() << "no exception";
-  } catch (const std::runtime_error& e) {
-    const std::string message = e.what();
-    EXPECT_THAT(message, HasSubstr("old_ck")) << message;
-    EXPECT_THAT(message, HasSubstr("object features are 6-D, this build's are " + std::to_string(kObjectDims) + "-D"))
-        << message;
-  }
+  GAMBENCH_EXPECT_THROWS_MESSAGE(
+      encoder->check_loaded_layout("old_ck"), std::runtime_error,
+      ::testing::AllOf(HasSubstr("old_ck"), HasSubstr("object features are 6-D, this build's are " +
+                                                      std::to_string(kObjectDims) + "-D")));
 }
 
 TEST(InstructionTokens, AreDeterministicCaseBlindAndPadded) {

@@ -7,6 +7,7 @@
 #include <gambench/config.hpp>
 
 #include "policy_core/object_probe.hpp"
+#include "../../../support/expect_throws_message.hpp"
 
 namespace gambench::policy_core {
 namespace {
@@ -118,14 +119,9 @@ TEST(ObjectSupervision, AtWeightZeroBuildsNothingDrawsNothingAndAddsNothing) {
 
 TEST(ObjectSupervision, DemosWithoutObjectsAreRefusedNamingTheKey) {
   ObservationEncoder encoder(kWidth, true, false, small_keypoint_cnn());
-  try {
-    ObjectSupervision(1.0, *encoder, kWidth, 0);
-    ADD_FAILURE() << "expected a ConfigError";
-  } catch (const ConfigError& e) {
-    EXPECT_EQ(e.key(), "loss.object_probe");
-    EXPECT_EQ(std::string(e.what()), "loss.object_probe regresses the objects' states the demos record, and these "
-                                     "demos record no objects; leave loss.object_probe at 0");
-  }
+  GAMBENCH_EXPECT_CONFIG_ERROR(ObjectSupervision(1.0, *encoder, kWidth, 0), "loss.object_probe",
+                               "loss.object_probe regresses the objects' states the demos record, and these "
+                               "demos record no objects; leave loss.object_probe at 0");
 }
 
 }  // namespace

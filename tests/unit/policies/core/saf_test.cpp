@@ -5,6 +5,7 @@
 
 #include "policy_core/rotation.hpp"
 #include "test_chunks.hpp"
+#include "../../../support/expect_throws_message.hpp"
 
 namespace gambench::policy_core {
 namespace {
@@ -171,12 +172,8 @@ TEST(Saf, HeadingYawOfAGripperPointingDownIsItsYAxisAndMatchesTheHeadingFrame) {
   }
   // Batched: the leading shape is kept.
   EXPECT_EQ(heading_yaw(torch::eye(3, f64()).expand({2, 5, 3, 3})).sizes(), (std::vector<int64_t>{2, 5}));
-  try {
-    heading_yaw(torch::zeros({4, 3}, f64()));
-    FAIL() << "a (4, 3) tensor was taken";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_THAT(std::string(e.what()), HasSubstr("(..., 3, 3)")) << e.what();
-  }
+  GAMBENCH_EXPECT_THROWS_MESSAGE(heading_yaw(torch::zeros({4, 3}, f64())), std::invalid_argument,
+                                 HasSubstr("(..., 3, 3)"));
 }
 
 TEST(Saf, UprightAxesKeepTheTableNormalAndSeeATilt) {
@@ -221,12 +218,7 @@ TEST(Saf, AxesAreNamedAsInTheConfigAndAnUnknownNameIsRefusedByName) {
   EXPECT_EQ(saf_axes_named("heading"), SafAxes::heading);
   EXPECT_TRUE(keeps_upright(SafAxes::heading) && keeps_upright(SafAxes::upright));
   EXPECT_FALSE(keeps_upright(SafAxes::principal) || keeps_upright(SafAxes::motion));
-  try {
-    saf_axes_named("sideways");
-    FAIL() << "no exception";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_THAT(std::string(e.what()), HasSubstr("'sideways'")) << e.what();
-  }
+  GAMBENCH_EXPECT_THROWS_MESSAGE(saf_axes_named("sideways"), std::invalid_argument, HasSubstr("'sideways'"));
 }
 
 TEST(Saf, FrameMovesWithTheChunk) {
@@ -320,12 +312,8 @@ TEST(Saf, DecanonicalizeIsDifferentiableInTheFrame) {
 }
 
 TEST(Saf, RejectsChunksOfTheWrongShapeNamingTheShape) {
-  try {
-    saf(torch::zeros({2, 30, 6}, f64()));
-    FAIL() << "expected invalid_argument";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_EQ(std::string(e.what()), "saf_frame: expected chunks of shape (B, T, 7), got [2, 30, 6]");
-  }
+  GAMBENCH_EXPECT_THROWS_MESSAGE(saf(torch::zeros({2, 30, 6}, f64())), std::invalid_argument,
+                                 ::testing::StrEq("saf_frame: expected chunks of shape (B, T, 7), got [2, 30, 6]"));
 }
 
 }  // namespace

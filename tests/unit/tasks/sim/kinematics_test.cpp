@@ -6,6 +6,7 @@
 
 #include "sim/widowx.hpp"
 #include "sim/world.hpp"
+#include "../../../support/expect_throws_message.hpp"
 
 namespace gambench::sim {
 namespace {
@@ -99,14 +100,10 @@ TEST_F(WidowXKinematics, UnreachableTargetGivesTheNearestFinitePose) {
 }
 
 TEST_F(WidowXKinematics, ChainRefusesAJointOffThePath) {
-  try {
-    KinematicChain(model_, "ee_gripper_link", {"waist", "shoulder", "elbow", "forearm_roll", "wrist_angle",
-                                               "wrist_rotate", "left_finger"});
-    FAIL() << "expected UrdfError";
-  } catch (const UrdfError& e) {
-    EXPECT_THAT(std::string(e.what()), HasSubstr("joint 'left_finger' is not on the path to 'ee_gripper_link'"))
-        << e.what();
-  }
+  GAMBENCH_EXPECT_THROWS_MESSAGE(
+      KinematicChain(model_, "ee_gripper_link",
+                     {"waist", "shoulder", "elbow", "forearm_roll", "wrist_angle", "wrist_rotate", "left_finger"}),
+      UrdfError, HasSubstr("joint 'left_finger' is not on the path to 'ee_gripper_link'"));
 }
 
 }  // namespace
