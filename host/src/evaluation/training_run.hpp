@@ -3,7 +3,6 @@
 // time). Shared by `gambench train` and the cells of `gambench run`.
 #pragma once
 
-#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <gambench/policy.hpp>

@@ -29,7 +29,6 @@ namespace {
 volatile std::sig_atomic_t g_signal = 0;
 void remember_signal(int signal) { g_signal = signal; }
 
-
 // This process's environment with the job's progress file named in it.
 std::vector<std::string> child_environment(const Job& job) {
   const std::string prefix = std::string(kProgressFileVariable) + "=";

@@ -18,16 +18,24 @@ ProgressRate progress_rate(std::size_t done, std::size_t total, double elapsed, 
   return rate;
 }
 
-std::string format_progress(const std::string& label, std::size_t done, std::size_t total, const std::string& unit,
-                            const std::string& detail, double elapsed, std::size_t first_done) {
+namespace {
+
+std::string format_with_rate(const std::string& label, std::size_t done, std::size_t total, const std::string& unit,
+                             const std::string& detail, const ProgressRate& rate) {
   std::string text = label + " " + std::to_string(done) + "/" + std::to_string(total) + " " + unit;
   if (!detail.empty()) text += ", " + detail;
-  const ProgressRate rate = progress_rate(done, total, elapsed, first_done);
   char rate_text[32];
   std::snprintf(rate_text, sizeof(rate_text), rate.per_second >= 10 ? "%.0f" : "%.2f", rate.per_second);
   text += std::string(" | ") + rate_text + " " + unit + "/s, eta ";
   if (rate.eta_seconds < 0) return text + "?";
   return text + std::to_string(std::lround(rate.eta_seconds)) + " s";
+}
+
+}  // namespace
+
+std::string format_progress(const std::string& label, std::size_t done, std::size_t total, const std::string& unit,
+                            const std::string& detail, double elapsed, std::size_t first_done) {
+  return format_with_rate(label, done, total, unit, detail, progress_rate(done, total, elapsed, first_done));
 }
 
 ProgressLine::ProgressLine(std::ostream& out, bool terminal, double log_every_seconds, Clock clock)
@@ -47,8 +55,9 @@ ProgressLine::~ProgressLine() { finish(); }
 void ProgressLine::update(const std::string& label, std::size_t done, std::size_t total, const std::string& unit,
                           const std::string& detail) {
   const double now = clock_();
-  publish_progress({label, done, total, progress_rate(done, total, now - start_, first_done_).eta_seconds});
-  const std::string text = format_progress(label, done, total, unit, detail, now - start_, first_done_);
+  const ProgressRate rate = progress_rate(done, total, now - start_, first_done_);
+  publish_progress({label, done, total, rate.eta_seconds});
+  const std::string text = format_with_rate(label, done, total, unit, detail, rate);
   if (terminal_) {
     *out_ << "\r" << text << "\033[K" << std::flush;
     open_ = true;
