@@ -29,6 +29,15 @@ add_test(NAME installed_tasks_find_their_assets
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/installed_assets.sh" "${CMAKE_BINARY_DIR}" "${PROJECT_SOURCE_DIR}")
 set_tests_properties(installed_tasks_find_their_assets PROPERTIES LABELS integration TIMEOUT 600 SKIP_RETURN_CODE 77)
 
+# Sanitizer instrumentation records each module's source path, which no prefix map
+# rewrites; those builds key no committed cells.
+if(NOT GAMBENCH_SANITIZE AND NOT GAMBENCH_BUILD_FUZZERS)
+  add_test(NAME plugins_embed_no_checkout_path
+    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/plugins_embed_no_path.sh" "${GAMBENCH_PLUGIN_OUTPUT_DIR}"
+            "${PROJECT_SOURCE_DIR}" "${CMAKE_BINARY_DIR}")
+  set_tests_properties(plugins_embed_no_checkout_path PROPERTIES LABELS integration TIMEOUT 60)
+endif()
+
 add_test(NAME eval_on_a_full_disk_names_the_cause_and_resumes
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/full_disk.sh" "$<TARGET_FILE:gambench>" "${GAMBENCH_TEST_FIXTURE_PLUGIN_DIR}")
 set_tests_properties(eval_on_a_full_disk_names_the_cause_and_resumes PROPERTIES LABELS integration TIMEOUT 300

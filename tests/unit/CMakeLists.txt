@@ -47,6 +47,7 @@ if(TARGET gambench_policy_core)
 endif()
 
 add_executable(sim_unit_tests
+  tasks/sim/data_folder_test.cpp
   tasks/sim/urdf_loading_test.cpp
   tasks/sim/kinematics_test.cpp
   tasks/sim/wrist_camera_test.cpp)

@@ -14,6 +14,7 @@ add_library(gambench_policy_core STATIC
   src/episode_observations.cpp
   src/executor.cpp
   src/gam_policy.cpp
+  src/gam_training.cpp
   src/held_out.cpp
   src/image_encoder.cpp
   src/object_probe.cpp

@@ -19,11 +19,11 @@ target_include_directories(gambench_tabletop PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(gambench_tabletop PUBLIC gambench_sim PRIVATE tomlplusplus::tomlplusplus)
 gambench_set_warnings(gambench_tabletop)
 
-# Task files: installed under share/gambench/tasks, found relative to the plugin.
+# Task files: installed under share/gambench/tasks, found relative to the plugin (in
+# the build tree, through the build folder's link to the source tree).
 set(GAMBENCH_TASK_INSTALL_DIR "${CMAKE_INSTALL_DATADIR}/gambench/tasks" CACHE INTERNAL "")
 file(RELATIVE_PATH installed_task_dir "/prefix/${GAMBENCH_PLUGIN_INSTALL_DIR}" "/prefix/${GAMBENCH_TASK_INSTALL_DIR}")
 gambench_add_plugin(tabletop SOURCES tabletop_plugin.cpp LINK gambench_tabletop)
-target_compile_definitions(tabletop PRIVATE "GAMBENCH_SOURCE_TASK_DIR=\"${PROJECT_SOURCE_DIR}/plugins/tasks\""
-                                            "GAMBENCH_INSTALLED_TASK_DIR=\"${installed_task_dir}\"")
+target_compile_definitions(tabletop PRIVATE "GAMBENCH_INSTALLED_TASK_DIR=\"${installed_task_dir}\"")
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/plugins/tasks/" DESTINATION "${GAMBENCH_TASK_INSTALL_DIR}"
         FILES_MATCHING PATTERN "*.toml")

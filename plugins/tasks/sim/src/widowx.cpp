@@ -1,7 +1,8 @@
 #include "sim/widowx.hpp"
 
+#include "sim/data_folder.hpp"
+
 #include <cstdlib>
-#include <dlfcn.h>
 #include <sstream>
 #include <stdexcept>
 
@@ -18,14 +19,7 @@ std::vector<std::filesystem::path> asset_roots() {
       if (!item.empty()) roots.emplace_back(item);
     }
   }
-  // Installed: the assets sit at a fixed place relative to the plugin library that
-  // holds this code, wherever the prefix was moved.
-  Dl_info library{};
-  if (::dladdr(reinterpret_cast<const void*>(&asset_roots), &library) != 0 && library.dli_fname != nullptr) {
-    roots.push_back((std::filesystem::path(library.dli_fname).parent_path() / GAMBENCH_INSTALLED_ASSET_DIR)
-                        .lexically_normal());
-  }
-  roots.emplace_back(GAMBENCH_SOURCE_ASSET_DIR);  // the build tree
+  if (auto folder = data_folder(GAMBENCH_INSTALLED_ASSET_DIR, "assets")) roots.push_back(std::move(*folder));
   return roots;
 }
 
@@ -38,6 +32,7 @@ std::filesystem::path asset_path(const std::string& relative) {
   }
   std::string tried;
   for (const auto& root : roots) tried += (tried.empty() ? "" : ", ") + root.string();
+  if (tried.empty()) tried = "no folder (no installed share/gambench/assets, no build tree)";
   throw std::runtime_error("asset '" + relative + "' not found under " + tried +
                            " (set GAMBENCH_ASSET_PATH to the folder holding gambench's assets)");
 }

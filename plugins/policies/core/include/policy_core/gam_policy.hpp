@@ -7,6 +7,8 @@
 
 namespace gambench::policy_core {
 
+struct GamModel;
+
 struct GamVariant {
   std::string name;  // plugin name, written into and checked against checkpoints
   bool saf = true;   // tokenizer and executor work on SAF canonical shapes
@@ -29,9 +31,8 @@ class GamPolicy : public Policy {
   bool observes_wrist_camera() const override;
 
  private:
-  struct Model;
   GamVariant variant_;
-  std::unique_ptr<Model> model_;
+  std::unique_ptr<GamModel> model_;
 };
 
 }  // namespace gambench::policy_core

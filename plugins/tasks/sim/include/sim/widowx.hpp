@@ -9,7 +9,7 @@
 namespace gambench::sim {
 
 // An asset under assets/: GAMBENCH_ASSET_PATH folders first, then the installed
-// share/gambench/assets beside the plugin library, then the source tree's.
+// share/gambench/assets beside the plugin library, else the build tree's source tree.
 std::filesystem::path asset_path(const std::string& relative);
 
 ArmSpec widowx_arm_spec();
