@@ -1,3 +1,4 @@
+add_subdirectory(core/codecs)
 add_subdirectory(core)
 add_subdirectory(gam)
 add_subdirectory(gam_no_saf)

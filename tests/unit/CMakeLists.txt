@@ -24,6 +24,20 @@ gambench_set_warnings(host_unit_tests)
 # machine took longer than the default 5 s to list its tests and failed the build.
 gtest_discover_tests(host_unit_tests DISCOVERY_TIMEOUT 120 PROPERTIES LABELS unit)
 
+# The tokenizer baselines' codecs: no torch, so they build and run in seconds.
+if(TARGET gambench_action_codecs)
+  add_executable(action_codec_unit_tests
+    policies/core/codecs/bpe_test.cpp
+    policies/core/codecs/bspline_test.cpp
+    policies/core/codecs/chunk_codecs_test.cpp
+    policies/core/codecs/dct_test.cpp
+    policies/core/codecs/fast_codec_test.cpp
+    policies/core/codecs/uniform_quantizer_test.cpp)
+  target_link_libraries(action_codec_unit_tests PRIVATE gambench_action_codecs gambench::sdk GTest::gmock GTest::gtest_main)
+  gambench_set_warnings(action_codec_unit_tests)
+  gtest_discover_tests(action_codec_unit_tests DISCOVERY_TIMEOUT 120 PROPERTIES LABELS unit)
+endif()
+
 # Without the policies (GAMBENCH_BUILD_POLICIES=OFF) there is no policy core to test.
 if(TARGET gambench_policy_core)
   add_executable(policy_core_unit_tests

@@ -1,0 +1,102 @@
+#include "action_codecs/fast_codec.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <random>
+
+namespace gambench::action_codecs {
+namespace {
+
+constexpr Eigen::Index kLength = 16, kDims = 7;
+
+// Smooth chunks: a random offset, slope and slow wave per dimension.
+std::vector<Eigen::MatrixXd> smooth_chunks(int count, unsigned seed) {
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  std::vector<Eigen::MatrixXd> chunks;
+  for (int c = 0; c < count; ++c) {
+    Eigen::MatrixXd chunk(kLength, kDims);
+    for (Eigen::Index d = 0; d < kDims; ++d) {
+      const double offset = uniform(random), slope = 0.5 * uniform(random), wave = 0.2 * uniform(random);
+      for (Eigen::Index t = 0; t < kLength; ++t) {
+        const double s = static_cast<double>(t) / (kLength - 1);
+        chunk(t, d) = 0.1 * (offset + slope * s + wave * std::sin(std::numbers::pi * s));
+      }
+    }
+    chunks.push_back(chunk);
+  }
+  return chunks;
+}
+
+const FastOptions kOptions{.scale = 10.0, .vocabulary = 256};
+
+TEST(FastCodec, RoundingErrorStaysWithinItsBound) {
+  const auto chunks = smooth_chunks(60, 1);
+  const FastCodec codec = FastCodec::fit(chunks, kOptions);
+  for (const auto& chunk : smooth_chunks(20, 2)) {
+    const auto decoded = codec.decode(codec.encode(chunk));
+    ASSERT_TRUE(decoded.has_value());
+    const Eigen::MatrixXd unit_error = codec.normalized(*decoded) - codec.normalized(chunk);
+    // Parseval: each coefficient is off by at most 0.5 / scale, so is the RMS over time.
+    for (Eigen::Index d = 0; d < kDims; ++d) {
+      EXPECT_LE(std::sqrt(unit_error.col(d).squaredNorm() / kLength), 0.5 / kOptions.scale + 1e-12) << d;
+    }
+  }
+}
+
+TEST(FastCodec, BytePairEncodingIsLosslessOnTheTrainingChunksAndCompresses) {
+  const auto chunks = smooth_chunks(60, 3);
+  const FastCodec codec = FastCodec::fit(chunks, kOptions);
+  std::size_t tokens = 0;
+  for (const auto& chunk : chunks) {
+    const auto encoded = codec.encode(chunk);
+    EXPECT_EQ(codec.bpe().decode(encoded), codec.coefficients(chunk));
+    tokens += encoded.size();
+  }
+  EXPECT_LT(tokens, chunks.size() * kLength * kDims / 2);
+  EXPECT_LE(codec.bpe().vocabulary(), kOptions.vocabulary);
+}
+
+TEST(FastCodec, CoefficientsStayWithinTheAlphabet) {
+  const FastCodec codec = FastCodec::fit(smooth_chunks(10, 4), kOptions);
+  const Eigen::MatrixXd extreme = Eigen::MatrixXd::Constant(kLength, kDims, 100.0);  // clipped to +1
+  for (const int symbol : codec.coefficients(extreme)) {
+    EXPECT_GE(symbol, 0);
+    EXPECT_LE(symbol, 2 * codec.coefficient_bound());
+  }
+}
+
+TEST(FastCodec, InvalidSequencesDecodeToNothingAndNeverToNaN) {
+  const FastCodec codec = FastCodec::fit(smooth_chunks(40, 5), kOptions);
+  std::mt19937 random(9);
+  std::uniform_int_distribution<int> token(-2, codec.bpe().vocabulary() + 2), length(0, 60);
+  int invalid = 0;
+  for (int trial = 0; trial < 500; ++trial) {
+    std::vector<int> tokens(static_cast<std::size_t>(length(random)));
+    for (auto& t : tokens) t = token(random);
+    const auto decoded = codec.decode(tokens);
+    if (!decoded) {
+      ++invalid;
+    } else {
+      EXPECT_TRUE(decoded->allFinite());
+    }
+  }
+  EXPECT_GT(invalid, 0);
+  EXPECT_FALSE(codec.decode({}).has_value());
+}
+
+TEST(FastCodec, RefusesChunksOfAnotherShapeOrWithNaN) {
+  const FastCodec codec = FastCodec::fit(smooth_chunks(10, 6), kOptions);
+  EXPECT_THROW(codec.encode(Eigen::MatrixXd::Zero(kLength, kDims - 1)), std::invalid_argument);
+  Eigen::MatrixXd chunk = Eigen::MatrixXd::Zero(kLength, kDims);
+  chunk(3, 2) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(codec.encode(chunk), std::invalid_argument);
+  EXPECT_THROW(FastCodec::fit({}, kOptions), std::invalid_argument);
+  EXPECT_THROW(FastCodec::fit(smooth_chunks(2, 6), FastOptions{.scale = 10.0, .vocabulary = 8}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace gambench::action_codecs
