@@ -1,3 +1,5 @@
+# Eigen: the action codecs and the token policies that use them.
+find_package(Eigen3 REQUIRED NO_MODULE)
 add_subdirectory(core/codecs)
 add_subdirectory(core)
 add_subdirectory(gam)
@@ -5,3 +7,6 @@ add_subdirectory(gam_no_saf)
 add_subdirectory(gam_no_alp)
 add_subdirectory(gam_plain)
 add_subdirectory(regression)
+add_subdirectory(fast)
+add_subdirectory(beast)
+add_subdirectory(bins)

@@ -53,8 +53,10 @@ if(TARGET gambench_policy_core)
     policies/core/held_out_test.cpp
     policies/core/image_encoder_test.cpp
     policies/core/object_probe_test.cpp
-    policies/core/training_test.cpp)
-  target_link_libraries(policy_core_unit_tests PRIVATE gambench_policy_core GTest::gmock GTest::gtest_main)
+    policies/core/training_test.cpp
+    policies/core/token_policy_test.cpp)
+  find_package(Eigen3 REQUIRED NO_MODULE)  # the token policy's header speaks Eigen
+  target_link_libraries(policy_core_unit_tests PRIVATE gambench_policy_core Eigen3::Eigen GTest::gmock GTest::gtest_main)
   gambench_reuse_torch_pch(policy_core_unit_tests)
   gambench_set_warnings(policy_core_unit_tests)
   gtest_discover_tests(policy_core_unit_tests DISCOVERY_TIMEOUT 120 PROPERTIES LABELS unit)

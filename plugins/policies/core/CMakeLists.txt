@@ -11,6 +11,7 @@ add_library(gambench_policy_core STATIC
   src/anchor.cpp
   src/checkpoint.cpp
   src/chunk_frame.cpp
+  src/chunk_tokenizers.cpp
   src/episode_observations.cpp
   src/executor.cpp
   src/gam_policy.cpp
@@ -24,11 +25,13 @@ add_library(gambench_policy_core STATIC
   src/saf.cpp
   src/samples.cpp
   src/small_attention.cpp
+  src/token_decoder.cpp
+  src/token_policy.cpp
   src/tokenizer.cpp
   src/training.cpp)
 target_include_directories(gambench_policy_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
 target_link_libraries(gambench_policy_core PUBLIC gambench::sdk ${TORCH_LIBRARIES}
-                                           PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json)
+                                           PRIVATE Eigen3::Eigen gambench_action_codecs nlohmann_json::nlohmann_json)
 # <torch/torch.h> costs ~20 s per file; compile it once for this target.
 target_precompile_headers(gambench_policy_core PRIVATE <torch/torch.h>)
 gambench_set_warnings(gambench_policy_core)

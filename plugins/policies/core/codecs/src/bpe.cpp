@@ -18,19 +18,18 @@ void check_symbols(const std::vector<int>& symbols, int alphabet) {
   }
 }
 
-// Every occurrence of (pair.first, pair.second), left to right, becomes `token`.
-std::vector<int> merged(const std::vector<int>& tokens, const std::pair<int, int>& pair, int token) {
-  std::vector<int> out;
-  out.reserve(tokens.size());
-  for (std::size_t i = 0; i < tokens.size(); ++i) {
+// Every occurrence of (pair.first, pair.second), left to right, becomes `token`, in place.
+void merge_in_place(std::vector<int>& tokens, const std::pair<int, int>& pair, int token) {
+  std::size_t out = 0;
+  for (std::size_t i = 0; i < tokens.size(); ++i, ++out) {
     if (i + 1 < tokens.size() && tokens[i] == pair.first && tokens[i + 1] == pair.second) {
-      out.push_back(token);
+      tokens[out] = token;
       ++i;
     } else {
-      out.push_back(tokens[i]);
+      tokens[out] = tokens[i];
     }
   }
-  return out;
+  tokens.resize(out);
 }
 
 // The most frequent adjacent pair (the smaller one on a tie) and its count.
@@ -68,7 +67,7 @@ BytePairEncoding BytePairEncoding::train(const std::vector<std::vector<int>>& se
     const auto [pair, count] = most_frequent_pair(tokens);
     if (count < 2) break;
     const int token = alphabet + static_cast<int>(merges.size());
-    for (auto& sequence : tokens) sequence = merged(sequence, pair, token);
+    for (auto& sequence : tokens) merge_in_place(sequence, pair, token);
     merges.push_back(pair);
   }
   return {alphabet, std::move(merges)};
@@ -94,7 +93,7 @@ BytePairEncoding::BytePairEncoding(int alphabet, std::vector<std::pair<int, int>
 std::vector<int> BytePairEncoding::encode(const std::vector<int>& symbols) const {
   check_symbols(symbols, alphabet_);
   std::vector<int> tokens = symbols;
-  for (std::size_t m = 0; m < merges_.size(); ++m) tokens = merged(tokens, merges_[m], alphabet_ + static_cast<int>(m));
+  for (std::size_t m = 0; m < merges_.size(); ++m) merge_in_place(tokens, merges_[m], alphabet_ + static_cast<int>(m));
   return tokens;
 }
 

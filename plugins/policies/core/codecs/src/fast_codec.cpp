@@ -12,10 +12,6 @@ namespace gambench::action_codecs {
 
 namespace {
 
-int bound_of(Eigen::Index length, double scale) {
-  return static_cast<int>(std::ceil(scale * std::sqrt(static_cast<double>(length))));
-}
-
 void check_shapes(const std::vector<Eigen::MatrixXd>& chunks) {
   if (chunks.empty()) throw std::invalid_argument("FastCodec: no training chunks");
   for (const auto& chunk : chunks) {
@@ -26,6 +22,10 @@ void check_shapes(const std::vector<Eigen::MatrixXd>& chunks) {
 }
 
 }  // namespace
+
+int FastCodec::coefficient_bound_for(Eigen::Index length, double scale) {
+  return static_cast<int>(std::ceil(scale * std::sqrt(static_cast<double>(length))));
+}
 
 FastCodec FastCodec::fit(const std::vector<Eigen::MatrixXd>& chunks, const FastOptions& options) {
   check_shapes(chunks);
@@ -38,7 +38,7 @@ FastCodec FastCodec::fit(const std::vector<Eigen::MatrixXd>& chunks, const FastO
     low.push_back(quantile(column, options.lower_quantile));
     high.push_back(quantile(column, options.upper_quantile));
   }
-  const int alphabet = 2 * bound_of(length, options.scale) + 1;
+  const int alphabet = 2 * coefficient_bound_for(length, options.scale) + 1;
   const FastCodec unmerged(length, low, high, options.scale, BytePairEncoding(alphabet, {}));
   std::vector<std::vector<int>> symbols;
   for (const auto& chunk : chunks) symbols.push_back(unmerged.coefficients(chunk));
@@ -48,7 +48,7 @@ FastCodec FastCodec::fit(const std::vector<Eigen::MatrixXd>& chunks, const FastO
 
 FastCodec::FastCodec(Eigen::Index length, std::vector<double> low, std::vector<double> high, double scale,
                      BytePairEncoding bpe)
-    : length_(length), low_(std::move(low)), high_(std::move(high)), scale_(scale), bound_(bound_of(length, scale)),
+    : length_(length), low_(std::move(low)), high_(std::move(high)), scale_(scale), bound_(coefficient_bound_for(length, scale)),
       bpe_(std::move(bpe)) {
   if (length_ < 1 || !(scale_ > 0)) throw std::invalid_argument("FastCodec: needs a length and a positive scale");
   if (low_.size() != high_.size() || low_.empty()) throw std::invalid_argument("FastCodec: bounds of mismatched sizes");

@@ -32,6 +32,7 @@ class FastCodec final {
   // Every rounded coefficient lies in [-bound, bound]: |DCT x|_k <= |x|_2 <= sqrt(length)
   // for x in [-1, 1], times the scale.
   int coefficient_bound() const { return bound_; }
+  static int coefficient_bound_for(Eigen::Index length, double scale);
   const BytePairEncoding& bpe() const { return bpe_; }
   const std::vector<double>& low() const { return low_; }
   const std::vector<double>& high() const { return high_; }

@@ -22,6 +22,8 @@ class UniformQuantizer final {
   static UniformQuantizer fit_quantiles(const Eigen::MatrixXd& samples, double lower, double upper, int bins);
 
   int bins() const { return bins_; }
+  const std::vector<double>& low() const { return low_; }
+  const std::vector<double>& high() const { return high_; }
   std::size_t dimensions() const { return low_.size(); }
   double bin_width(std::size_t dimension) const;
   // The bin of `value` in `dimension`, clamped to 0..bins-1 (values outside the bounds

@@ -1,0 +1,2 @@
+gambench_add_plugin(bins SOURCES register.cpp LINK gambench_policy_core Eigen3::Eigen)
+gambench_reuse_torch_pch(bins)

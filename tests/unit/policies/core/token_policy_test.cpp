@@ -1,0 +1,60 @@
+// TokenPolicy's token rows and what it does when a generated sequence does not decode.
+#include "policy_core/token_policy.hpp"
+
+#include <gtest/gtest.h>
+
+#include "../../../support/silent_progress.hpp"
+#include "../../../support/synthetic_demos.hpp"
+
+namespace gambench::policy_core {
+namespace {
+
+TEST(TokenRows, PadWithTheEndTokenAndStopAtItOnlyWhereLengthsVary) {
+  EXPECT_EQ(padded_tokens({3, 1}, 4, 9), (std::vector<int64_t>{3, 1, 9, 9}));
+  EXPECT_THROW(padded_tokens({1, 2, 3}, 2, 9), std::invalid_argument);
+  EXPECT_EQ(unpadded_tokens({3, 1, 9, 2}, 9, /*variable_length=*/true), (std::vector<int>{3, 1}));
+  EXPECT_EQ(unpadded_tokens({3, 1, 9, 2}, 9, /*variable_length=*/false), (std::vector<int>{3, 1, 9, 2}));
+}
+
+// Two tokens per chunk that never decode: every act() is an invalid decode.
+class NeverDecodes final : public ChunkTokenizer {
+ public:
+  void fit(const std::vector<Eigen::MatrixXd>&, const Config&) override {}
+  int64_t vocabulary() const override { return 4; }
+  bool variable_length() const override { return false; }
+  std::vector<int> encode(const Eigen::MatrixXd&) const override { return {1, 2}; }
+  std::optional<Eigen::MatrixXd> decode(const std::vector<int>&) const override { return std::nullopt; }
+  void save(torch::serialize::OutputArchive&) const override {}
+  void load(torch::serialize::InputArchive&, const Config&, Eigen::Index) override {}
+};
+
+Config defaults(const ConfigSchema& schema) {
+  Config config;
+  for (const auto& key : schema.keys()) config.set(key.name, *key.default_value, "default");
+  return config;
+}
+
+TEST(TokenPolicy, AnInvalidDecodeHoldsTheObservedPoseAndIsCounted) {
+  TokenPolicy policy({"never_decodes", [] { return std::make_unique<NeverDecodes>(); }, [](ConfigSchema&) {}});
+  Config config = defaults(policy.config_schema());
+  config.set("train.steps", std::int64_t{2}, "test");
+  config.set("train.batch_size", std::int64_t{4}, "test");
+  config.set("model.width", std::int64_t{16}, "test");
+  test::SilentProgress progress;
+  const Dataset data = test::synthetic_demos(false);
+  policy.train(data, config, progress);
+  EXPECT_EQ(policy.invalid_decodes(), 0);
+  const Observation& observation = data.demos[0].observations[2];
+  const ActionChunk actions = policy.act(observation);
+  ASSERT_EQ(actions.size(), static_cast<std::size_t>(config.integer("execute_steps")));
+  for (const Action& action : actions) {
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_NEAR(action.position[i], observation.proprio.end_effector.position[i], 1e-6);
+    }
+    EXPECT_EQ(action.gripper, 1.0);  // nothing commanded yet: open
+  }
+  EXPECT_EQ(policy.invalid_decodes(), 1);
+}
+
+}  // namespace
+}  // namespace gambench::policy_core
