@@ -8,6 +8,7 @@ add_library(gambench_action_codecs STATIC
   src/bins_codec.cpp
   src/bpe.cpp
   src/bspline.cpp
+  src/chunk_rows.cpp
   src/dct.cpp
   src/fast_codec.cpp
   src/uniform_quantizer.cpp)

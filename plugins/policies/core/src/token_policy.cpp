@@ -122,10 +122,6 @@ torch::Tensor loss_targets(const torch::Tensor& codes, int64_t end_token, bool v
   return codes.masked_fill(ends_before.gt(0), -100);
 }
 
-}  // namespace
-
-namespace {
-
 // Mean distance (cm) and angle (degrees) between the waypoints of two sets of
 // continuous chunks (N, T, 10).
 std::pair<double, double> waypoint_errors(const torch::Tensor& a, const torch::Tensor& b) {
@@ -135,18 +131,20 @@ std::pair<double, double> waypoint_errors(const torch::Tensor& a, const torch::T
   return {100.0 * position, angle * 180.0 / M_PI};
 }
 
-// The tokenizer's own round trip on `chunks`: reconstruction error and invalid decodes.
+// The tokenizer's own round trip on `chunks`, whose tokens are `sequences`:
+// reconstruction error and invalid decodes.
 void append_tokenizer_metrics(std::vector<NamedValue>& metrics, const ChunkTokenizer& tokenizer,
-                              const std::vector<Eigen::MatrixXd>& chunks, const std::string& prefix) {
+                              const std::vector<Eigen::MatrixXd>& chunks, const std::vector<std::vector<int>>& sequences,
+                              const std::string& prefix) {
   std::vector<torch::Tensor> original, decoded;
   int64_t invalid = 0;
-  for (const auto& chunk : chunks) {
-    const auto round_trip = tokenizer.decode(tokenizer.encode(chunk));
+  for (std::size_t i = 0; i < chunks.size(); ++i) {
+    const auto round_trip = tokenizer.decode(sequences[i]);
     if (!round_trip) {
       ++invalid;
       continue;
     }
-    original.push_back(to_tensor(chunk));
+    original.push_back(to_tensor(chunks[i]));
     decoded.push_back(to_tensor(*round_trip));
   }
   metrics.push_back({prefix + "tokenizer_invalid", static_cast<double>(invalid)});
@@ -174,9 +172,9 @@ void TokenPolicy::Model::append_held_out_token_metrics(const Dataset& held_out, 
   if (!held_out.demos.empty()) {
     held = held_out_samples(held_out, config, frame.anchored());
     const auto chunks = tokenizer_chunks(held->chunks, frame, waypoints);
-    append_tokenizer_metrics(metrics, *tokenizer, chunks, "heldout_");
     std::vector<std::vector<int>> sequences;
     for (const auto& chunk : chunks) sequences.push_back(tokenizer->encode(chunk));
+    append_tokenizer_metrics(metrics, *tokenizer, chunks, sequences, "heldout_");
     const auto codes = code_rows(sequences, levels, end_token());
     const auto targets = loss_targets(codes, end_token(), tokenizer->variable_length());
     metrics.push_back(

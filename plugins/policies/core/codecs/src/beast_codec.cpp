@@ -1,11 +1,13 @@
 #include "action_codecs/beast_codec.hpp"
 
+#include "action_codecs/chunk_rows.hpp"
+
 #include <stdexcept>
 
 namespace gambench::action_codecs {
 
 BeastCodec BeastCodec::fit(const std::vector<Eigen::MatrixXd>& chunks, const BeastOptions& options) {
-  if (chunks.empty()) throw std::invalid_argument("BeastCodec: no training chunks");
+  check_same_shape(chunks, "BeastCodec");
   const Eigen::Index length = chunks.front().rows(), dims = chunks.front().cols();
   // Bounds first: an unquantised codec gives each chunk's control points.
   const BeastCodec unbounded(length, options,
@@ -13,9 +15,6 @@ BeastCodec BeastCodec::fit(const std::vector<Eigen::MatrixXd>& chunks, const Bea
                                               std::vector<double>(static_cast<std::size_t>(dims), 0.0), options.bins));
   std::vector<double> low(static_cast<std::size_t>(dims), 0.0), high(static_cast<std::size_t>(dims), 0.0);
   for (std::size_t c = 0; c < chunks.size(); ++c) {
-    if (chunks[c].rows() != length || chunks[c].cols() != dims) {
-      throw std::invalid_argument("BeastCodec: the training chunks differ in shape");
-    }
     const Eigen::MatrixXd control = unbounded.control_points(chunks[c]);
     for (Eigen::Index d = 0; d < dims; ++d) {
       const auto i = static_cast<std::size_t>(d);

@@ -1,21 +1,15 @@
 #include "action_codecs/bins_codec.hpp"
 
+#include "action_codecs/chunk_rows.hpp"
+
 #include <stdexcept>
 
 namespace gambench::action_codecs {
 
 BinsCodec BinsCodec::fit(const std::vector<Eigen::MatrixXd>& chunks, int bins, double lower_quantile,
                          double upper_quantile) {
-  if (chunks.empty()) throw std::invalid_argument("BinsCodec: no training chunks");
-  const Eigen::Index length = chunks.front().rows(), dims = chunks.front().cols();
-  Eigen::MatrixXd waypoints(static_cast<Eigen::Index>(chunks.size()) * length, dims);
-  for (std::size_t c = 0; c < chunks.size(); ++c) {
-    if (chunks[c].rows() != length || chunks[c].cols() != dims) {
-      throw std::invalid_argument("BinsCodec: the training chunks differ in shape");
-    }
-    waypoints.middleRows(static_cast<Eigen::Index>(c) * length, length) = chunks[c];
-  }
-  return {length, UniformQuantizer::fit_quantiles(waypoints, lower_quantile, upper_quantile, bins)};
+  const Eigen::MatrixXd waypoints = stacked_rows(chunks, "BinsCodec");
+  return {chunks.front().rows(), UniformQuantizer::fit_quantiles(waypoints, lower_quantile, upper_quantile, bins)};
 }
 
 BinsCodec::BinsCodec(Eigen::Index length, UniformQuantizer bins) : length_(length), bins_(std::move(bins)) {

@@ -5,39 +5,21 @@
 #include <stdexcept>
 #include <string>
 
+#include "action_codecs/chunk_rows.hpp"
 #include "action_codecs/dct.hpp"
 #include "action_codecs/uniform_quantizer.hpp"
 
 namespace gambench::action_codecs {
-
-namespace {
-
-void check_shapes(const std::vector<Eigen::MatrixXd>& chunks) {
-  if (chunks.empty()) throw std::invalid_argument("FastCodec: no training chunks");
-  for (const auto& chunk : chunks) {
-    if (chunk.rows() != chunks.front().rows() || chunk.cols() != chunks.front().cols()) {
-      throw std::invalid_argument("FastCodec: the training chunks differ in shape");
-    }
-  }
-}
-
-}  // namespace
 
 int FastCodec::coefficient_bound_for(Eigen::Index length, double scale) {
   return static_cast<int>(std::ceil(scale * std::sqrt(static_cast<double>(length))));
 }
 
 FastCodec FastCodec::fit(const std::vector<Eigen::MatrixXd>& chunks, const FastOptions& options) {
-  check_shapes(chunks);
-  const Eigen::Index length = chunks.front().rows(), dims = chunks.front().cols();
-  Eigen::MatrixXd rows(static_cast<Eigen::Index>(chunks.size()) * length, dims);
-  for (std::size_t c = 0; c < chunks.size(); ++c) rows.middleRows(static_cast<Eigen::Index>(c) * length, length) = chunks[c];
-  std::vector<double> low, high;
-  for (Eigen::Index d = 0; d < dims; ++d) {
-    const std::vector<double> column(rows.col(d).data(), rows.col(d).data() + rows.rows());
-    low.push_back(quantile(column, options.lower_quantile));
-    high.push_back(quantile(column, options.upper_quantile));
-  }
+  const Eigen::Index length = chunks.empty() ? 0 : chunks.front().rows();
+  const auto bounds = UniformQuantizer::fit_quantiles(stacked_rows(chunks, "FastCodec"), options.lower_quantile,
+                                                      options.upper_quantile, 1);
+  std::vector<double> low = bounds.low(), high = bounds.high();
   const int alphabet = 2 * coefficient_bound_for(length, options.scale) + 1;
   const FastCodec unmerged(length, low, high, options.scale, BytePairEncoding(alphabet, {}));
   std::vector<std::vector<int>> symbols;
