@@ -62,7 +62,7 @@ gambench_set_warnings(tabletop_integration_tests)
 gtest_discover_tests(tabletop_integration_tests DISCOVERY_TIMEOUT 120 PROPERTIES LABELS integration)
 
 # One test per shipped task file, found at discovery time.
-add_executable(every_task_tests tasks/tabletop/every_task_test.cpp)
+add_executable(every_task_tests tasks/tabletop/every_task_test.cpp tasks/tabletop/mode_tasks_test.cpp)
 target_link_libraries(every_task_tests PRIVATE gambench_tabletop GTest::gmock GTest::gtest_main)
 target_compile_definitions(every_task_tests PRIVATE GAMBENCH_SOURCE_TASK_DIR="${PROJECT_SOURCE_DIR}/plugins/tasks")
 gambench_set_warnings(every_task_tests)

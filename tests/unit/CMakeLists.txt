@@ -71,7 +71,7 @@ target_link_libraries(sim_unit_tests PRIVATE gambench_sim GTest::gmock GTest::gt
 gambench_set_warnings(sim_unit_tests)
 gtest_discover_tests(sim_unit_tests DISCOVERY_TIMEOUT 120 PROPERTIES LABELS unit)
 
-add_executable(tabletop_unit_tests tasks/tabletop/equivalent_yaw_test.cpp)
+add_executable(tabletop_unit_tests tasks/tabletop/equivalent_yaw_test.cpp tasks/tabletop/mode_labels_test.cpp)
 target_link_libraries(tabletop_unit_tests PRIVATE gambench_tabletop GTest::gmock GTest::gtest_main)
 gambench_set_warnings(tabletop_unit_tests)
 gtest_discover_tests(tabletop_unit_tests DISCOVERY_TIMEOUT 120 PROPERTIES LABELS unit)

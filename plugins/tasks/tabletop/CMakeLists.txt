@@ -8,6 +8,8 @@ add_library(gambench_tabletop STATIC
   src/goal.cpp
   src/goal_reader.cpp
   src/layout_reader.cpp
+  src/mode_reader.cpp
+  src/mode_tracker.cpp
   src/object_reader.cpp
   src/placement_check.cpp
   src/table_reader.cpp

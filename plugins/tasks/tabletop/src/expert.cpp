@@ -17,17 +17,6 @@ sim::Transform from_pose(const Pose& pose) {
                              sim::rotation_from_vector(Vec3d(pose.rotation[0], pose.rotation[1], pose.rotation[2])));
 }
 
-double yaw_of(const Pose& pose) {
-  const sim::Mat3d r = from_pose(pose).linear();
-  return std::atan2(r(1, 0), r(0, 0));
-}
-
-// The yaw of a top-down gripper pose: from its y axis (the fingers' closing
-// direction), which stays horizontal when the tool's x axis points down.
-double gripper_yaw(const Pose& pose) {
-  const sim::Mat3d r = from_pose(pose).linear();
-  return std::atan2(-r(0, 1), r(1, 1));
-}
 
 sim::Mat3d top_down(double yaw) {
   return Eigen::AngleAxisd(yaw, Vec3d::UnitZ()).toRotationMatrix() *
@@ -47,14 +36,16 @@ class Planner {
   Planner(TabletopTask& task, const Strategy& strategy, const Observation& observation)
       : task_(task), strategy_(strategy), observation_(observation) {
     const Pose& tool = observation.proprio.end_effector;
-    plan_.push_back({Vec3d(tool.position[0], tool.position[1], tool.position[2]), gripper_yaw(tool), 1, 0});
+    plan_.push_back({Vec3d(tool.position[0], tool.position[1], tool.position[2]), gripper_yaw(from_pose(tool).linear()), 1, 0});
   }
 
   void pick(const Primitive& p) {
     const Pose& object = pose_of(observation_, p.object);
-    const sim::Transform frame = from_pose(object);
+    // The strategy's grasp turn rotates the grasp, point and yaw, about the object's z axis.
+    sim::Transform frame = from_pose(object);
+    if (strategy_.grasp_turn != 0) frame.rotate(Eigen::AngleAxisd(strategy_.grasp_turn, Vec3d::UnitZ()));
     const Vec3d grasp = frame * Vec3d(p.grasp_along, 0, 0) + Vec3d(0, 0, p.grasp_height);
-    const double yaw = nearest_equivalent_yaw(yaw_of(object) + p.grasp_yaw_offset, p.grasp_symmetry, last().yaw);
+    const double yaw = nearest_equivalent_yaw(yaw_of(frame.linear()) + p.grasp_yaw_offset, p.grasp_symmetry, last().yaw);
     const double lift = strategy_.lift_height;
     approach(grasp + Vec3d(0, 0, lift), yaw);
     add(grasp, yaw, 1, 1.0);
@@ -78,7 +69,12 @@ class Planner {
     const Vec3d offset = frame.linear() * Vec3d(p.place_offset.x(), p.place_offset.y(), 0);
     const Vec3d at(centre.x() + offset.x() + held_offset_.x(), centre.y() + offset.y() + held_offset_.y(), z);
     const double yaw = last().yaw, lift = strategy_.lift_height;
-    add(at + Vec3d(0, 0, lift), yaw, -1, 1.6);
+    if (p.detour > 0) {
+      via_point(at + Vec3d(0, 0, lift), yaw, p.detour, 0.8);  // round an obstacle on the strategy's side
+      add(at + Vec3d(0, 0, lift), yaw, -1, 0.8);
+    } else {
+      add(at + Vec3d(0, 0, lift), yaw, -1, 1.6);
+    }
     add(at, yaw, -1, 0.8);
     add(at, yaw, 1, 0.8);
     add(at + Vec3d(0, 0, 0.06), yaw, 1, 0.6);
@@ -142,17 +138,23 @@ class Planner {
   }
   void add(const Vec3d& p, double yaw, double gripper, double duration) { plan_.push_back({p, yaw, gripper, duration}); }
 
-  // Through the strategy's via-point: halfway to `above`, moved sideways, at its height.
+  // Through the strategy's via-point to above the next grasp, opening on the way.
   void approach(const Vec3d& above, double yaw) {
+    via_point(above, yaw, task_.definition().expert.approach_offset, 0.8);
+    add(above, yaw, 1, 0.8);
+  }
+
+  // The strategy's via-point on the way to `target`: halfway, moved `offset` sideways, at
+  // the target's height.
+  void via_point(const Vec3d& target, double yaw, double offset, double duration) {
     const Vec3d start = last().position;
-    Vec3d along = above - start;
+    Vec3d along = target - start;
     along.z() = 0;
     const Vec3d left = along.norm() > 1e-6 ? Vec3d(-along.y(), along.x(), 0).normalized() : Vec3d(0, 1, 0);
-    Vec3d via = 0.5 * (start + above) + strategy_.approach_side * task_.definition().expert.approach_offset * left;
-    via.z() = above.z();
+    Vec3d via = 0.5 * (start + target) + strategy_.approach_side * offset * left;
+    via.z() = target.z();
     const double start_yaw = last().yaw;
-    add(via, start_yaw + 0.5 * wrap_angle(yaw - start_yaw), last().gripper, 0.8);
-    add(above, yaw, 1, 0.8);
+    add(via, start_yaw + 0.5 * wrap_angle(yaw - start_yaw), last().gripper, duration);
   }
 
   TabletopTask& task_;
@@ -164,12 +166,53 @@ class Planner {
   std::map<std::string, Vec3d> moved_;  // how far each pushed object or pulled drawer has gone
 };
 
+// The strategy's steps, in its order, as keyframes.
+std::vector<Keyframe> plan(TabletopTask& task, const Strategy& strategy, const Observation& observation) {
+  const auto& steps = task.definition().expert.primitives;
+  Planner planner(task, strategy, observation);
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    const Primitive& p = steps[strategy.order.empty() ? i : strategy.order[i]];
+    switch (p.kind) {
+      case PrimitiveKind::pick: planner.pick(p); break;
+      case PrimitiveKind::place: planner.place(p); break;
+      case PrimitiveKind::push: planner.push(p); break;
+      case PrimitiveKind::pull: planner.pull(p); break;
+    }
+  }
+  return planner.finish();
+}
+
+// Keyframe by keyframe, the mean of several plans of the same shape: positions, yaws
+// (unwrapped against the first plan's), durations, and the gripper's sign.
+std::vector<Keyframe> mean_plan(const std::vector<std::vector<Keyframe>>& plans, const std::string& task) {
+  std::vector<Keyframe> mean = plans.front();
+  for (const auto& other : plans) {
+    if (other.size() != mean.size()) {
+      throw std::invalid_argument("task '" + task + "': its strategies' plans differ in length, so they have no mean path");
+    }
+  }
+  const double n = static_cast<double>(plans.size());
+  for (std::size_t k = 0; k < mean.size(); ++k) {
+    Vec3d position = Vec3d::Zero();
+    double yaw = 0, gripper = 0, duration = 0;
+    for (const auto& other : plans) {
+      position += other[k].position / n;
+      yaw += (plans.front()[k].yaw + wrap_angle(other[k].yaw - plans.front()[k].yaw)) / n;
+      gripper += other[k].gripper / n;
+      duration += other[k].duration / n;
+    }
+    mean[k] = {position, yaw, gripper >= 0 ? 1.0 : -1.0, duration};
+  }
+  return mean;
+}
+
 }  // namespace
 
 void TabletopExpert::reset(const EpisodeSpec&, std::uint64_t seed) {
   std::mt19937_64 rng(seed ^ 0x9e3779b97f4a7c15ULL);
   const auto& e = task_.definition().expert;
-  strategy_ = e.strategies.at(std::uniform_int_distribution<std::size_t>(0, e.strategies.size() - 1)(rng));
+  const std::size_t drawn = std::uniform_int_distribution<std::size_t>(0, e.strategies.size() - 1)(rng);
+  strategy_ = e.strategies.at(e.cycle_strategies ? seed % e.strategies.size() : drawn);
   speed_ = std::uniform_real_distribution<double>(e.speed_min, e.speed_max)(rng);
   warp_ = std::uniform_real_distribution<double>(-e.warp, e.warp)(rng);
   step_ = 0;
@@ -189,16 +232,13 @@ Action TabletopExpert::act(const Observation& observation) {
 }
 
 void TabletopExpert::build_plan(const Observation& observation) {
-  Planner planner(task_, strategy_, observation);
-  for (const auto& p : task_.definition().expert.primitives) {
-    switch (p.kind) {
-      case PrimitiveKind::pick: planner.pick(p); break;
-      case PrimitiveKind::place: planner.place(p); break;
-      case PrimitiveKind::push: planner.push(p); break;
-      case PrimitiveKind::pull: planner.pull(p); break;
-    }
+  if (task_.expert_kind() == "mean_of_strategies") {
+    std::vector<std::vector<Keyframe>> plans;
+    for (const auto& strategy : task_.definition().expert.strategies) plans.push_back(plan(task_, strategy, observation));
+    plan_ = mean_plan(plans, task_.definition().name);
+  } else {
+    plan_ = plan(task_, strategy_, observation);
   }
-  plan_ = planner.finish();
   total_ = 0;
   for (const auto& k : plan_) total_ += k.duration;
 }

@@ -1,7 +1,8 @@
 // The scripted demonstrator of a task file: its primitives (pick, place, push, pull) become
 // keyframes planned from the first observation, played back along a random speed scale
 // and a smooth monotone time warp, so the path is the same at any timing. One strategy
-// per episode (via-point side, carry height) applies to every primitive.
+// per episode (via-point side, carry height, grasp turn, step order) applies to every
+// primitive; or, to show what averaging does, the mean of every strategy's path.
 #pragma once
 
 #include <gambench/task.hpp>
@@ -17,7 +18,9 @@ class TabletopExpert final : public Expert {
 
   void reset(const EpisodeSpec& episode, std::uint64_t seed) override;
   Action act(const Observation& observation) override;
-  std::string strategy() const override { return strategy_.name; }
+  std::string strategy() const override {
+    return task_.expert_kind() == "mean_of_strategies" ? "mean_of_strategies" : strategy_.name;
+  }
   double speed_scale() const override { return speed_; }
   bool finished() const override { return finished_; }
 

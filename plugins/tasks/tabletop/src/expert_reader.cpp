@@ -8,12 +8,13 @@
 namespace gambench::tabletop {
 namespace {
 
-const std::vector<std::string> kExpertKeys = {"speed", "warp", "approach_offset", "strategies", "step"};
-const std::vector<std::string> kStrategyKeys = {"name", "side", "lift"};
+const std::vector<std::string> kExpertKeys = {"speed", "warp", "approach_offset", "strategies", "strategy_draw", "step"};
+const std::vector<std::string> kStrategyKeys = {"name", "side", "lift", "grasp_turn", "order"};
 const std::vector<std::string> kStepKeys = {"pick",         "place",          "push",          "pull",
                                             "handle",       "distance",       "offset",        "on",
                                             "in",           "to",             "grasp_along",   "grasp_height",
-                                            "grasp_yaw_offset", "grasp_symmetry", "release_clearance", "push_height"};
+                                            "grasp_yaw_offset", "grasp_symmetry", "release_clearance", "push_height",
+                                            "detour"};
 
 bool known(TableReader& step, const std::string& key, const std::string& name, const TaskDefinition& task) {
   if (task.object_index(name) >= 0) return true;
@@ -51,6 +52,7 @@ void read_place(TableReader& step, Primitive& p, const TaskDefinition& task) {
     }
     p.place_offset = Eigen::Vector2d((*offset)[0], (*offset)[1]);
   }
+  p.detour = step.bounded("detour", 0.0, 0.0, 0.2);
 }
 
 void read_push(TableReader& step, Primitive& p, const std::map<std::string, Box2d>& regions, const TaskDefinition& task) {
@@ -130,10 +132,53 @@ void read_steps(const toml::array& steps, const std::map<std::string, Box2d>& re
   if (!held.empty()) problems.push_back({task.file.string(), "[expert]: the last step leaves '" + held + "' held; place it"});
 }
 
-void read_strategies(TableReader& expert, TaskDefinition& task) {
+// order = [3, 4, 1, 2]: the steps, numbered from 1 as written, in the order this strategy
+// runs them; they must be each step once, and pick before place in that order too.
+std::vector<std::size_t> read_order(TableReader& s) {
+  const auto order = s.reals("order");
+  if (!order) return {};
+  std::vector<std::size_t> steps;
+  for (double k : *order) {
+    if (k < 1 || k != std::floor(k)) {
+      s.problem("order", "strategy: 'order' lists step numbers from 1, not " + format_number(k));
+      return {};
+    }
+    steps.push_back(static_cast<std::size_t>(k) - 1);
+  }
+  return steps;
+}
+
+void check_order(const Strategy& strategy, const std::string& where, TaskDefinition& task, Problems& problems) {
+  const auto& steps = task.expert.primitives;
+  std::vector<std::size_t> sorted = strategy.order;
+  std::sort(sorted.begin(), sorted.end());
+  bool permutation = sorted.size() == steps.size();
+  for (std::size_t i = 0; permutation && i < sorted.size(); ++i) permutation = sorted[i] == i;
+  if (!permutation) {
+    problems.push_back({where, "strategy '" + strategy.name + "': 'order' must list each of the " +
+                                   std::to_string(steps.size()) + " steps once"});
+    return;
+  }
+  std::string held;
+  for (std::size_t k : strategy.order) {
+    const Primitive& p = steps[k];
+    const bool ok = p.kind == PrimitiveKind::place ? held == p.object : held.empty();
+    if (!ok) {
+      problems.push_back({where, "strategy '" + strategy.name + "': in its order, step " + std::to_string(k + 1) +
+                                     (held.empty() ? " places what is not held" : " comes while '" + held + "' is held")});
+      return;
+    }
+    held = p.kind == PrimitiveKind::pick ? p.object : p.kind == PrimitiveKind::place ? "" : held;
+  }
+  if (!held.empty()) problems.push_back({where, "strategy '" + strategy.name + "': its order ends holding '" + held + "'"});
+}
+
+std::vector<std::string> read_strategies(TableReader& expert, TaskDefinition& task) {
+  std::vector<std::string> locations;
   const toml::node* node = expert.node("strategies");
   if (node == nullptr || !node->is_array() || node->as_array()->empty()) {
-    return expert.problem("strategies", "[expert]: 'strategies' is a non-empty array of {name, side, lift} tables");
+    expert.problem("strategies", "[expert]: 'strategies' is a non-empty array of {name, side, lift} tables");
+    return locations;
   }
   for (const auto& item : *node->as_array()) {
     if (!item.is_table()) {
@@ -147,9 +192,13 @@ void read_strategies(TableReader& expert, TaskDefinition& task) {
     if (side && (*side < -1 || *side > 1)) s.problem("side", "strategy: 'side' is -1 (right), 0 (straight) or 1 (left)");
     strategy.approach_side = static_cast<int>(side.value_or(0));
     strategy.lift_height = s.bounded("lift", strategy.lift_height, 0.0, 0.3);
+    strategy.grasp_turn = s.bounded("grasp_turn", 0.0, -M_PI, M_PI);
+    strategy.order = read_order(s);
     s.finish(kStrategyKeys);
     task.expert.strategies.push_back(strategy);
+    locations.push_back(location_of(item));
   }
+  return locations;
 }
 
 }  // namespace
@@ -165,12 +214,22 @@ void read_expert(TableReader& expert, const std::map<std::string, Box2d>& region
   }
   task.expert.warp = expert.bounded("warp", task.expert.warp, 0.0, 0.95);
   task.expert.approach_offset = expert.bounded("approach_offset", task.expert.approach_offset, 0.0, 0.2);
-  read_strategies(expert, task);
+  if (const auto draw = expert.text("strategy_draw")) {
+    if (*draw != "random" && *draw != "cycle") {
+      expert.problem("strategy_draw", "[expert]: 'strategy_draw' is \"random\" or \"cycle\", not \"" + *draw + "\"");
+    }
+    task.expert.cycle_strategies = *draw == "cycle";
+  }
+  const std::vector<std::string> strategy_locations = read_strategies(expert, task);
   const toml::array* steps = expert.array_of_tables("step");
   if (steps == nullptr) {
     if (!expert.table().contains("step")) expert.problem("step", "[expert]: needs its steps, [[expert.step]] tables");
   } else {
     read_steps(*steps, regions, task, expert.problems());
+    for (std::size_t i = 0; i < strategy_locations.size(); ++i) {
+      const Strategy& strategy = task.expert.strategies[i];
+      if (!strategy.order.empty()) check_order(strategy, strategy_locations[i], task, expert.problems());
+    }
   }
   expert.finish(kExpertKeys);
 }

@@ -10,6 +10,7 @@ namespace {
 constexpr double kFootprintSlack = 0.003;  // metres beyond the support's half-diagonal
 constexpr double kRestingSpeed = 0.05;     // m/s
 constexpr int kStrictSteps = 3;
+const std::string kNotAboveTarget = "not above target";
 
 struct Aabb {
   Vec3d min, max;
@@ -53,7 +54,7 @@ PredicateState on_or_in(const Predicate& p, sim::World& world) {
   const bool above = state.gap <= p.gap_limit && (into ? s.min.z() >= t.min.z() - 0.005 : state.gap >= -0.01);
   const bool exclusive = !p.exclusive || !touching_other;
   state.holds = inside && above && exclusive;
-  if (!inside) state.reason = "not above target";
+  if (!inside) state.reason = kNotAboveTarget;
   else if (!exclusive) state.reason = "touching " + other;
   else if (!above) state.reason = state.gap > p.gap_limit ? "too high above target" : "below target";
   state.resting = touching_support && world.object(p.object).linear_velocity().norm() < kRestingSpeed;
@@ -111,6 +112,16 @@ PredicateState evaluate_predicate(const Predicate& predicate, sim::World& world)
 void GoalTracker::reset() {
   completed_ = 0;
   resting_steps_ = 0;
+  hit_obstacle_ = false;
+}
+
+bool GoalTracker::touched_obstacle(sim::World& world) const {
+  for (const auto& obstacle : goal_.avoid) {
+    for (const auto& contact : world.contacts(world.object(obstacle).collider())) {
+      if (contact.other_body != "table") return true;
+    }
+  }
+  return false;
 }
 
 GoalState GoalTracker::update(sim::World& world, const sim::ArmController& controller) {
@@ -138,6 +149,8 @@ GoalState GoalTracker::update(sim::World& world, const sim::ArmController& contr
       const PredicateState& s = states[k][i];
       const Predicate& p = goal_.stages[k][i];
       resting = resting && s.resting;
+      const bool footprint = p.kind == PredicateKind::on || p.kind == PredicateKind::in;
+      if ((footprint && s.reason != kNotAboveTarget) || (p.kind == PredicateKind::at && s.holds)) result.over_target = true;
       released = released && controller.finger_contacts(p.object).empty();
       if (!s.holds && all_hold) {
         all_hold = false;
@@ -148,6 +161,10 @@ GoalState GoalTracker::update(sim::World& world, const sim::ArmController& contr
     }
   }
   result.success = all_hold && completed_ == static_cast<int>(goal_.stages.size());
+  if (!goal_.avoid.empty()) {
+    hit_obstacle_ = hit_obstacle_ || touched_obstacle(world);
+    if (hit_obstacle_) result.success = false, result.failure_reason = "hit_obstacle";
+  }
   resting_steps_ = result.success && released && resting ? resting_steps_ + 1 : 0;
   result.success_strict = resting_steps_ >= kStrictSteps;
   result.diagnostics = {{"xy_distance", shown != nullptr ? shown->xy_distance : 0.0},

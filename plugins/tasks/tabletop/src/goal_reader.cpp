@@ -7,7 +7,7 @@
 namespace gambench::tabletop {
 namespace {
 
-const std::vector<std::string> kGoalKeys = {"all", "stages"};
+const std::vector<std::string> kGoalKeys = {"all", "stages", "avoid"};
 constexpr double kOnGap = 0.02, kInGap = 0.06;
 
 std::string trim(const std::string& s) {
@@ -132,11 +132,27 @@ std::vector<Predicate> read_stage(const toml::node& node, TableReader& goal, con
   return stage;
 }
 
+// avoid = ["post"]: fixtures nothing may touch; moving ones would be pushed, not avoided.
+void read_avoid(TableReader& goal, TaskDefinition& task) {
+  const auto avoid = goal.texts("avoid");
+  if (!avoid) return;
+  for (const auto& name : *avoid) {
+    if (task.object_index(name) < 0) {
+      goal.problem("avoid", "[goal]: in 'avoid': " + unknown_object_message(name, task));
+    } else if (task.object(name).movable || task.object(name).articulated()) {
+      goal.problem("avoid", "[goal]: in 'avoid': '" + name + "' must be a rigid fixture (movable = false)");
+    } else {
+      task.goal.avoid.push_back(name);
+    }
+  }
+}
+
 }  // namespace
 
 void read_goal(TableReader& goal, const std::map<std::string, Box2d>& regions, TaskDefinition& task) {
   const toml::node* all = goal.node("all");
   const toml::node* stages = goal.node("stages");
+  read_avoid(goal, task);
   goal.finish(kGoalKeys);
   if ((all != nullptr) == (stages != nullptr)) {
     return goal.problem("all", "[goal]: give either all = [predicates] (one stage) or stages = [[...], [...]]");

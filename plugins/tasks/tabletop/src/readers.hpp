@@ -12,6 +12,7 @@ void read_objects(const toml::table& root, TaskDefinition& task, Problems& probl
 void read_layout(TableReader& layout, TaskDefinition& task);
 void read_goal(TableReader& goal, const std::map<std::string, Box2d>& regions, TaskDefinition& task);
 void read_expert(TableReader& expert, const std::map<std::string, Box2d>& regions, TaskDefinition& task);
+void read_modes(TableReader& modes, TaskDefinition& task);
 // Reach of every placement (grid, fixed positions, random regions) and overlap at reset.
 void check_placements(const TaskDefinition& task, Problems& problems);
 

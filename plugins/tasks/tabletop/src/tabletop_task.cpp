@@ -50,6 +50,10 @@ double nearest_equivalent_yaw(double yaw, double period, double reference) {
   return wrap_angle(yaw + turns * period);
 }
 
+double yaw_of(const sim::Mat3d& r) { return std::atan2(r(1, 0), r(0, 0)); }
+
+double gripper_yaw(const sim::Mat3d& r) { return std::atan2(-r(0, 1), r(1, 1)); }
+
 double parameter(const EpisodeSpec& spec, const std::string& name) {
   for (const auto& p : spec.parameters) {
     if (p.name == name) return p.value;
@@ -58,7 +62,8 @@ double parameter(const EpisodeSpec& spec, const std::string& name) {
 }
 
 TabletopTask::TabletopTask(TaskDefinition definition)
-    : definition_(std::move(definition)), picked_(picked_objects(definition_)), goal_(definition_.goal) {
+    : definition_(std::move(definition)), picked_(picked_objects(definition_)), goal_(definition_.goal),
+      modes_(definition_) {
   for (const auto& o : definition_.objects) heights_.push_back(start_height(definition_, o));
   max_steps_ = definition_.max_steps;
   control_hz_ = definition_.control_hz;
@@ -74,6 +79,8 @@ ConfigSchema TabletopTask::config_schema() const {
   schema.integer("image_size", 0, 0.0, 1024.0, "square RGB observation size in pixels (0: state only)");
   schema.boolean("wrist_camera", false,
                  "also render the camera on the gripper (eye_in_hand_rgb) at image_size; needs image_size > 0");
+  schema.choice("expert", "demonstrator", {"demonstrator", "mean_of_strategies"},
+                "the scripted expert: one strategy drawn per episode, or the mean of every strategy's path");
   return schema;
 }
 
@@ -88,6 +95,7 @@ void TabletopTask::configure(const Config& config) {
   max_steps_ = static_cast<int>(config.integer("max_steps"));
   image_size_ = static_cast<int>(config.integer("image_size"));
   wrist_camera_ = config.boolean("wrist_camera");
+  expert_kind_ = config.string("expert");
   if (wrist_camera_ && image_size_ == 0) {
     throw ConfigError("wrist_camera", "wrist_camera=true renders at image_size, which is 0 (state only); set image_size "
                                       "> 0 or wrist_camera=false");
@@ -230,7 +238,9 @@ Observation TabletopTask::reset(const EpisodeSpec& episode) {
   for (int i = 0; i < 10; ++i) world_->step();  // let contacts settle
   steps_ = 0;
   grasped_ = false;
+  phase_reached_ = 0;
   goal_.reset();
+  modes_.reset(*world_);
   return observe();
 }
 
@@ -278,6 +288,7 @@ Image TabletopTask::render_from(const sim::Camera& camera) {
 
 StepResult TabletopTask::evaluate() {
   const GoalState goal = goal_.update(*world_, *controller_);
+  update_phase(goal);
   StepResult result;
   result.success = goal.success;
   result.success_strict = goal.success_strict;
@@ -285,7 +296,21 @@ StepResult TabletopTask::evaluate() {
   result.stages_completed = goal.stages_completed;
   result.stages = static_cast<int>(definition_.goal.stages.size());
   result.diagnostics = goal.diagnostics;
+  result.diagnostics.push_back({"phase_reached", static_cast<double>(phase_reached_)});
   return result;
+}
+
+void TabletopTask::update_phase(const GoalState& goal) {
+  constexpr double kLifted = 0.03;  // metres above its start, held
+  int phase = grasped_ ? 1 : 0;
+  for (const auto& name : picked_) {
+    const int i = definition_.object_index(name);
+    if (definition_.objects[static_cast<std::size_t>(i)].articulated() || !controller_->grasp(name).grasped) continue;
+    if (world_->object(name).pose().translation().z() - heights_[static_cast<std::size_t>(i)] >= kLifted) phase = 2;
+  }
+  if (goal.over_target) phase = std::max(phase, 3);
+  if (goal.success) phase = 4;
+  phase_reached_ = std::max(phase_reached_, phase);
 }
 
 StepResult TabletopTask::step(const Action& action) {
@@ -303,6 +328,10 @@ StepResult TabletopTask::step(const Action& action) {
     right = right || grasp.right_touching;
   }
   StepResult result = evaluate();
+  if (definition_.modes.defined()) {
+    modes_.update(*world_, *controller_);
+    for (const auto& d : modes_.diagnostics()) result.diagnostics.push_back(d);
+  }
   result.grasped = grasped_;
   result.done = steps_ >= max_steps_;
   result.diagnostics.push_back({"ik_position_error", report.position_error});

@@ -10,7 +10,7 @@
 namespace gambench::tabletop {
 namespace {
 
-const std::vector<std::string> kTopKeys = {"task", "object", "layout", "regions", "goal", "expert"};
+const std::vector<std::string> kTopKeys = {"task", "object", "layout", "regions", "goal", "expert", "modes"};
 const std::vector<std::string> kTaskKeys = {"name", "instruction", "max_steps", "control_hz", "suite"};
 
 void read_header(TableReader& header, TaskDefinition& task) {
@@ -69,6 +69,10 @@ void read_root(const toml::table& root, TaskDefinition& task, Problems& problems
     if (std::string(section) == "layout") read_layout(reader, task);
     else if (std::string(section) == "goal") read_goal(reader, regions, task);
     else read_expert(reader, regions, task);
+  }
+  if (const toml::table* table = top.subtable("modes")) {
+    TableReader reader(*table, "[modes]", problems);
+    read_modes(reader, task);
   }
   top.finish(kTopKeys);
 }

@@ -187,5 +187,39 @@ TEST(TaskFile, ATomlSyntaxErrorIsLocated) {
   expect_problem(replaced("movable = false", "movable = fals"), 16, {"TOML syntax error"});
 }
 
+// The behaviour-mode keys: [modes], a goal's avoid list and a strategy's step order.
+constexpr int kLineAfterValid = 34;
+
+TEST(TaskFile, AnUnknownModeKindIsRefused) {
+  expect_problem(kValid + "[modes]\nkind = \"sideways\"\n", kLineAfterValid + 1, {"kind is \"side\", \"grasp\" or \"order\""});
+}
+
+TEST(TaskFile, AModeKeyOfAnotherKindIsRefused) {
+  expect_problem(kValid + "[modes]\nkind = \"side\"\nobstacle = \"basket\"\ncarried = \"block\"\nyaws = [0.0]\n",
+                 kLineAfterValid + 4, {"'yaws' does not apply to kind = \"side\""});
+}
+
+TEST(TaskFile, GraspModesNeedAYawPerName) {
+  expect_problem(kValid + "[modes]\nkind = \"grasp\"\nobject = \"block\"\nnames = [\"a\", \"b\"]\nyaws = [0.0]\n",
+                 kLineAfterValid + 3, {"one yaw per name"});
+}
+
+TEST(TaskFile, AMovableObjectCannotBeAnObstacleToAvoid) {
+  expect_problem(replaced("all = [\"in(block, basket)\"]", "all = [\"in(block, basket)\"]\navoid = [\"block\"]"), 26,
+                 {"'block' must be a rigid fixture"});
+}
+
+TEST(TaskFile, AStrategysOrderMustRunEachStepOnceAndPlaceOnlyWhatIsHeld) {
+  const std::string strategies = "strategies = [{ name = \"left\", side = 1, lift = 0.1 }, { name = \"right\", side = -1, lift = 0.1 }]";
+  expect_problem(replaced(strategies, "strategies = [{ name = \"back\", order = [2, 1] }]"), 28,
+                 {"strategy 'back'", "step 2 places what is not held"});
+  expect_problem(replaced(strategies, "strategies = [{ name = \"half\", order = [1] }]"), 28,
+                 {"strategy 'half'", "each of the 2 steps once"});
+}
+
+TEST(TaskFile, ADetourIsADistance) {
+  expect_problem(replaced("in = \"basket\"", "in = \"basket\"\ndetour = 0.5"), 34, {"'detour'"});
+}
+
 }  // namespace
 }  // namespace gambench::tabletop

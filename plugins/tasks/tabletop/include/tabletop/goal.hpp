@@ -2,7 +2,8 @@
 // stages complete in order (a stage counts once every stage before it has), and an
 // episode succeeds at a step where every stage is complete and every predicate holds.
 // Strict success also needs the gripper open, nothing placed still held, and every
-// placed object resting on its support, for 3 consecutive control steps.
+// placed object resting on its support, for 3 consecutive control steps. Touching one
+// of the goal's `avoid` fixtures at any step fails the episode ("hit_obstacle").
 #pragma once
 
 #include <string>
@@ -31,6 +32,7 @@ PredicateState evaluate_predicate(const Predicate& predicate, sim::World& world)
 
 struct GoalState {
   bool success = false, success_strict = false;
+  bool over_target = false;  // an on/in predicate's object within its support's footprint, or an at() holding
   int stages_completed = 0;
   std::string failure_reason;
   std::vector<NamedValue> diagnostics;
@@ -44,9 +46,12 @@ class GoalTracker final {
   GoalState update(sim::World& world, const sim::ArmController& controller);
 
  private:
+  bool touched_obstacle(sim::World& world) const;
+
   const Goal& goal_;
   int completed_ = 0;
   int resting_steps_ = 0;
+  bool hit_obstacle_ = false;  // latched: a touch at any step fails the episode
 };
 
 }  // namespace gambench::tabletop

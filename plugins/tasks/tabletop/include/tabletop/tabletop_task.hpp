@@ -12,6 +12,7 @@
 #include "sim/arm_controller.hpp"
 #include "sim/renderer.hpp"
 #include "tabletop/goal.hpp"
+#include "tabletop/modes.hpp"
 #include "tabletop/task_definition.hpp"
 
 namespace gambench::tabletop {
@@ -36,9 +37,14 @@ class TabletopTask final : public Task {
   sim::ArmController& controller() { return *controller_; }
   // The goal judged on the simulator state now (advances the strict-success count).
   StepResult evaluate();
+  // The expert that `expert()` gives: "demonstrator" draws one strategy per episode,
+  // "mean_of_strategies" follows the mean of every strategy's path (the average a
+  // regression of the demos would learn), to show that averaging fails a task.
+  const std::string& expert_kind() const { return expert_kind_; }
 
  private:
   Observation observe();
+  void update_phase(const GoalState& goal);
   Image render_from(const sim::Camera& camera);
   void apply_shift(const EpisodeSpec& episode, std::vector<sim::SurfaceMaterial>& materials,
                    std::vector<double>& mass_scales);
@@ -56,6 +62,8 @@ class TabletopTask final : public Task {
   std::unique_ptr<sim::Renderer> renderer_;
   std::string renderer_error_;
   GoalTracker goal_;
+  ModeTracker modes_;
+  std::string expert_kind_ = "demonstrator";
   sim::Camera camera_;
   sim::Lighting lighting_;
   Vec4d table_colour_{0.62, 0.48, 0.33, 1};
@@ -63,6 +71,9 @@ class TabletopTask final : public Task {
   Vec4d table_checker_{0, 0, 0, 1};
   int steps_ = 0;
   bool grasped_ = false;
+  // How far the episode got: 0 approach, 1 grasped, 2 lifted, 3 over the target, 4 the
+  // goal held at some step (where a failed episode was lost).
+  int phase_reached_ = 0;
 };
 
 // An angle in (-pi, pi].
@@ -71,6 +82,11 @@ double wrap_angle(double a);
 // Of the yaws `yaw + k * period`, the one nearest `reference`, in (-pi, pi]. A
 // parallel-jaw gripper grasps the same way turned by pi, a cube also turned by pi/2.
 double nearest_equivalent_yaw(double yaw, double period, double reference);
+
+// The yaw of an object's x axis, and of a top-down gripper (from its y axis, the fingers'
+// closing direction, which stays horizontal when the tool's x axis points down).
+double yaw_of(const sim::Mat3d& rotation);
+double gripper_yaw(const sim::Mat3d& rotation);
 
 // A named parameter of an episode; throws naming the task if it is absent.
 double parameter(const EpisodeSpec& spec, const std::string& name);

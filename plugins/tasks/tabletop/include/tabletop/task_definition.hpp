@@ -74,6 +74,9 @@ struct Predicate {
 // An ordered sequence of stages, each a conjunction of predicates.
 struct Goal {
   std::vector<std::vector<Predicate>> stages;
+  // Fixtures that nothing but the table may touch (a post to go round): a touch at any
+  // step fails the episode as "hit_obstacle".
+  std::vector<std::string> avoid;
 };
 
 enum class PrimitiveKind { pick, place, push, pull };
@@ -97,12 +100,36 @@ struct Primitive {
   // pull: an articulated fixture's joint moved this far, holding `handle` (a link).
   std::string handle;
   double distance = 0;
+  // place: if > 0, the carry goes through a via-point this far to the strategy's side of
+  // the straight line, halfway (round an obstacle).
+  double detour = 0;
 };
 
 struct Strategy {
   std::string name;
   int approach_side = 0;      // +1: via a point left of the straight approach, -1 right, 0 straight
   double lift_height = 0.08;  // carry height above grasp and place
+  double grasp_turn = 0;      // every pick's grasp, point and yaw, turned this far about the object's z
+  std::vector<std::size_t> order;  // the steps in this order (indices into the primitives); empty: as written
+};
+
+// How an episode's behaviour mode is read from what the arm did.
+enum class ModeKind {
+  none,
+  side,   // which side of an obstacle the carried object passed
+  grasp,  // the gripper's yaw relative to the object's at the grasp
+  order,  // which object was grasped first
+};
+
+struct ModeDefinition {
+  ModeKind kind = ModeKind::none;
+  std::vector<std::string> names;  // one per mode: side {left, right}; grasp one per yaw; order the objects
+  std::string obstacle, carried;   // side: passed round, and what passes it
+  std::string object;              // grasp: what is grasped
+  std::vector<double> yaws;        // grasp: each mode's gripper yaw relative to the object's
+  double symmetry = 3.14159265358979323846;  // grasp: the turn after which a grasp is the same
+  std::string container;           // order: where the objects go
+  bool defined() const { return kind != ModeKind::none; }
 };
 
 struct ExpertDefinition {
@@ -111,6 +138,9 @@ struct ExpertDefinition {
   double approach_offset = 0.06;  // metres from the straight approach to the via-point
   double speed_min = 0.85, speed_max = 1.3;
   double warp = 0.6;  // amplitude of the monotone time warp
+  // false: each episode's strategy is drawn at random from its seed; true: consecutive
+  // seeds take the strategies in turn, so a set of demos holds each one equally.
+  bool cycle_strategies = false;
 };
 
 struct TaskDefinition {
@@ -122,6 +152,7 @@ struct TaskDefinition {
   Layout layout;
   Goal goal;
   ExpertDefinition expert;
+  ModeDefinition modes;
 
   const ObjectDefinition& object(const std::string& name) const;
   int object_index(const std::string& name) const;  // -1 if absent
