@@ -81,7 +81,9 @@ ConfigSchema claim_schema() {
   ConfigSchema schema;
   schema.add({"text", ValueKind::string, std::nullopt, {}, {}, {}, "the paper's claim, in words"});
   schema.add({"better", ValueKind::string, std::nullopt, {}, {}, {}, "variant id the claim says solves more episodes"});
-  schema.add({"worse", ValueKind::string, std::nullopt, {}, {}, {}, "variant id it is compared with"});
+  schema.string("worse", "", "variant id it is compared with (or give entropy_above)");
+  schema.real("entropy_above", 0.0, 0.0, 1.0,
+              "instead of worse: the normalised entropy of better's successful episodes' modes exceeds this");
   schema.string("suite", "", "judge the claim on this [[suite]]'s episodes only (default: every column)");
   return schema;
 }
@@ -457,8 +459,19 @@ class ExperimentReader final {
 
   void read_claim(const toml::table& table) {
     const Config fields = validate_table(table, claim_schema(), location_of(table), "[[claim]]", diagnostics_);
-    if (!fields.contains("text") || !fields.contains("better") || !fields.contains("worse")) return;
-    ExperimentClaim claim{fields.string("text"), fields.string("better"), fields.string("worse"), fields.string("suite")};
+    if (!fields.contains("text") || !fields.contains("better")) return;
+    ExperimentClaim claim{fields.string("text"), fields.string("better"), fields.string("worse"), fields.string("suite"),
+                          std::nullopt};
+    if (table.contains("entropy_above")) {
+      if (!fields.contains("entropy_above")) return;  // out of range or not a number: already reported
+      claim.entropy_above = fields.real("entropy_above");
+    }
+    if (claim.worse.empty() == !claim.entropy_above.has_value()) {
+      diagnostics_.push_back({location_of(table), "[[claim]] '" + claim.text +
+                                                      "' needs worse = \"variant\" (better solves more) or "
+                                                      "entropy_above = 0..1 (better keeps its modes), one of the two"});
+      return;
+    }
     const auto& suites = experiment_.suites;
     if (!claim.suite.empty() &&
         std::none_of(suites.begin(), suites.end(), [&](const ExperimentSuite& s) { return s.id == claim.suite; })) {
@@ -466,7 +479,7 @@ class ExperimentReader final {
                               "[[claim]] suite '" + claim.suite + "' is not a [[suite]] id of this experiment"});
     }
     check_variant_id(claim.better, *table.get("better"), "[[claim]] better");
-    check_variant_id(claim.worse, *table.get("worse"), "[[claim]] worse");
+    if (!claim.worse.empty()) check_variant_id(claim.worse, *table.get("worse"), "[[claim]] worse");
     if (claim.better == claim.worse) {
       diagnostics_.push_back({location_of(table), "[[claim]] compares '" + claim.better + "' with itself"});
     }

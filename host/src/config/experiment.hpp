@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -46,11 +47,14 @@ struct SlurmSettings {
 };
 
 // A claim of the paper's that the table tests: the variant `better` solves more
-// episodes than `worse` (paired over the same episodes, all columns pooled).
+// episodes than `worse` (paired over the same episodes, all columns pooled); or, with
+// `entropy_above` instead of `worse`, the modes of `better`'s successful episodes have a
+// normalised entropy above that bound (it keeps the demonstrated modes).
 struct ExperimentClaim {
   std::string text;  // as the paper states it, e.g. "SAF and ALP together beat neither"
-  std::string better, worse;  // variant ids
+  std::string better, worse;  // variant ids; worse empty for an entropy claim
   std::string suite;  // only the episodes of this suite's tasks; empty: every column
+  std::optional<double> entropy_above;
 };
 
 // [representation]: after the tables, `gambench analyze` on the checkpoints of these

@@ -256,6 +256,7 @@ nlohmann::json experiment_description(const PipelinePlan& plan) {
   nlohmann::json claims = nlohmann::json::array();
   for (const auto& c : e.claims) {
     claims.push_back({{"text", c.text}, {"better", c.better}, {"worse", c.worse}, {"suite", c.suite}});
+    if (c.entropy_above) claims.back()["entropy_above"] = *c.entropy_above;
   }
   return {{"name", e.name},
           {"key_scheme", kContentKeyScheme},

@@ -212,15 +212,17 @@ std::vector<std::string> ChildInvocation::analyze_argv(const PipelinePlan& plan,
 
 namespace {
 
-// One line per change (rewritten in place on a terminal): how many are done, what
-// runs with its own progress, and when the rest should be done.
+// One line per change (rewritten in place on a terminal): how many are done (and how
+// many of those failed), what runs with its own progress, and when the rest should be done.
 JobStatus progress_printer(const std::string& noun, std::size_t total, std::size_t finished_before,
                            const std::vector<Job>& jobs, int parallel, bool tty) {
   return [=, &jobs](const std::vector<JobResult>& done, const std::vector<std::string>& running) {
     double busy = 0;
-    for (const auto& r : done) busy += r.seconds;
+    std::size_t failed = 0;
+    for (const auto& r : done) busy += r.seconds, failed += r.ok() ? 0 : 1;
     const std::size_t remaining = jobs.size() - done.size();
     std::string line = noun + " " + std::to_string(finished_before + done.size()) + "/" + std::to_string(total) + " done";
+    if (failed > 0) line += " (" + std::to_string(failed) + " failed: see each log)";
     if (!running.empty()) {
       line += ", running:";
       for (const auto& name : running) {

@@ -15,6 +15,7 @@
 #include "evaluation/rollout.hpp"
 #include "files/run_metadata.hpp"
 #include "report/cell_name.hpp"
+#include "report/mode_tables.hpp"
 #include "report/result_tables.hpp"
 #include "report/statistics.hpp"
 
@@ -61,6 +62,7 @@ struct Row {
   int cells = 0;
   // Per kHeldOutMetrics entry: the sum over the cells that report it, and how many do.
   std::array<std::pair<double, int>, kHeldOutMetricCount> held_out{};
+  RowModes modes;  // where the tasks label each episode's behaviour mode
 };
 
 // The held-out metrics table; no rows where no cell reports any of them.
@@ -275,7 +277,7 @@ RowSet rows_of(const json& experiment, std::size_t columns) {
                                   : id == default_reference ? ""
                                                             : default_reference;
     set.rows.push_back({id, r.at("label"), r.value("paper", std::vector<double>{}), reference,
-                        std::vector<OutcomeTally>(columns), {}, 0, 0, 0, {}});
+                        std::vector<OutcomeTally>(columns), {}, 0, 0, 0, {}, {}});
   }
   return set;
 }
@@ -322,6 +324,7 @@ void add_cell(const json& cell, const json& result, const ColumnLayout& layout, 
                                               episode.at("success_strict").get<bool>());
     row.success[{seed, stratum, episode.at("seed").get<std::uint64_t>(), episode.at("index").get<std::uint64_t>()}] =
         episode.at("success").get<bool>();
+    add_mode_episode(episode, layout.column_of[stratum], static_cast<std::int64_t>(stratum), seed, row.modes);
     json line = episode;
     line["variant"] = row.id;
     line["training_seed"] = seed;
@@ -457,6 +460,31 @@ void write_title_and_rates(std::ostream& md, const ReportParts& parts) {
   }
 }
 
+// Only where the tasks label each episode's mode (the mode tasks).
+void write_mode_tables(std::ostream& md, const ReportParts& parts) {
+  std::vector<RowModes> rows;
+  bool any = false;
+  for (const auto& row : parts.rows.rows) {
+    rows.push_back(row.modes);
+    rows.back().label = row.label;
+    any = any || !row.modes.outcomes.empty();
+  }
+  if (!any) return;
+  std::vector<std::string> headers;
+  for (const auto& column : parts.columns) headers.push_back(column.header);
+  md << "## Behaviour modes\n\n"
+     << "The normalised entropy of the modes of the successful episodes (each episode's mode as the arm did it: the "
+        "side it passed the post, the faces it grasped, the object it took first): 0 when a row's successes all "
+        "take one mode, 1 when they take every mode equally. In brackets a 95% bootstrap interval over training "
+        "seeds and grid configurations (as for success), then the number of successful episodes; the Average "
+        "weighs tasks equally. A row that succeeds by one mode only has not resolved the averaging: it has "
+        "dropped a mode.\n\n"
+     << render_markdown(mode_entropy_table(rows, headers)) << "\n"
+     << "Share of episodes, in %, that switched mode midway (a side changed while passing the post, a regrasp of "
+        "the other faces, a block left out to take the other): a policy that does not commit.\n\n"
+     << render_markdown(mode_switch_table(rows, headers)) << "\n";
+}
+
 void write_other_measures(std::ostream& md, const ReportParts& parts) {
   const std::vector<Row>& rows = parts.rows.rows;
   md << "## Grasp rate\n\n" << render_markdown(rate_table(rows, parts.columns, &OutcomeTally::grasp)) << "\n";
@@ -477,6 +505,7 @@ void write_other_measures(std::ostream& md, const ReportParts& parts) {
           "recorded ones. `-` where a row's policy reports none.\n\n"
        << render_markdown(held_out) << "\n";
   }
+  write_mode_tables(md, parts);
   md << "## Wall time\n\n" << render_markdown(timing_table(rows)) << "\n";
   if (!parts.cells.missing.empty()) {
     md << "**Missing cells** (not finished or failed; see the run's log):";

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include <gambench/atomic_write.hpp>
+#include "report/mode_tables.hpp"
 #include "report/result_tables.hpp"
 #include "report/statistics.hpp"
 
@@ -26,6 +27,7 @@ using EpisodeKey = std::tuple<std::int64_t, std::string, std::string, std::uint6
 struct RowEpisodes {
   std::map<EpisodeKey, bool> success;
   std::vector<GroupedOutcome> outcomes;  // strata: the table's columns
+  RowModes modes;  // one column per stratum, where the tasks label modes
 };
 
 struct RecordedExperiment {
@@ -60,6 +62,7 @@ RecordedExperiment read_experiment(const fs::path& dir) {
     row.success[{seed, task, shift, episode.at("seed").get<std::uint64_t>(), episode.at("index").get<std::uint64_t>()}] =
         solved;
     row.outcomes.push_back({stratum, seed, episode.at("index").get<std::int64_t>(), solved});
+    add_mode_episode(episode, static_cast<std::size_t>(stratum), stratum, seed, row.modes);
   }
   if (fs::exists(dir / "report.json")) {
     const json report = read_json_file(dir / "report.json");
@@ -123,7 +126,37 @@ RowEpisodes restricted_to_suite(const RowEpisodes& row, const json& description,
   return out;
 }
 
+// "better keeps its modes": agrees where the entropy's whole interval is above the
+// bound, contradicts where it is all below.
+ClaimResult judge_entropy_claim(const RecordedExperiment& e, const json& claim) {
+  const std::string better = claim.at("better");
+  const double bound = claim.at("entropy_above");
+  ClaimResult result;
+  const std::string head = "| " + claim.at("text").get<std::string>() + " | " + label_of(e.description, better);
+  const std::string against = " | modes' entropy above " + format_fixed(bound, 2) + " | ";
+  const auto b = e.rows.find(better);
+  std::vector<std::size_t> columns(b == e.rows.end() ? 0 : b->second.modes.outcomes.size());
+  for (std::size_t c = 0; c < columns.size(); ++c) columns[c] = c;
+  const ModeEntropy entropy = b == e.rows.end() ? ModeEntropy{} : mode_entropy(b->second.modes, columns);
+  if (!entropy.value || !entropy.interval) {
+    result.line = head + against + "no successful episode with a mode | not measured |";
+    return result;
+  }
+  result.measured = true;
+  result.verdict = entropy.interval->low > bound    ? ClaimVerdict::agrees
+                   : entropy.interval->high < bound ? ClaimVerdict::contradicts
+                                                    : ClaimVerdict::unresolved;
+  result.line = head + ": entropy " + format_fixed(*entropy.value, 2) + " [" + format_fixed(entropy.interval->low, 2) +
+                ", " + format_fixed(entropy.interval->high, 2) + "] (" + std::to_string(entropy.successes) +
+                " successes)" + against + "- | " +
+                (result.verdict == ClaimVerdict::unresolved ? "not resolved (the interval spans the bound)"
+                                                            : to_string(result.verdict)) +
+                " |";
+  return result;
+}
+
 ClaimResult judge_claim(const RecordedExperiment& e, const json& claim) {
+  if (claim.contains("entropy_above")) return judge_entropy_claim(e, claim);
   const std::string better = claim.at("better"), worse = claim.at("worse");
   ClaimResult result;
   const auto b = e.rows.find(better), w = e.rows.find(worse);

@@ -41,18 +41,33 @@ double mcnemar_exact_p(std::int64_t only_first, std::int64_t only_second) {
 Interval grouped_bootstrap_interval(const std::vector<GroupedOutcome>& outcomes, int replicates,
                                     std::uint64_t rng_seed) {
   if (outcomes.empty()) throw std::invalid_argument("grouped_bootstrap_interval: no outcomes");
-  if (replicates < 1) throw std::invalid_argument("grouped_bootstrap_interval: replicates must be at least 1");
-  // Per stratum: successes and episodes of every (seed, configuration) pair, in a grid
-  // indexed by the stratum's own seed and configuration positions.
-  struct Stratum {
-    std::vector<std::int64_t> seeds, configurations;
-    std::vector<std::vector<std::pair<std::int64_t, std::int64_t>>> cells;  // [seed][configuration]
+  std::vector<LabelledOutcome> labelled;
+  labelled.reserve(outcomes.size());
+  for (const auto& o : outcomes) labelled.push_back({o.stratum, o.training_seed, o.configuration, o.success ? 1 : 0});
+  // A drawn pair that never ran (a missing cell) adds nothing; all-missing counts 0.
+  const StratumStatistic rate = [](const std::vector<std::int64_t>& counts) -> std::optional<double> {
+    const std::int64_t episodes = counts[0] + counts[1];
+    return episodes > 0 ? static_cast<double>(counts[1]) / static_cast<double>(episodes) : 0.0;
   };
-  std::map<std::int64_t, std::map<std::int64_t, std::map<std::int64_t, std::pair<std::int64_t, std::int64_t>>>> grouped;
+  return *grouped_bootstrap(labelled, 2, rate, replicates, rng_seed);
+}
+
+namespace {
+
+// One stratum's label counts for every (seed, configuration) pair, in a grid indexed by
+// the stratum's own seed and configuration positions.
+struct Stratum {
+  std::vector<std::int64_t> seeds, configurations;
+  std::vector<std::vector<std::vector<std::int64_t>>> cells;  // [seed][configuration][label]
+};
+
+std::vector<Stratum> strata_of(const std::vector<LabelledOutcome>& outcomes, int labels) {
+  std::map<std::int64_t, std::map<std::int64_t, std::map<std::int64_t, std::vector<std::int64_t>>>> grouped;
   for (const auto& o : outcomes) {
+    if (o.label < -1 || o.label >= labels) throw std::invalid_argument("grouped_bootstrap: a label is out of range");
     auto& cell = grouped[o.stratum][o.training_seed][o.configuration];
-    cell.first += o.success;
-    ++cell.second;
+    cell.resize(static_cast<std::size_t>(labels), 0);
+    if (o.label >= 0) ++cell[static_cast<std::size_t>(o.label)];
   }
   std::vector<Stratum> strata;
   for (const auto& [id, by_seed] : grouped) {
@@ -66,7 +81,8 @@ Interval grouped_bootstrap_interval(const std::vector<GroupedOutcome>& outcomes,
       index = stratum.configurations.size();
       stratum.configurations.push_back(configuration);
     }
-    stratum.cells.assign(stratum.seeds.size(), std::vector<std::pair<std::int64_t, std::int64_t>>(position.size()));
+    stratum.cells.assign(stratum.seeds.size(), std::vector<std::vector<std::int64_t>>(
+                                                   position.size(), std::vector<std::int64_t>(static_cast<std::size_t>(labels), 0)));
     std::size_t s = 0;
     for (const auto& [seed, by_configuration] : by_seed) {
       for (const auto& [configuration, cell] : by_configuration) stratum.cells[s][position[configuration]] = cell;
@@ -74,12 +90,32 @@ Interval grouped_bootstrap_interval(const std::vector<GroupedOutcome>& outcomes,
     }
     strata.push_back(std::move(stratum));
   }
+  return strata;
+}
+
+double percentile(const std::vector<double>& sorted, double q) {
+  const double at = q * static_cast<double>(sorted.size() - 1);
+  const auto below = static_cast<std::size_t>(std::floor(at));
+  const std::size_t above = std::min(below + 1, sorted.size() - 1);
+  return sorted[below] + (at - static_cast<double>(below)) * (sorted[above] - sorted[below]);
+}
+
+}  // namespace
+
+std::optional<Interval> grouped_bootstrap(const std::vector<LabelledOutcome>& outcomes, int labels,
+                                          const StratumStatistic& statistic, int replicates, std::uint64_t rng_seed) {
+  if (outcomes.empty()) throw std::invalid_argument("grouped_bootstrap: no outcomes");
+  if (labels < 1) throw std::invalid_argument("grouped_bootstrap: labels must be at least 1");
+  if (replicates < 1) throw std::invalid_argument("grouped_bootstrap_interval: replicates must be at least 1");
+  const std::vector<Stratum> strata = strata_of(outcomes, labels);
   std::mt19937_64 rng(rng_seed);
   std::vector<double> means;
   means.reserve(static_cast<std::size_t>(replicates));
   std::vector<std::size_t> drawn_seeds, drawn_configurations;
+  std::vector<std::int64_t> counts(static_cast<std::size_t>(labels));
   for (int r = 0; r < replicates; ++r) {
     double sum = 0;
+    int defined = 0;
     for (const auto& stratum : strata) {
       std::uniform_int_distribution<std::size_t> seed_of(0, stratum.seeds.size() - 1);
       std::uniform_int_distribution<std::size_t> configuration_of(0, stratum.configurations.size() - 1);
@@ -87,26 +123,33 @@ Interval grouped_bootstrap_interval(const std::vector<GroupedOutcome>& outcomes,
       drawn_configurations.resize(stratum.configurations.size());
       for (auto& d : drawn_seeds) d = seed_of(rng);
       for (auto& d : drawn_configurations) d = configuration_of(rng);
-      std::int64_t successes = 0, episodes = 0;
+      std::fill(counts.begin(), counts.end(), 0);
       for (const std::size_t s : drawn_seeds) {
         for (const std::size_t c : drawn_configurations) {
-          successes += stratum.cells[s][c].first;
-          episodes += stratum.cells[s][c].second;
+          for (std::size_t l = 0; l < counts.size(); ++l) counts[l] += stratum.cells[s][c][l];
         }
       }
-      // A drawn pair that never ran (a missing cell) adds nothing; all-missing counts 0.
-      sum += episodes > 0 ? static_cast<double>(successes) / static_cast<double>(episodes) : 0.0;
+      if (const auto value = statistic(counts)) sum += *value, ++defined;
     }
-    means.push_back(sum / static_cast<double>(strata.size()));
+    if (defined > 0) means.push_back(sum / static_cast<double>(defined));
   }
+  if (means.empty()) return std::nullopt;
   std::sort(means.begin(), means.end());
-  auto quantile = [&](double q) {
-    const double at = q * static_cast<double>(means.size() - 1);
-    const auto below = static_cast<std::size_t>(std::floor(at));
-    const std::size_t above = std::min(below + 1, means.size() - 1);
-    return means[below] + (at - static_cast<double>(below)) * (means[above] - means[below]);
-  };
-  return {quantile(0.025), quantile(0.975)};
+  return Interval{percentile(means, 0.025), percentile(means, 0.975)};
+}
+
+std::optional<double> normalised_entropy(const std::vector<std::int64_t>& counts) {
+  std::int64_t total = 0;
+  for (const auto c : counts) total += c;
+  if (total <= 0) return std::nullopt;
+  if (counts.size() < 2) return 0.0;
+  double entropy = 0;
+  for (const auto c : counts) {
+    if (c <= 0) continue;
+    const double p = static_cast<double>(c) / static_cast<double>(total);
+    entropy -= p * std::log(p);
+  }
+  return entropy / std::log(static_cast<double>(counts.size()));
 }
 
 }  // namespace gambench::host

@@ -2,6 +2,8 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <optional>
 #include <vector>
 
 namespace gambench::host {
@@ -38,5 +40,32 @@ struct GroupedOutcome {
 // Throws std::invalid_argument for no outcomes or replicates < 1.
 Interval grouped_bootstrap_interval(const std::vector<GroupedOutcome>& outcomes, int replicates = 2000,
                                     std::uint64_t rng_seed = 0);
+
+// The same bootstrap for any statistic of a stratum's episodes that depends only on how
+// many of them carry each label: a success rate (labels fail/success), or the entropy of
+// the modes of the successful episodes. An episode's label is in [0, labels), or -1
+// where the statistic does not count it (a failure, for the modes).
+struct LabelledOutcome {
+  std::int64_t stratum = 0;
+  std::int64_t training_seed = 0;
+  std::int64_t configuration = 0;
+  int label = -1;
+};
+// A stratum's statistic from its label counts; nullopt where it is undefined (no
+// successful episode to take modes from), and then left out of that replicate's mean.
+using StratumStatistic = std::function<std::optional<double>(const std::vector<std::int64_t>& counts)>;
+
+// Percentile 95% interval of the mean of `statistic` over strata, resampling within each
+// stratum its training seeds and configurations as grouped_bootstrap_interval does;
+// nullopt if no replicate has a defined value. Throws std::invalid_argument for no
+// outcomes, labels < 1, a label out of range or replicates < 1.
+std::optional<Interval> grouped_bootstrap(const std::vector<LabelledOutcome>& outcomes, int labels,
+                                          const StratumStatistic& statistic, int replicates = 2000,
+                                          std::uint64_t rng_seed = 0);
+
+// The Shannon entropy of the counts over their number of categories, divided by its
+// maximum, log(categories): 0 when every count is in one category, 1 when all are equal.
+// nullopt for no counts at all; 0 for fewer than two categories.
+std::optional<double> normalised_entropy(const std::vector<std::int64_t>& counts);
 
 }  // namespace gambench::host

@@ -207,6 +207,19 @@ TEST_F(ExperimentFile, ClaimsAreReadAndTheirVariantsChecked) {
             "F:27:1: [[claim]] compares 'full' with itself");
 }
 
+TEST_F(ExperimentFile, AnEntropyClaimNamesABoundInsteadOfAWorseRow) {
+  const std::string claim = "\n[[claim]]\ntext = \"keeps both modes\"\nbetter = \"full\"\nentropy_above = 0.8\n";
+  const Experiment e = load_experiment(write(std::string(kValid) + claim), registry_, false, {});
+  ASSERT_EQ(e.claims.size(), 1u);
+  EXPECT_TRUE(e.claims[0].worse.empty());
+  EXPECT_DOUBLE_EQ(e.claims[0].entropy_above.value_or(-1), 0.8);
+  const std::string both = replace(claim, "entropy_above = 0.8", "entropy_above = 0.8\nworse = \"no_vel\"");
+  EXPECT_THAT(errors_of(std::string(kValid) + both), ::testing::HasSubstr("F:27:1: [[claim]] 'keeps both modes' needs worse"));
+  const std::string neither = replace(claim, "entropy_above = 0.8\n", "");
+  EXPECT_THAT(errors_of(std::string(kValid) + neither), ::testing::HasSubstr("one of the two"));
+  EXPECT_THAT(errors_of(std::string(kValid) + replace(claim, "0.8", "1.5")), ::testing::HasSubstr("entropy_above"));
+}
+
 TEST_F(ExperimentFile, DuplicateVariantIdIsRefused) {
   EXPECT_EQ(errors_of(replace(kValid, "id = \"no_vel\"", "id = \"full\"")), "F:23:6: duplicate variant id 'full'");
 }

@@ -2,6 +2,8 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <cmath>
 #include "../../support/expect_throws_message.hpp"
 
 namespace gambench::host {
@@ -144,6 +146,61 @@ TEST(GroupedBootstrap, IsDeterministicInItsSeed) {
 TEST(GroupedBootstrap, RefusesNoOutcomesAndNoReplicates) {
   EXPECT_THROW(grouped_bootstrap_interval({}), std::invalid_argument);
   EXPECT_THROW(grouped_bootstrap_interval({{0, 0, 0, true}}, 0), std::invalid_argument);
+}
+
+TEST(NormalisedEntropy, OneModeIsZeroAndEqualModesAreOne) {
+  EXPECT_DOUBLE_EQ(*normalised_entropy({10, 0}), 0.0);
+  EXPECT_DOUBLE_EQ(*normalised_entropy({0, 7}), 0.0);
+  EXPECT_NEAR(*normalised_entropy({5, 5}), 1.0, 1e-12);
+  EXPECT_NEAR(*normalised_entropy({4, 4, 4}), 1.0, 1e-12);
+  EXPECT_NEAR(*normalised_entropy({3, 1}), 0.8112781244591328, 1e-12);  // H(1/4) in bits
+  EXPECT_NEAR(*normalised_entropy({4, 4, 0}), std::log(2.0) / std::log(3.0), 1e-12);  // two of three modes
+  EXPECT_DOUBLE_EQ(*normalised_entropy({6}), 0.0);
+  EXPECT_FALSE(normalised_entropy({0, 0}).has_value());
+  EXPECT_FALSE(normalised_entropy({}).has_value());
+}
+
+// Successful episodes of one stratum labelled by mode; failures (-1) are not counted.
+std::vector<LabelledOutcome> modes_grid(int seeds, int configurations, int (*mode)(int s, int c, int n)) {
+  std::vector<LabelledOutcome> out;
+  for (int s = 0; s < seeds; ++s) {
+    for (int c = 0; c < configurations; ++c) {
+      for (int n = 0; n < 3; ++n) out.push_back({0, s, c, mode(s, c, n)});
+    }
+  }
+  return out;
+}
+
+const StratumStatistic kEntropy = [](const std::vector<std::int64_t>& counts) { return normalised_entropy(counts); };
+
+TEST(GroupedBootstrap, EntropyOfOneModeIsZeroAndOfModesMixedEverywhereIsOne) {
+  const auto one = grouped_bootstrap(modes_grid(3, 24, [](int, int, int) { return 0; }), 2, kEntropy);
+  ASSERT_TRUE(one.has_value());
+  EXPECT_DOUBLE_EQ(one->low, 0.0);
+  EXPECT_DOUBLE_EQ(one->high, 0.0);
+  // Every configuration shows both modes in equal number (noise seeds 0 and 1; 2 fails).
+  const auto both = grouped_bootstrap(modes_grid(3, 24, [](int, int, int n) { return n == 2 ? -1 : n; }), 2, kEntropy);
+  ASSERT_TRUE(both.has_value());
+  EXPECT_NEAR(both->low, 1.0, 1e-12);
+  EXPECT_NEAR(both->high, 1.0, 1e-12);
+}
+
+TEST(GroupedBootstrap, EntropyOfTrainingSeedsEachStuckInOneModeVariesWithTheSeedsDrawn) {
+  // Seed 0 always takes mode 0, seed 1 mode 1: pooled they look balanced, but a
+  // replicate that draws one seed twice sees a single mode.
+  const auto split = grouped_bootstrap(modes_grid(2, 24, [](int s, int, int) { return s; }), 2, kEntropy);
+  ASSERT_TRUE(split.has_value());
+  EXPECT_DOUBLE_EQ(split->low, 0.0);
+  EXPECT_NEAR(split->high, 1.0, 1e-12);
+}
+
+TEST(GroupedBootstrap, NoCountedEpisodeLeavesTheStatisticUndefined) {
+  EXPECT_FALSE(grouped_bootstrap(modes_grid(2, 4, [](int, int, int) { return -1; }), 2, kEntropy).has_value());
+}
+
+TEST(GroupedBootstrap, RefusesALabelOutOfRange) {
+  EXPECT_THROW(grouped_bootstrap({{0, 0, 0, 2}}, 2, kEntropy), std::invalid_argument);
+  EXPECT_THROW(grouped_bootstrap({{0, 0, 0, 0}}, 0, kEntropy), std::invalid_argument);
 }
 
 }  // namespace
