@@ -66,6 +66,7 @@ add_library(gambench_host STATIC
   src/pipeline/experiment_run.cpp
   src/pipeline/experiment_status.cpp
   src/pipeline/job_pool.cpp
+  src/pipeline/object_counts.cpp
   src/pipeline/pipeline.cpp
   src/pipeline/pipeline_executor.cpp
   src/pipeline/representation_run.cpp

@@ -108,4 +108,23 @@ expect_refused 's|objects/yellow_basket.urdf|objects/no_basket.urdf|' "unknown a
 expect_refused 's/in(blue, basket)/in(bleu, basket)/' "unknown object 'bleu'"
 expect_refused 's/^centre = \[0.30, 0.10\]/centre = [0.60, 0.10]/' "outside its reach"
 expect_refused 's/^half_edges = \[0.04\]/half_edges = [0.01]/' "overlap at reset"
-echo "a task written as a file ran through check, expert, collect, train and eval; broken files exit 2"
+
+# One policy cannot train on tasks that observe different numbers of objects (this
+# task's 3, put_spoon's 2): the experiment is refused before any demo is collected.
+cat > "$work/mixed.toml" <<'TOML'
+[experiment]
+name = "mixed"
+tasks = ["two_blocks_basket", "put_spoon"]
+reference = "regression"
+[[variant]]
+id = "regression"
+label = "Raw regression"
+policy = "regression"
+TOML
+set +e
+"${g[@]}" check "$work/mixed.toml" > "$work/mixed.out" 2>&1
+code=$?
+set -e
+[ "$code" = 2 ] && grep -q "mixed.toml: .*different numbers of objects (two_blocks_basket 3, put_spoon 2)" "$work/mixed.out" ||
+  { echo "exit $code: mixed object counts not refused"; cat "$work/mixed.out"; exit 1; }
+echo "a task written as a file ran through check, expert, collect, train and eval; broken files and mixed object counts exit 2"

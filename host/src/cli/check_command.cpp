@@ -9,6 +9,7 @@
 #include "config/experiment.hpp"
 #include "config/row_differences.hpp"
 #include "config/task_file_check.hpp"
+#include "pipeline/object_counts.hpp"
 #include "pipeline/experiment_status.hpp"
 #include "report/result_tables.hpp"
 
@@ -67,6 +68,7 @@ int check_experiment(const GlobalOptions& options, const CheckOptions& check) {
   if (host::looks_like_task_file(check.file)) return check_task(options, check);
   const host::PluginRegistry registry = load_plugins(options);
   const host::Experiment experiment = host::load_experiment(check.file, registry, check.smoke, check.overrides);
+  host::check_object_counts(experiment, registry);
   const std::size_t suites = std::max<std::size_t>(1, experiment.suites.size());
   const std::size_t cells = experiment.variants.size() * suites * experiment.training_seeds.size();
   std::cout << check.file.string() << ": ok" << (experiment.smoke ? " (smoke scale)" : "") << "\n"

@@ -12,6 +12,7 @@
 #include "config/config_loader.hpp"
 #include "config/scale_overrides.hpp"
 #include "files/run_metadata.hpp"
+#include "pipeline/object_counts.hpp"
 #include "pipeline/experiment_run.hpp"
 #include "pipeline/experiment_status.hpp"
 #include "pipeline/pipeline.hpp"
@@ -54,6 +55,7 @@ host::PipelinePlan plan_of(const GlobalOptions& global, const PipelineOptions& o
                            host::PluginRegistry& registry) {
   registry = load_plugins(global);
   host::Experiment experiment = host::load_experiment_at_scale(options.file, registry, options.scale);
+  host::check_object_counts(experiment, registry);
   if (options.slurm_partition) experiment.slurm.partition = *options.slurm_partition;
   if (options.slurm_time) experiment.slurm.time = *options.slurm_time;
   if (options.slurm_cpus) experiment.slurm.cpus = *options.slurm_cpus;
