@@ -75,6 +75,8 @@ ModeEntropy mode_entropy(const RowModes& row, const std::vector<std::size_t>& co
   return result;
 }
 
+ModeEntropy mode_entropy(const RowModes& row) { return mode_entropy(row, every_column(row.outcomes.size())); }
+
 TextTable mode_entropy_table(const std::vector<RowModes>& rows, const std::vector<std::string>& headers) {
   TextTable table;
   table.header = header_row(headers);

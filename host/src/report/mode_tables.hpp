@@ -39,6 +39,8 @@ struct ModeEntropy {
   std::int64_t successes = 0;
 };
 ModeEntropy mode_entropy(const RowModes& row, const std::vector<std::size_t>& columns);
+// Over every column the row has episodes in.
+ModeEntropy mode_entropy(const RowModes& row);
 
 // "Variant | <column> ... | Average": entropy [interval] (successful episodes), and a
 // second table of the share of episodes that switched mode.

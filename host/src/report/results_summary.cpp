@@ -135,9 +135,7 @@ ClaimResult judge_entropy_claim(const RecordedExperiment& e, const json& claim) 
   const std::string head = "| " + claim.at("text").get<std::string>() + " | " + label_of(e.description, better);
   const std::string against = " | modes' entropy above " + format_fixed(bound, 2) + " | ";
   const auto b = e.rows.find(better);
-  std::vector<std::size_t> columns(b == e.rows.end() ? 0 : b->second.modes.outcomes.size());
-  for (std::size_t c = 0; c < columns.size(); ++c) columns[c] = c;
-  const ModeEntropy entropy = b == e.rows.end() ? ModeEntropy{} : mode_entropy(b->second.modes, columns);
+  const ModeEntropy entropy = b == e.rows.end() ? ModeEntropy{} : mode_entropy(b->second.modes);
   if (!entropy.value || !entropy.interval) {
     result.line = head + against + "no successful episode with a mode | not measured |";
     return result;

@@ -106,7 +106,7 @@ std::optional<Interval> grouped_bootstrap(const std::vector<LabelledOutcome>& ou
                                           const StratumStatistic& statistic, int replicates, std::uint64_t rng_seed) {
   if (outcomes.empty()) throw std::invalid_argument("grouped_bootstrap: no outcomes");
   if (labels < 1) throw std::invalid_argument("grouped_bootstrap: labels must be at least 1");
-  if (replicates < 1) throw std::invalid_argument("grouped_bootstrap_interval: replicates must be at least 1");
+  if (replicates < 1) throw std::invalid_argument("grouped_bootstrap: replicates must be at least 1");
   const std::vector<Stratum> strata = strata_of(outcomes, labels);
   std::mt19937_64 rng(rng_seed);
   std::vector<double> means;
