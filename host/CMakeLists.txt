@@ -34,6 +34,7 @@ add_library(gambench_host STATIC
   src/config/config_loader.cpp
   src/config/experiment.cpp
   src/config/output_paths.cpp
+  src/config/row_data.cpp
   src/config/row_differences.cpp
   src/config/scale_overrides.cpp
   src/config/shift_name.cpp

@@ -1,6 +1,7 @@
 """Figures of one results directory, drawn with matplotlib: success (and grasp) per
 variant and task with Wilson intervals and each training seed as a dot; for rows that
-sweep one numeric key, success against that key per policy; for experiments with
+sweep one numeric key (the demo count among them), success against that key per
+policy, with the bootstrap interval; for experiments with
 shifts, success under each shift. Each figure is written as PNG and SVG."""
 
 from dataclasses import dataclass
@@ -84,21 +85,34 @@ def _numeric(value):
     return isinstance(value, (int, float)) and not isinstance(value, bool)
 
 
-def sweeps(rows, reference_id):
+def _settings(row, demos_per_task):
+    """A row's config with its demo count as one more key (its own data, else the
+    experiment's)."""
+    settings = dict(row["config"])
+    count = (row.get("data") or {}).get("demos_per_task", demos_per_task)
+    if count is not None:
+        settings["data.demos_per_task"] = count
+    return settings
+
+
+def sweeps(rows, reference_id, demos_per_task=None):
     """{key: {policy: [(value, row id)]}} for every numeric key some rows sweep: rows
-    that differ from the reference row in that key (and perhaps the policy) alone."""
+    that differ from the reference row in that key (and perhaps the policy) alone. A
+    row's demo count is such a key, data.demos_per_task."""
     reference = next((r for r in rows if r["id"] == reference_id), None)
     if reference is None:
         return {}
+    base = _settings(reference, demos_per_task)
     found = {}
     for row in rows:
-        shared = set(row["config"]) & set(reference["config"])
-        changed = [k for k in shared if row["config"][k] != reference["config"][k] and k != "train.seed"]
-        if len(changed) > 1 or (changed and not _numeric(row["config"][changed[0]])):
+        settings = _settings(row, demos_per_task)
+        shared = set(settings) & set(base)
+        changed = [k for k in shared if settings[k] != base[k] and k != "train.seed"]
+        if len(changed) > 1 or (changed and not _numeric(settings[changed[0]])):
             continue
-        keys = changed or [k for k in shared if _numeric(reference["config"][k])]
+        keys = changed or [k for k in shared if _numeric(base[k])]
         for key in keys:
-            found.setdefault(key, {}).setdefault(row["policy"], []).append((row["config"][key], row["id"]))
+            found.setdefault(key, {}).setdefault(row["policy"], []).append((settings[key], row["id"]))
     # A key is swept where some policy's series has two or more values.
     return {key: series for key, series in found.items()
             if any(len({v for v, _ in points}) > 1 for points in series.values())}
@@ -116,6 +130,9 @@ def _sweep_figure(results, out, key, series):
             if cell.n == 0:
                 continue
             rate, down, up = _rate_and_errors(cell.success, cell.n)
+            if row_id in results.averages:
+                low_bound, high_bound = results.averages[row_id]
+                down, up = max(0.0, rate - 100.0 * low_bound), max(0.0, 100.0 * high_bound - rate)
             xs.append(value)
             rates.append(rate)
             low.append(down)
@@ -131,7 +148,9 @@ def _sweep_figure(results, out, key, series):
     axes.set_title(results.title, fontsize=9)
     stem = "success_by_" + key.replace(".", "_")
     _save(figure, out, stem)
-    return Figure(stem, f"Success over all tasks against {key}, one line per policy, with Wilson 95% intervals.")
+    interval = ("the 95% bootstrap interval over training seeds and grid configurations" if results.averages
+                else "Wilson 95% intervals")
+    return Figure(stem, f"Success over all tasks against {key}, one line per policy, with {interval}.")
 
 
 def _shift_figure(results, out):
@@ -151,7 +170,8 @@ def draw_figures(results):
     """Every figure of `results`, written under <results>/figures/."""
     out = results.directory / "figures"
     figures = [_rate_figure(results, out, "success"), _rate_figure(results, out, "grasp")]
-    for key, series in sorted(sweeps(results.rows, results.experiment["reference"]).items()):
+    demos = results.experiment.get("demos_per_task")
+    for key, series in sorted(sweeps(results.rows, results.experiment["reference"], demos).items()):
         figures.append(_sweep_figure(results, out, key, series))
     if len(results.experiment.get("shifts", ["none"])) > 1:
         figures.append(_shift_figure(results, out))

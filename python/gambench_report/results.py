@@ -41,6 +41,7 @@ class Results:
     experiment: dict
     rows: list  # experiment rows in file order: id, label, policy, config, reference
     cells: dict  # (variant, task, shift) -> Cell
+    averages: dict = field(default_factory=dict)  # variant -> its bootstrap (low, high) over every column
 
     @property
     def name(self):
@@ -79,4 +80,9 @@ def load_results(directory):
             by_seed[entry["training_seed"]] = (entry["success"], entry["n"])
         cells[(count["variant"], count["task"], count["shift"])] = Cell(
             count["n"], count["success"], count["grasp"], by_seed)
-    return Results(directory, report, experiment, experiment.get("rows", []), cells)
+    averages = {}
+    for average in data.get("averages", []):
+        bootstrap = (average.get("seeds") or {}).get("bootstrap")
+        if bootstrap is not None:
+            averages[average["variant"]] = (bootstrap["low"], bootstrap["high"])
+    return Results(directory, report, experiment, experiment.get("rows", []), cells, averages)

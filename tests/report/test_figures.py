@@ -40,6 +40,18 @@ class Sweeps(unittest.TestCase):
                 self.assertNotIn("both", [row for _, row in points])
                 self.assertNotIn("other_axes", [row for _, row in points])
 
+    def test_a_rows_own_demo_count_is_a_swept_key(self):
+        rows = [
+            {"id": "gam_50", "policy": "gam", "config": {"k": 1024}},
+            {"id": "gam_200", "policy": "gam", "config": {"k": 1024}, "data": {"demos_per_task": 200}},
+            {"id": "reg_200", "policy": "regression", "config": {}, "data": {"demos_per_task": 200}},
+        ]
+        found = sweeps(rows, "gam_50", 50)
+        self.assertEqual(set(found), {"data.demos_per_task"})
+        self.assertEqual(sorted(found["data.demos_per_task"]["gam"]), [(50, "gam_50"), (200, "gam_200")])
+        self.assertEqual(found["data.demos_per_task"]["regression"], [(200, "reg_200")])
+        self.assertEqual(sweeps(rows[:1], "gam_50", 50), {})  # one count: nothing swept
+
     def test_no_sweep_without_a_reference_row(self):
         self.assertEqual(sweeps(self.ROWS, "missing"), {})
 

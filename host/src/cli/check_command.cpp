@@ -77,8 +77,13 @@ int check_experiment(const GlobalOptions& options, const CheckOptions& check) {
             << experiment.training_seeds.size() << " training seed(s) = " << cells << " cell(s); "
             << experiment.tasks.size() << " task(s); " << experiment.noise_seeds.size()
             << " noise seed(s) per task grid; " << experiment.demos_per_task << " demos per task (+"
-            << experiment.held_out_demos_per_task << " held out); observation "
-            << experiment.observation << "\n\n";
+            << experiment.held_out_demos_per_task << " held out)";
+  const host::DemoCounts shared = host::shared_demo_counts(experiment);
+  if (shared != host::DemoCounts{experiment.demos_per_task, experiment.held_out_demos_per_task}) {
+    std::cout << "; one shared set of " << shared.training << " (+" << shared.held_out
+              << " held out) per task, whose first demos the rows with their own data train on";
+  }
+  std::cout << "; observation " << experiment.observation << "\n\n";
   TextColumns table({"VARIANT", "LABEL", "POLICY", "NON-DEFAULT CONFIG"});
   for (const auto& variant : experiment.variants) {
     std::string changed;

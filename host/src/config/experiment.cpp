@@ -295,7 +295,7 @@ class ExperimentReader final {
     if (meta_.contains("training_seeds")) e.training_seeds = meta_.integer_list("training_seeds");
     if (meta_.contains("noise_seeds")) e.noise_seeds = meta_.integer_list("noise_seeds");
     if (meta_.contains("shifts")) e.shifts = meta_.string_list("shifts");
-    if (data_.contains("demos_per_task")) e.demos_per_task = data_.integer("demos_per_task");
+    if (data_.contains("demos_per_task")) e.demos_per_task = e.written_demos_per_task = data_.integer("demos_per_task");
     if (data_.contains("held_out_demos_per_task")) e.held_out_demos_per_task = data_.integer("held_out_demos_per_task");
     if (data_.contains("seed")) e.data_seed = data_.integer("seed");
     if (data_.contains("image_size")) e.image_size = data_.integer("image_size");
@@ -367,7 +367,8 @@ class ExperimentReader final {
   // observation, the [smoke] settings and the --set overrides applied in that order.
   std::optional<ExperimentVariant> read_variant(const toml::table& table) {
     const std::string where = location_of(table);
-    const Config fields = validate_table(table, variant_schema(), where, "[[variant]]", diagnostics_, {}, {"config"});
+    const Config fields =
+        validate_table(table, variant_schema(), where, "[[variant]]", diagnostics_, {}, {"config", "data"});
     if (!fields.contains("id") || !fields.contains("policy")) return std::nullopt;
     ExperimentVariant variant;
     variant.id = fields.string("id");
@@ -387,6 +388,9 @@ class ExperimentReader final {
       return std::nullopt;
     }
     variant.config = variant_config(table, *record, "policy '" + variant.policy + "' (variant '" + variant.id + "')");
+    if (const toml::node* data = table.get("data")) {
+      variant.data = read_data_override(*data, "variant '" + variant.id + "'", diagnostics_);
+    }
     return variant;
   }
 

@@ -10,6 +10,7 @@
 
 #include <gambench/config.hpp>
 
+#include "config/row_data.hpp"
 #include "plugin_loading/plugin_registry.hpp"
 #include "process/time_limits.hpp"
 
@@ -26,6 +27,7 @@ struct ExperimentVariant {
   // The paper's success rate (%) of this row per column of the table, in column
   // order, shown beside ours; empty when the paper has no such row.
   std::vector<double> paper;
+  DataOverride data;  // data = { demos_per_task = 200 }: the row's own counts (row_data.hpp)
 };
 
 // [[suite]]: a group of tasks one policy trains on together, and evaluates on; the
@@ -84,6 +86,9 @@ struct Experiment {
   std::int64_t demos_per_task = 0;
   std::int64_t held_out_demos_per_task = 0;  // collected after the training demos, kept out of training
   std::int64_t data_seed = 0;
+  // [data] demos_per_task as the file gives it, before --smoke or --demos: the rows'
+  // own counts scale with demos_per_task against it.
+  std::int64_t written_demos_per_task = 0;
   std::int64_t image_size = 0;  // frames recorded in the demos (rgb experiments)
   bool wrist_camera = false;    // the demos also record the gripper camera's frames
   std::vector<ExperimentVariant> variants;

@@ -12,6 +12,19 @@ std::optional<std::string> value_text(const Config& config, const std::string& k
   return std::nullopt;
 }
 
+// A row's own demo counts are a factor like a config key.
+void add_demo_count_differences(const Experiment& experiment, const ExperimentVariant& variant,
+                                const ExperimentVariant& reference, RowDifferences& row) {
+  const DemoCounts mine = row_demo_counts(experiment, variant), theirs = row_demo_counts(experiment, reference);
+  if (mine.training != theirs.training) {
+    row.differences.push_back({"data.demos_per_task", std::to_string(theirs.training), std::to_string(mine.training)});
+  }
+  if (mine.held_out != theirs.held_out) {
+    row.differences.push_back(
+        {"data.held_out_demos_per_task", std::to_string(theirs.held_out), std::to_string(mine.held_out)});
+  }
+}
+
 }  // namespace
 
 std::size_t RowDifferences::factors() const {
@@ -35,6 +48,7 @@ std::vector<RowDifferences> differences_from_reference(const Experiment& experim
     if (variant.policy != reference->policy) {
       row.differences.push_back({"policy", "\"" + reference->policy + "\"", "\"" + variant.policy + "\""});
     }
+    add_demo_count_differences(experiment, variant, *reference, row);
     for (const auto& entry : variant.config.entries()) {
       const auto mine = value_text(variant.config, entry.name), theirs = value_text(reference->config, entry.name);
       if (mine != theirs) row.differences.push_back({entry.name, theirs, mine});

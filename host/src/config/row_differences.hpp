@@ -21,7 +21,7 @@ struct ConfigDifference {
 struct RowDifferences {
   std::string variant;
   std::string reference;  // the row it is compared with
-  std::vector<ConfigDifference> differences;  // the policy first, then in the row's schema order
+  std::vector<ConfigDifference> differences;  // the policy, the demo counts, then the config in schema order
   std::size_t factors() const;
 };
 

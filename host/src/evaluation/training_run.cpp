@@ -28,13 +28,44 @@ std::string file_content_key(const std::vector<std::filesystem::path>& files) {
   return hash.hex();
 }
 
-Dataset read_demo_files(const std::vector<std::filesystem::path>& files) {
+namespace {
+
+// Keeps the selected demos of one file, in their order; throws when it has too few.
+void append_selected(Dataset& part, const std::filesystem::path& file, const DemoSelection& selection,
+                     std::vector<Demo>& out) {
+  std::size_t training = 0, held_out = 0;
+  for (auto& demo : part.demos) {
+    std::size_t& kept = demo.held_out ? held_out : training;
+    const std::optional<std::size_t>& wanted = demo.held_out ? selection.held_out : selection.training;
+    if (wanted && kept >= *wanted) continue;
+    ++kept;
+    out.push_back(std::move(demo));
+  }
+  if (selection.training && training < *selection.training) {
+    throw std::runtime_error("demo file " + file.string() + " holds " + std::to_string(training) +
+                             " training demos; " + std::to_string(*selection.training) + " are asked for");
+  }
+  if (selection.held_out && held_out < *selection.held_out) {
+    throw std::runtime_error("demo file " + file.string() + " holds " + std::to_string(held_out) +
+                             " held-out demos; " + std::to_string(*selection.held_out) + " are asked for");
+  }
+}
+
+std::string selection_suffix(const DemoSelection& selection) {
+  if (!selection.training && !selection.held_out) return "";
+  auto count = [](const std::optional<std::size_t>& n) { return n ? std::to_string(*n) : std::string("all"); };
+  return "/first-" + count(selection.training) + "+" + count(selection.held_out);
+}
+
+}  // namespace
+
+Dataset read_demo_files(const std::vector<std::filesystem::path>& files, const DemoSelection& selection) {
   Dataset data;
   for (const auto& file : files) {
     Dataset part = read_demo_file(file);
-    for (auto& demo : part.demos) data.demos.push_back(std::move(demo));
+    append_selected(part, file, selection, data.demos);
   }
-  data.key = file_content_key(files);
+  data.key = file_content_key(files) + selection_suffix(selection);
   return data;
 }
 
@@ -77,11 +108,12 @@ std::string checkpoint_record(const std::string& policy_name, const PluginRegist
 
 TrainedCheckpoint train_checkpoint(const PluginRegistry& plugins, const std::string& policy_name, const Config& config,
                                    const std::vector<std::filesystem::path>& files, const std::filesystem::path& out,
-                                   const std::string& command, Progress& progress, bool force) {
+                                   const std::string& command, Progress& progress, bool force,
+                                   const DemoSelection& selection) {
   RunContext context;
   const std::string subject = "policy '" + policy_name + "'";
   check_output_path(out, OutputKind::checkpoint_directory, files, force, "--out " + out.string());
-  const Dataset data = read_demo_files(files);
+  const Dataset data = read_demo_files(files, selection);
   std::size_t steps = 0, held_out = 0;
   for (const auto& demo : data.demos) {
     if (demo.held_out) {

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <gambench/policy.hpp>
 #include <memory>
 #include <string>
@@ -18,8 +19,15 @@ namespace gambench::host {
 // FNV-1a over the files' bytes, 16 hex digits: the data key a checkpoint records.
 std::string file_content_key(const std::vector<std::filesystem::path>& files);
 
-// Every demo of every file, keyed by file_content_key.
-Dataset read_demo_files(const std::vector<std::filesystem::path>& files);
+// Which demos of each file a policy trains on: the first `training` training demos and
+// the first `held_out` held-out ones; unset, all of them.
+struct DemoSelection {
+  std::optional<std::size_t> training, held_out;
+};
+
+// The selected demos of every file, keyed by file_content_key (and the selection, when
+// it leaves demos out). Throws naming the file when it holds fewer than selected.
+Dataset read_demo_files(const std::vector<std::filesystem::path>& files, const DemoSelection& selection = {});
 
 // Training's progress on stderr through the one progress format: per stage, its step,
 // loss terms and samples/s, with the rate timed from the stage's first report.
@@ -46,7 +54,8 @@ struct TrainedCheckpoint {
 // (train() or save()).
 TrainedCheckpoint train_checkpoint(const PluginRegistry& plugins, const std::string& policy_name, const Config& config,
                                    const std::vector<std::filesystem::path>& files, const std::filesystem::path& out,
-                                   const std::string& command, Progress& progress, bool force = false);
+                                   const std::string& command, Progress& progress, bool force = false,
+                                   const DemoSelection& selection = {});
 
 // The host's record of a checkpoint (host.json): written by train_checkpoint.
 inline constexpr const char* kCheckpointRecord = "host.json";

@@ -43,6 +43,7 @@ PipelinePlan plan_pipeline(const Experiment& experiment, const PluginRegistry& p
   plan.cache = cache;
   plan.results = results_root / (experiment.name + (experiment.smoke ? "-smoke" : ""));
   std::map<std::string, std::string> data_key_of;  // task -> its demo set's key
+  const DemoCounts shared = shared_demo_counts(experiment);
   for (const auto& task : experiment.tasks) {
     const PluginRecord* record = plugins.find(PluginKind::task, task);
     DemoSet demos;
@@ -50,11 +51,12 @@ PipelinePlan plan_pipeline(const Experiment& experiment, const PluginRegistry& p
     demos.description = {{"task", task},
                          {"fingerprint", record->fingerprint},
                          {"library", library_key(*record)},
-                         {"episodes", experiment.demos_per_task},
-                         {"held_out", experiment.held_out_demos_per_task},
+                         {"episodes", shared.training},
+                         {"held_out", shared.held_out},
                          {"seed", experiment.data_seed},
                          {"image_size", experiment.image_size},
                          {"wrist_camera", experiment.wrist_camera}};
+    demos.counts = shared;
     demos.key = content_key(demos.description);
     demos.path = cache / "demos" / (task + "-" + demos.key + ".hdf5");
     data_key_of[task] = demos.key;
@@ -67,9 +69,12 @@ PipelinePlan plan_pipeline(const Experiment& experiment, const PluginRegistry& p
   for (const auto& variant : experiment.variants) {
     const PluginRecord* record = plugins.find(PluginKind::policy, variant.policy);
     const std::string library = library_key(*record);
+    const DemoCounts demos = row_demo_counts(experiment, variant);
     for (const auto& suite : suites) {
       nlohmann::json data_keys = nlohmann::json::array();
       for (const auto& task : suite.tasks) data_keys.push_back(data_key_of.at(task));
+      // A row on the whole shared set is keyed by the set alone, as before rows had counts.
+      if (demos != shared) data_keys = {{"sets", data_keys}, {"first", {demos.training, demos.held_out}}};
       const nlohmann::json evaluation = {
           {"tasks", suite.tasks}, {"noise_seeds", experiment.noise_seeds}, {"shifts", experiment.shifts}};
       for (std::int64_t seed : experiment.training_seeds) {
@@ -82,6 +87,8 @@ PipelinePlan plan_pipeline(const Experiment& experiment, const PluginRegistry& p
         cell.training_seed = seed;
         cell.fingerprint = record->fingerprint;
         cell.config = variant.config;
+        cell.demos = demos;
+        cell.demo_prefix = demos != shared;
         if (record->schema.find("train.seed") != nullptr) cell.config.set("train.seed", seed, "training seed of the cell");
         cell.checkpoint_key = content_key({{"policy", variant.policy},
                                            {"fingerprint", cell.fingerprint},
@@ -174,8 +181,13 @@ CellRunOutcome run_cell(const PipelinePlan& plan, const CellPlan& cell, const Pl
     } else {
       std::filesystem::create_directories(cell.checkpoint.parent_path());
       ConsoleProgress progress;
+      DemoSelection selection;
+      if (cell.demo_prefix) {
+        selection.training = static_cast<std::size_t>(cell.demos.training);
+        selection.held_out = static_cast<std::size_t>(cell.demos.held_out);
+      }
       const TrainedCheckpoint trained =
-          train_checkpoint(plugins, cell.policy, cell.config, files, cell.checkpoint, command, progress);
+          train_checkpoint(plugins, cell.policy, cell.config, files, cell.checkpoint, command, progress, false, selection);
       train["reused"] = false;
       train["seconds"] = trained.seconds;
     }
@@ -239,6 +251,10 @@ nlohmann::json experiment_description(const PipelinePlan& plan) {
                     {"reference", v.reference},
                     {"config", to_json(v.config)},
                     {"paper", v.paper}});
+    if (v.data.any()) {
+      const DemoCounts counts = row_demo_counts(e, v);
+      rows.back()["data"] = {{"demos_per_task", counts.training}, {"held_out_demos_per_task", counts.held_out}};
+    }
   }
   nlohmann::json suites = nlohmann::json::array();
   for (const auto& s : e.suites) suites.push_back({{"id", s.id}, {"label", s.label}, {"tasks", s.tasks}});

@@ -34,6 +34,7 @@ struct DemoSet {
   std::string task;
   std::string key;
   std::filesystem::path path;  // <cache>/demos/<task>-<key>.hdf5
+  DemoCounts counts;  // the most demos any row uses, held-out ones after the training ones
   nlohmann::json description;  // what the key hashes
 };
 
@@ -45,6 +46,8 @@ struct CellPlan {
   std::vector<std::string> tasks;  // trained on and evaluated on: the suite's, or every task
   std::int64_t training_seed = 0;
   Config config;  // the variant's config with train.seed = training_seed
+  DemoCounts demos;  // what it trains and is measured on, of each task's shared demo set
+  bool demo_prefix = false;  // fewer demos than the shared set holds: the first `demos` of it
   std::string fingerprint;  // the policy plugin's build fingerprint, part of both keys
   std::string checkpoint_key, cell_key;
   std::filesystem::path checkpoint;  // <cache>/checkpoints/<policy>-<key>/

@@ -171,7 +171,7 @@ std::vector<std::string> ChildInvocation::collect_argv(const PipelinePlan& plan,
   auto argv = prefix(*this);
   for (const std::string& a :
        {std::string("collect"), std::string("--task"), demos.task, std::string("--episodes"),
-        std::to_string(e.demos_per_task), std::string("--held-out"), std::to_string(e.held_out_demos_per_task),
+        std::to_string(demos.counts.training), std::string("--held-out"), std::to_string(demos.counts.held_out),
         std::string("--seed"), std::to_string(e.data_seed),
         std::string("--image-size"), std::to_string(e.image_size), std::string("--out"), demos.path.string()}) {
     argv.push_back(a);
@@ -274,7 +274,9 @@ ExecutionResult LocalExecutor::collect_demos(const PipelinePlan& plan, const std
   }
   if (jobs.empty()) return {};
   fs::create_directories(plan.cache / "demos");
-  std::cerr << "collecting " << jobs.size() << " demo set(s) of " << plan.experiment.demos_per_task << " demos\n";
+  const DemoCounts& counts = demos.front()->counts;
+  std::cerr << "collecting " << jobs.size() << " demo set(s) of " << counts.training << " demos and "
+            << counts.held_out << " held out\n";
   return run_with_progress(jobs, jobs_, "demo sets", jobs.size(), 0);
 }
 

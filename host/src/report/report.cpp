@@ -563,9 +563,17 @@ json report_json(const ReportParts& parts, const json& block) {
                         {"mcnemar", parts.mcnemar.p_values[r][c]}, {"seeds", parts.spreads[r][c].record}});
     }
   }
+  // Each row over every column, with the bootstrap the Average column shows.
+  json averages = json::array();
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    OutcomeTally all;
+    for (const OutcomeTally& k : rows[r].counts) all += k;
+    averages.push_back({{"variant", rows[r].id}, {"n", all.n}, {"success", all.success},
+                        {"seeds", parts.spreads[r][parts.columns.size()].record}});
+  }
   return json{{"context", block},
-              {"data", {{"experiment", parts.experiment}, {"counts", counts}, {"missing_cells", parts.cells.missing},
-                        {"cells", parts.cells.summaries}}}};
+              {"data", {{"experiment", parts.experiment}, {"counts", counts}, {"averages", averages},
+                        {"missing_cells", parts.cells.missing}, {"cells", parts.cells.summaries}}}};
 }
 
 }  // namespace

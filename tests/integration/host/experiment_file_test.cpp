@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "config/config_loader.hpp"
+#include "config/row_differences.hpp"
 #include "pipeline/pipeline.hpp"
 #include "pipeline/pipeline_executor.hpp"
 
@@ -319,6 +320,44 @@ TEST_F(ExperimentFile, PaperRatesNeedOnePerColumnAndClaimsMayNameASuite) {
             "F:17:9: 'paper' gives 1 rate(s); the table has 2 column(s)");
   EXPECT_EQ(errors_of(with_suites() + replace(claim, "suite = \"two\"", "suite = \"three\"")),
             "F:40:9: [[claim]] suite 'three' is not a [[suite]] id of this experiment");
+}
+
+// kValid with the second row training on its own count of demos.
+std::string with_row_data(const std::string& data) {
+  std::string text = kValid;
+  return text.replace(text.find("config = { horizon = 30, train.vel_loss"), 0, "data = " + data + "\n");
+}
+
+TEST_F(ExperimentFile, ARowsOwnDemoCountsAreReadAndShrinkWithTheSmokeScale) {
+  const Experiment e = load_experiment(write(with_row_data("{ demos_per_task = 40 }")), registry_, false, {});
+  EXPECT_EQ(row_demo_counts(e, e.variants[0]), (DemoCounts{10, 5}));
+  EXPECT_EQ(row_demo_counts(e, e.variants[1]), (DemoCounts{40, 5}));
+  EXPECT_EQ(shared_demo_counts(e), (DemoCounts{40, 5}));
+  // [smoke] has 2 of the file's 10 demos, so the row's 40 become 8.
+  const Experiment smoke = load_experiment(write(with_row_data("{ demos_per_task = 40 }")), registry_, true, {});
+  EXPECT_EQ(row_demo_counts(smoke, smoke.variants[1]), (DemoCounts{8, 1}));
+  const Experiment held = load_experiment(write(with_row_data("{ held_out_demos_per_task = 9 }")), registry_, false, {});
+  EXPECT_EQ(row_demo_counts(held, held.variants[1]), (DemoCounts{10, 9}));
+}
+
+TEST_F(ExperimentFile, ARowsOwnDemoCountsDifferFromItsReferenceAsAFactor) {
+  const Experiment e = load_experiment(write(with_row_data("{ demos_per_task = 40 }")), registry_, false, {});
+  const auto rows = differences_from_reference(e);
+  ASSERT_EQ(rows.size(), 1u);
+  ASSERT_EQ(rows[0].differences.size(), 3u);  // the data, model.width and train.vel_loss
+  EXPECT_EQ(rows[0].differences[0].key, "data.demos_per_task");
+  EXPECT_EQ(rows[0].differences[0].reference, "10");
+  EXPECT_EQ(rows[0].differences[0].row, "40");
+}
+
+TEST_F(ExperimentFile, BadRowDataIsLocated) {
+  EXPECT_EQ(errors_of(with_row_data("{ demos_per_task = 0 }")),
+            "F:25:27: key 'demos_per_task' for variant 'no_vel' data must be >= 1");
+  EXPECT_EQ(errors_of(with_row_data("{ demos = 40 }")), "F:25:10: unknown key 'demos' for variant 'no_vel' data");
+  EXPECT_EQ(errors_of(with_row_data("40")),
+            "F:25:8: variant 'no_vel': 'data' must be a table, e.g. data = { demos_per_task = 100 }");
+  EXPECT_EQ(errors_of(with_row_data("{}")), "F:25:8: variant 'no_vel': 'data' sets nothing; give demos_per_task or "
+                                            "held_out_demos_per_task, or leave it out");
 }
 
 TEST_F(ExperimentFile, MissingVariantsAreReported) {

@@ -98,6 +98,41 @@ TEST_F(PipelinePlanning, MoreNoiseSeedsReevaluateButReuseCheckpointsAndDemos) {
   EXPECT_NE(base.cells[0].cell_key, more.cells[0].cell_key);
 }
 
+// Row a with data = {...}: its own demo counts.
+std::string with_data_on_a(const std::string& data) {
+  std::string text = experiment_text("", "[0]");
+  return text.replace(text.find("config = { horizon = 30"), 0, "data = " + data + "\n");
+}
+
+TEST_F(PipelinePlanning, RowsWithTheirOwnDemoCountsShareTheLargestSetAndAreKeyedByTheirPrefix) {
+  const PipelinePlan base = plan("");
+  const auto plan_of = [&](const std::string& text) {
+    const fs::path path = fs::temp_directory_path() / "gambench_pipeline_plan_data.toml";
+    std::ofstream(path) << text;
+    return plan_pipeline(load_experiment(path, registry_, false, {}), registry_, "/cache", "/results");
+  };
+  // Fewer demos for a: the shared set and b's keys stay as they were.
+  const PipelinePlan fewer = plan_of(with_data_on_a("{ demos_per_task = 25 }"));
+  EXPECT_EQ(fewer.demos[0].key, base.demos[0].key);
+  EXPECT_EQ(fewer.demos[0].counts, (DemoCounts{50, 5}));
+  EXPECT_TRUE(fewer.cells[0].demo_prefix);
+  EXPECT_EQ(fewer.cells[0].demos, (DemoCounts{25, 5}));
+  EXPECT_NE(fewer.cells[0].checkpoint_key, base.cells[0].checkpoint_key);
+  EXPECT_FALSE(fewer.cells[2].demo_prefix);
+  EXPECT_EQ(fewer.cells[2].checkpoint_key, base.cells[2].checkpoint_key);
+  // More demos for a: one larger set, collected whole; b trains on its first 50.
+  const PipelinePlan more = plan_of(with_data_on_a("{ demos_per_task = 200 }"));
+  EXPECT_NE(more.demos[0].key, base.demos[0].key);
+  EXPECT_EQ(more.demos[0].counts, (DemoCounts{200, 5}));
+  EXPECT_FALSE(more.cells[0].demo_prefix);
+  EXPECT_TRUE(more.cells[2].demo_prefix);
+  EXPECT_EQ(more.cells[2].demos, (DemoCounts{50, 5}));
+  EXPECT_NE(more.cells[2].checkpoint_key, base.cells[2].checkpoint_key);
+  const ChildInvocation invocation{"/bin/gambench", {}, {}, "/x.toml", {}};
+  const auto argv = invocation.collect_argv(more, more.demos[0]);
+  EXPECT_EQ(*(std::find(argv.begin(), argv.end(), "--episodes") + 1), "200");
+}
+
 // Without suites a cell's key hashes the checkpoint and the evaluation of every task
 // alone: the keys of tables recorded before suites existed stay what they were.
 TEST_F(PipelinePlanning, WithoutSuitesTheCellKeyIsTheCheckpointAndEveryTasksEvaluation) {

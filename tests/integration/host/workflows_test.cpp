@@ -41,6 +41,21 @@ TEST_F(Workflows, HeldOutDemosComeLastAndLeaveTheTrainingDemosAsTheyWere) {
   EXPECT_GT(with_held_out.steps(), plain.steps());
 }
 
+// A row with fewer demos than the shared set trains on its first ones: they must be
+// the demos a set of that size holds.
+TEST_F(Workflows, TheFirstDemosOfALargerSetAreTheSmallerSet) {
+  const DemoCollection small = collect_demonstrations(registry_, {"fixture_task", 2, 1, 5, 0, {}}, progress_);
+  const DemoCollection large = collect_demonstrations(registry_, {"fixture_task", 4, 1, 5, 0, {}}, progress_);
+  ASSERT_EQ(large.dataset.demos.size(), 5u);
+  for (std::size_t d = 0; d < 2; ++d) {
+    EXPECT_EQ(large.dataset.demos[d].spec.seed, small.dataset.demos[d].spec.seed);
+    ASSERT_EQ(large.dataset.demos[d].actions.size(), small.dataset.demos[d].actions.size());
+    EXPECT_EQ(large.dataset.demos[d].actions.back().position, small.dataset.demos[d].actions.back().position);
+  }
+  EXPECT_FALSE(large.dataset.demos[2].held_out);  // a training demo there, held out in the small set
+  EXPECT_TRUE(small.dataset.demos[2].held_out);
+}
+
 TEST_F(Workflows, AnExpertIsCheckedOnEveryGridEpisodeOfEveryNoiseSeed) {
   const ExpertCheck check = check_expert(registry_, "fixture_task", 2, {}, progress_);
   EXPECT_EQ(check.tally.n, 8);  // 4 grid configurations x 2 noise seeds

@@ -127,6 +127,13 @@ TEST_F(Report, SeedTableGivesEachTrainingSeedAndABootstrapOverSeeds) {
   EXPECT_EQ(seeds.at("by_training_seed").size(), 2u);
   EXPECT_EQ(seeds.at("by_training_seed").at(1).at("success"), 0);
   EXPECT_DOUBLE_EQ(seeds.at("bootstrap").at("high").get<double>(), 1.0);
+  // Each row over every column, as the Average column: what a sweep figure draws.
+  const json& average = report.at("data").at("averages").at(1);
+  EXPECT_EQ(average.at("variant"), "weak");
+  EXPECT_EQ(average.at("n"), 24);
+  EXPECT_EQ(average.at("success"), 6);
+  EXPECT_LE(average.at("seeds").at("bootstrap").at("low").get<double>(), 0.25);
+  EXPECT_GE(average.at("seeds").at("bootstrap").at("high").get<double>(), 0.25);
 }
 
 TEST_F(Report, ARowNamingItsOwnReferenceIsPairedWithThatRow) {
