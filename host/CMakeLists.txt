@@ -35,6 +35,7 @@ add_library(gambench_host STATIC
   src/config/experiment.cpp
   src/config/output_paths.cpp
   src/config/row_data.cpp
+  src/config/row_evaluation.cpp
   src/config/row_differences.cpp
   src/config/scale_overrides.cpp
   src/config/shift_name.cpp
@@ -62,6 +63,7 @@ add_library(gambench_host STATIC
   src/evaluation/journalled_evaluation.cpp
   src/evaluation/open_loop.cpp
   src/evaluation/rollout.cpp
+  src/evaluation/temporal_ensemble.cpp
   src/evaluation/training_run.cpp
   # pipeline/: experiments: plans, cells, executors
   src/pipeline/experiment_run.cpp

@@ -8,6 +8,7 @@ add_executable(host_unit_tests
   host/png_file_test.cpp
   host/demo_file_test.cpp
   host/demo_selection_test.cpp
+  host/temporal_ensemble_test.cpp
   host/progress_line_test.cpp
   host/report_test.cpp
   host/representation_table_test.cpp

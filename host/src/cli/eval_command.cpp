@@ -33,6 +33,7 @@ struct EvalOptions {
   std::filesystem::path trace;
   bool resume = false;
   bool force = false;
+  std::optional<double> temporal_ensemble;
   host::TimeLimits limits;
 };
 
@@ -73,14 +74,17 @@ int offline(Policy& policy, const EvalOptions& eval) {
 nlohmann::json journal_header(const EvalOptions& eval, const host::EvaluationRequest& request) {
   nlohmann::json shifts = nlohmann::json::array();
   for (const auto& shift : request.shifts) shifts.push_back(host::shift_name(shift));
-  return {{"command", "gambench eval"},
-          {"policy", eval.policy},
-          {"checkpoint", std::filesystem::absolute(eval.checkpoint).lexically_normal().string()},
-          {"checkpoint_record", host::file_content_key({eval.checkpoint / host::kCheckpointRecord})},
-          {"tasks", request.tasks},
-          {"noise_seeds", request.noise_seeds},
-          {"shifts", shifts},
-          {"task_overrides", request.task_overrides}};
+  nlohmann::json header = {{"command", "gambench eval"},
+                             {"policy", eval.policy},
+                             {"checkpoint", std::filesystem::absolute(eval.checkpoint).lexically_normal().string()},
+                             {"checkpoint_record",
+                              host::file_content_key({eval.checkpoint / host::kCheckpointRecord})},
+                             {"tasks", request.tasks},
+                             {"noise_seeds", request.noise_seeds},
+                             {"shifts", shifts},
+                             {"task_overrides", request.task_overrides}};
+  if (request.temporal_ensemble) header["temporal_ensemble"] = *request.temporal_ensemble;
+  return header;
 }
 
 int evaluate(const GlobalOptions& options, const EvalOptions& eval) {
@@ -112,6 +116,7 @@ int evaluate(const GlobalOptions& options, const EvalOptions& eval) {
     throw host::ConfigErrors({host::ConfigDiagnostic{"--shift", e.what()}});
   }
   request.task_overrides = eval.task_overrides;
+  request.temporal_ensemble = eval.temporal_ensemble;
   host::JournalledEvaluation evaluation(
       {.path = eval.out.empty() ? std::filesystem::path() : host::journal_path_for(eval.out),
        .header = journal_header(eval, request),
@@ -187,6 +192,11 @@ void add_eval_command(CLI::App& app, const GlobalOptions& options, Runner& run) 
   command->add_option("--shift", eval_options->shift,
                       "evaluation shift kind[:magnitude]: none, visual, camera or dynamics (magnitude 0..1, default 1)");
   command->add_option("--set", eval_options->task_overrides, "task config override key=value (repeatable)");
+  command->add_option("--temporal-ensemble", eval_options->temporal_ensemble,
+                      "ACT's temporal ensembling with weights exp(-M i): act() at every step, the overlapping "
+                      "chunks averaged (ACT: M = 0.01)")
+      ->check(CLI::NonNegativeNumber)
+      ->excludes("--offline");
   command->add_flag("--resume", eval_options->resume,
                     "continue an evaluation that was interrupted: skip the episodes already in OUT.partial");
   command->add_flag("--force", eval_options->force, "replace an --out or --trace file that is not of its kind");

@@ -368,7 +368,7 @@ class ExperimentReader final {
   std::optional<ExperimentVariant> read_variant(const toml::table& table) {
     const std::string where = location_of(table);
     const Config fields =
-        validate_table(table, variant_schema(), where, "[[variant]]", diagnostics_, {}, {"config", "data"});
+        validate_table(table, variant_schema(), where, "[[variant]]", diagnostics_, {}, {"config", "data", "evaluation"});
     if (!fields.contains("id") || !fields.contains("policy")) return std::nullopt;
     ExperimentVariant variant;
     variant.id = fields.string("id");
@@ -390,6 +390,9 @@ class ExperimentReader final {
     variant.config = variant_config(table, *record, "policy '" + variant.policy + "' (variant '" + variant.id + "')");
     if (const toml::node* data = table.get("data")) {
       variant.data = read_data_override(*data, "variant '" + variant.id + "'", diagnostics_);
+    }
+    if (const toml::node* evaluation = table.get("evaluation")) {
+      variant.evaluation = read_row_evaluation(*evaluation, "variant '" + variant.id + "'", diagnostics_);
     }
     return variant;
   }

@@ -11,6 +11,7 @@
 #include <gambench/config.hpp>
 
 #include "config/row_data.hpp"
+#include "config/row_evaluation.hpp"
 #include "plugin_loading/plugin_registry.hpp"
 #include "process/time_limits.hpp"
 
@@ -28,6 +29,7 @@ struct ExperimentVariant {
   // order, shown beside ours; empty when the paper has no such row.
   std::vector<double> paper;
   DataOverride data;  // data = { demos_per_task = 200 }: the row's own counts (row_data.hpp)
+  RowEvaluation evaluation;  // evaluation = { temporal_ensemble = 0.01 } (row_evaluation.hpp)
 };
 
 // [[suite]]: a group of tasks one policy trains on together, and evaluates on; the

@@ -25,6 +25,16 @@ void add_demo_count_differences(const Experiment& experiment, const ExperimentVa
   }
 }
 
+std::string ensemble_text(const RowEvaluation& evaluation) {
+  return evaluation.temporal_ensemble ? to_json(ConfigValue{*evaluation.temporal_ensemble}).dump() : "off";
+}
+
+void add_evaluation_differences(const ExperimentVariant& variant, const ExperimentVariant& reference,
+                                RowDifferences& row) {
+  const auto mine = ensemble_text(variant.evaluation), theirs = ensemble_text(reference.evaluation);
+  if (mine != theirs) row.differences.push_back({"evaluation.temporal_ensemble", theirs, mine});
+}
+
 }  // namespace
 
 std::size_t RowDifferences::factors() const {
@@ -49,6 +59,7 @@ std::vector<RowDifferences> differences_from_reference(const Experiment& experim
       row.differences.push_back({"policy", "\"" + reference->policy + "\"", "\"" + variant.policy + "\""});
     }
     add_demo_count_differences(experiment, variant, *reference, row);
+    add_evaluation_differences(variant, *reference, row);
     for (const auto& entry : variant.config.entries()) {
       const auto mine = value_text(variant.config, entry.name), theirs = value_text(reference->config, entry.name);
       if (mine != theirs) row.differences.push_back({entry.name, theirs, mine});

@@ -79,7 +79,8 @@ std::vector<EpisodeRecord> evaluate_policy(
         }
         safeguards.watch->begin(std::move(watched));
       }
-      records.push_back({task_name, run_policy_episode(*plan[t].first, policy, spec, observer, safeguards.watch)});
+      records.push_back({task_name, run_policy_episode(*plan[t].first, policy, spec, observer, safeguards.watch,
+                                                             request.temporal_ensemble)});
       if (safeguards.watch != nullptr) safeguards.watch->end();
       if (safeguards.journal != nullptr) safeguards.journal->append(records.back());
       if (on_episode) on_episode(records.back(), records.size(), total);

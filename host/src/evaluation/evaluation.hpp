@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,8 @@ struct EvaluationRequest {
   std::vector<std::int64_t> noise_seeds;
   std::vector<Shift> shifts{Shift{}};
   std::vector<std::string> task_overrides;  // key=value for every task
+  // ACT's temporal ensembling with weight exp(-m i): act() at every step (rollout.hpp).
+  std::optional<double> temporal_ensemble;
 };
 
 class EpisodeJournal;

@@ -4,6 +4,7 @@
 #include <exception>
 
 #include "config/config_loader.hpp"
+#include "evaluation/temporal_ensemble.hpp"
 
 namespace gambench::host {
 namespace {
@@ -12,6 +13,13 @@ bool finite(const Action& a) {
   for (double v : a.position) if (!std::isfinite(v)) return false;
   for (double v : a.rotation) if (!std::isfinite(v)) return false;
   return std::isfinite(a.gripper);
+}
+
+bool fail_on_non_finite(EpisodeOutcome& outcome, const Action& action, std::size_t chunk_step) {
+  if (finite(action)) return false;
+  outcome.error = "policy.act() returned a non-finite action at chunk step " + std::to_string(chunk_step);
+  outcome.success = outcome.success_strict = false;
+  return true;
 }
 
 // Tells the monitor (if any) that a plugin call runs for as long as it lives.
@@ -122,7 +130,8 @@ EpisodeOutcome run_expert_episode(Task& task, const EpisodeSpec& spec, std::uint
 }
 
 EpisodeOutcome run_policy_episode(Task& task, Policy& policy, const EpisodeSpec& spec,
-                                  const PolicyStepObserver& on_step, PluginCallMonitor* monitor) {
+                                  const PolicyStepObserver& on_step, PluginCallMonitor* monitor,
+                                  std::optional<double> temporal_ensemble) {
   EpisodeOutcome outcome;
   outcome.spec = spec;
   Observation observation;
@@ -134,6 +143,8 @@ EpisodeOutcome run_policy_episode(Task& task, Policy& policy, const EpisodeSpec&
     return outcome;
   }
   StepResult step;
+  std::optional<TemporalEnsemble> ensemble;
+  if (temporal_ensemble) ensemble.emplace(*temporal_ensemble);
   for (int replan = 0; !step.done; ++replan) {
     ActionChunk chunk;
     if (!guarded(outcome, "policy.act()", [&] { chunk = policy.act(observation); }, monitor)) return outcome;
@@ -141,12 +152,15 @@ EpisodeOutcome run_policy_episode(Task& task, Policy& policy, const EpisodeSpec&
       outcome.error = "policy.act() returned an empty chunk";
       return outcome;
     }
-    for (std::size_t i = 0; i < chunk.size() && !step.done; ++i) {
-      if (!finite(chunk[i])) {
-        outcome.error = "policy.act() returned a non-finite action at chunk step " + std::to_string(i);
-        outcome.success = outcome.success_strict = false;
-        return outcome;
+    if (ensemble) {
+      for (std::size_t i = 0; i < chunk.size(); ++i) {
+        if (fail_on_non_finite(outcome, chunk[i], i)) return outcome;  // it would taint every mean
       }
+      ensemble->add(chunk);
+      chunk = {ensemble->next()};  // one step, then ask again
+    }
+    for (std::size_t i = 0; i < chunk.size() && !step.done; ++i) {
+      if (fail_on_non_finite(outcome, chunk[i], i)) return outcome;
       if (on_step) on_step({outcome.steps, replan, i, &observation, &chunk[i]});
       if (!guarded(outcome, "task.step()", [&] { step = task.step(chunk[i]); }, monitor)) return outcome;
       observation = step.observation;

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -85,10 +86,13 @@ class PluginCallMonitor {
 };
 
 // A trained policy on one episode: every action of each returned chunk is executed
-// (the policy returns as many as it wants executed before it replans). on_step sees
-// every action just before the task executes it.
+// (the policy returns as many as it wants executed before it replans). With
+// `temporal_ensemble` (m), act() is called at every step instead and the overlapping
+// chunks' actions are averaged (temporal_ensemble.hpp). on_step sees every action just
+// before the task executes it.
 EpisodeOutcome run_policy_episode(Task& task, Policy& policy, const EpisodeSpec& spec,
-                                  const PolicyStepObserver& on_step = {}, PluginCallMonitor* monitor = nullptr);
+                                  const PolicyStepObserver& on_step = {}, PluginCallMonitor* monitor = nullptr,
+                                  std::optional<double> temporal_ensemble = std::nullopt);
 
 // The task's grid repeated once per noise seed.
 std::vector<EpisodeSpec> evaluation_episodes(Task& task, const std::vector<std::int64_t>& noise_seeds);

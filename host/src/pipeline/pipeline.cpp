@@ -75,8 +75,9 @@ PipelinePlan plan_pipeline(const Experiment& experiment, const PluginRegistry& p
       for (const auto& task : suite.tasks) data_keys.push_back(data_key_of.at(task));
       // A row on the whole shared set is keyed by the set alone, as before rows had counts.
       if (demos != shared) data_keys = {{"sets", data_keys}, {"first", {demos.training, demos.held_out}}};
-      const nlohmann::json evaluation = {
+      nlohmann::json evaluation = {
           {"tasks", suite.tasks}, {"noise_seeds", experiment.noise_seeds}, {"shifts", experiment.shifts}};
+      if (variant.evaluation.temporal_ensemble) evaluation["temporal_ensemble"] = *variant.evaluation.temporal_ensemble;
       for (std::int64_t seed : experiment.training_seeds) {
         CellPlan cell;
         cell.variant = variant.id;
@@ -89,6 +90,7 @@ PipelinePlan plan_pipeline(const Experiment& experiment, const PluginRegistry& p
         cell.config = variant.config;
         cell.demos = demos;
         cell.demo_prefix = demos != shared;
+        cell.evaluation = variant.evaluation;
         if (record->schema.find("train.seed") != nullptr) cell.config.set("train.seed", seed, "training seed of the cell");
         cell.checkpoint_key = content_key({{"policy", variant.policy},
                                            {"fingerprint", cell.fingerprint},
@@ -205,6 +207,7 @@ CellRunOutcome run_cell(const PipelinePlan& plan, const CellPlan& cell, const Pl
   EvaluationRequest request;
   request.tasks = cell.tasks;
   request.noise_seeds = plan.experiment.noise_seeds;
+  request.temporal_ensemble = cell.evaluation.temporal_ensemble;
   request.shifts.clear();
   for (const auto& shift : plan.experiment.shifts) request.shifts.push_back(parse_shift(shift));
   // The cell key fixes the evaluation, so a journal under it always resumes.
@@ -255,6 +258,7 @@ nlohmann::json experiment_description(const PipelinePlan& plan) {
       const DemoCounts counts = row_demo_counts(e, v);
       rows.back()["data"] = {{"demos_per_task", counts.training}, {"held_out_demos_per_task", counts.held_out}};
     }
+    if (v.evaluation.temporal_ensemble) rows.back()["evaluation"] = {{"temporal_ensemble", *v.evaluation.temporal_ensemble}};
   }
   nlohmann::json suites = nlohmann::json::array();
   for (const auto& s : e.suites) suites.push_back({{"id", s.id}, {"label", s.label}, {"tasks", s.tasks}});

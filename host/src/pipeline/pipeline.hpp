@@ -48,6 +48,7 @@ struct CellPlan {
   Config config;  // the variant's config with train.seed = training_seed
   DemoCounts demos;  // what it trains and is measured on, of each task's shared demo set
   bool demo_prefix = false;  // fewer demos than the shared set holds: the first `demos` of it
+  RowEvaluation evaluation;  // the row's own evaluation settings (part of the cell key when set)
   std::string fingerprint;  // the policy plugin's build fingerprint, part of both keys
   std::string checkpoint_key, cell_key;
   std::filesystem::path checkpoint;  // <cache>/checkpoints/<policy>-<key>/

@@ -360,6 +360,24 @@ TEST_F(ExperimentFile, BadRowDataIsLocated) {
                                             "held_out_demos_per_task, or leave it out");
 }
 
+TEST_F(ExperimentFile, ARowsOwnEvaluationIsReadCheckedAndAFactor) {
+  const Experiment e =
+      load_experiment(write(with_row_data("{ demos_per_task = 10 }\nevaluation = { temporal_ensemble = 0.05 }")),
+                      registry_, false, {});
+  EXPECT_EQ(e.variants[1].evaluation.temporal_ensemble, 0.05);
+  EXPECT_FALSE(e.variants[0].evaluation.any());
+  const auto rows = differences_from_reference(e);
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].differences[0].key, "evaluation.temporal_ensemble");
+  EXPECT_EQ(rows[0].differences[0].reference, "off");
+  EXPECT_EQ(rows[0].differences[0].row, "0.05");
+  EXPECT_EQ(errors_of(with_row_data("{ demos_per_task = 10 }\nevaluation = { temporal_ensemble = -1 }")),
+            "F:26:36: key 'temporal_ensemble' for variant 'no_vel' evaluation must be >= 0");
+  EXPECT_EQ(errors_of(with_row_data("{ demos_per_task = 10 }\nevaluation = {}")),
+            "F:26:14: variant 'no_vel': 'evaluation' must be a table that sets something, e.g. evaluation = { "
+            "temporal_ensemble = 0.01 }");
+}
+
 TEST_F(ExperimentFile, MissingVariantsAreReported) {
   const std::string text = std::string(kValid).substr(0, std::string(kValid).find("[[variant]]"));
   EXPECT_EQ(errors_of(text), "F:1:1: expected one or more [[variant]] tables");

@@ -133,6 +133,23 @@ TEST_F(PipelinePlanning, RowsWithTheirOwnDemoCountsShareTheLargestSetAndAreKeyed
   EXPECT_EQ(*(std::find(argv.begin(), argv.end(), "--episodes") + 1), "200");
 }
 
+// A row evaluated with temporal ensembling shares the other row's checkpoints: only its
+// evaluation, and so its cell key, differs.
+TEST_F(PipelinePlanning, ARowsOwnEvaluationSharesTheCheckpointButNotTheCell) {
+  const PipelinePlan base = plan("");
+  const fs::path path = fs::temp_directory_path() / "gambench_pipeline_plan_evaluation.toml";
+  std::string text = experiment_text("", "[0]");
+  std::ofstream(path) << text.replace(text.find("config = { horizon = 30"), 0,
+                                      "evaluation = { temporal_ensemble = 0.01 }\n");
+  const PipelinePlan ensembled = plan_pipeline(load_experiment(path, registry_, false, {}), registry_, "/cache", "/results");
+  EXPECT_EQ(ensembled.cells[0].checkpoint_key, base.cells[0].checkpoint_key);
+  EXPECT_NE(ensembled.cells[0].cell_key, base.cells[0].cell_key);
+  EXPECT_EQ(ensembled.cells[0].evaluation.temporal_ensemble, 0.01);
+  EXPECT_EQ(ensembled.cells[2].cell_key, base.cells[2].cell_key);
+  EXPECT_EQ(experiment_description(ensembled).at("rows").at(0).at("evaluation").at("temporal_ensemble"), 0.01);
+  EXPECT_FALSE(experiment_description(ensembled).at("rows").at(1).contains("evaluation"));
+}
+
 // Without suites a cell's key hashes the checkpoint and the evaluation of every task
 // alone: the keys of tables recorded before suites existed stay what they were.
 TEST_F(PipelinePlanning, WithoutSuitesTheCellKeyIsTheCheckpointAndEveryTasksEvaluation) {

@@ -207,6 +207,24 @@ TEST_F(Robustness, EvalFailsWhenEveryEpisodeOfATaskFailed) {
   EXPECT_EQ(eval(nan, "").exit_code, 0);  // one failed episode of four is a result
 }
 
+// With temporal ensembling the policy is asked at every step and one action of each
+// answer is executed; a NaN anywhere in a chunk still fails only its episode.
+TEST_F(Robustness, TemporalEnsemblingAsksThePolicyAtEveryStep) {
+  const fs::path trace = dir_ / "trace.jsonl";
+  const CommandRun r = eval(checkpoint("ck"), "--temporal-ensemble 0.01 --trace " + trace.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto lines = json_lines(trace);
+  ASSERT_GT(lines.size(), 8u);
+  for (const auto& line : lines) {
+    EXPECT_EQ(line.at("chunk_index"), 0);
+    EXPECT_EQ(line.at("replan"), line.at("step"));
+  }
+  const CommandRun nan = eval(checkpoint("nan", " --set fault=nan --set fault_episode=0"), "--temporal-ensemble 0.01");
+  EXPECT_EQ(nan.exit_code, 0) << nan.output;
+  EXPECT_THAT(nan.output, HasSubstr("non-finite action at chunk step")) << nan.output;
+  EXPECT_THAT(eval(checkpoint("ck2"), "--temporal-ensemble -1").output, HasSubstr("--temporal-ensemble"));
+}
+
 TEST_F(Robustness, TrainRefusesNonFiniteDemonstrations) {
   using namespace gambench;
   Dataset data = host::read_demo_file(demos_);
@@ -264,6 +282,25 @@ class RunRobustness : public gambench::test::ScratchDirectoryTest {
     return pids;
   }
 };
+
+// A row with its own count trains on the first demos of the one set both rows share.
+TEST_F(RunRobustness, ARowWithItsOwnDemoCountTrainsOnTheFirstDemosOfTheSharedSet) {
+  std::string text = experiment({{"all", ""}, {"first", ""}});
+  text.replace(text.rfind("config = "), 0, "data = { demos_per_task = 1 }\n");
+  const CommandRun r = run(run_arguments(text, "--jobs 1"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("collecting 1 demo set(s) of 2 demos and 5 held out")) << r.output;
+  std::vector<nlohmann::json> records;
+  for (const auto& entry : fs::directory_iterator(dir_ / "cache" / "checkpoints")) {
+    if (!entry.is_directory()) continue;  // the checkpoints' lock files
+    records.push_back(nlohmann::json::parse(read_text(entry.path() / "host.json")).at("data"));
+  }
+  ASSERT_EQ(records.size(), 2u);
+  std::sort(records.begin(), records.end(), [](const auto& a, const auto& b) { return a.at("demos") < b.at("demos"); });
+  EXPECT_EQ(records[0].at("demos"), 6);  // 1 + the 5 held out
+  EXPECT_THAT(records[0].at("key").get<std::string>(), HasSubstr("/first-1+5"));
+  EXPECT_EQ(records[1].at("demos"), 7);
+}
 
 TEST_F(RunRobustness, ACellThatSegfaultsFailsAloneAndIsNamedWithItsSignal) {
   const CommandRun r = run(run_arguments(experiment({{"good", ""}, {"bad", ", fault = \"segfault\""}}), "--jobs 1"));
