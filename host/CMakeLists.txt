@@ -77,6 +77,7 @@ add_library(gambench_host STATIC
   # report/: tables, statistics, reports
   src/report/report.cpp
   src/report/report_pages.cpp
+  src/report/failure_tables.cpp
   src/report/mode_tables.cpp
   src/report/result_tables.cpp
   src/report/results_summary.cpp

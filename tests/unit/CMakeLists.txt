@@ -3,6 +3,7 @@ add_executable(host_unit_tests
   host/result_tables_test.cpp
   host/statistics_test.cpp
   host/mode_tables_test.cpp
+  host/failure_tables_test.cpp
   host/suggest_test.cpp
   host/fingerprint_test.cpp
   host/png_file_test.cpp

@@ -15,6 +15,7 @@
 #include "evaluation/rollout.hpp"
 #include "files/run_metadata.hpp"
 #include "report/cell_name.hpp"
+#include "report/failure_tables.hpp"
 #include "report/mode_tables.hpp"
 #include "report/result_tables.hpp"
 #include "report/statistics.hpp"
@@ -63,6 +64,7 @@ struct Row {
   // Per kHeldOutMetrics entry: the sum over the cells that report it, and how many do.
   std::array<std::pair<double, int>, kHeldOutMetricCount> held_out{};
   RowModes modes;  // where the tasks label each episode's behaviour mode
+  RowFailures failures;  // where the tasks record each episode's furthest phase
 };
 
 // The held-out metrics table; no rows where no cell reports any of them.
@@ -277,7 +279,7 @@ RowSet rows_of(const json& experiment, std::size_t columns) {
                                   : id == default_reference ? ""
                                                             : default_reference;
     set.rows.push_back({id, r.at("label"), r.value("paper", std::vector<double>{}), reference,
-                        std::vector<OutcomeTally>(columns), {}, 0, 0, 0, {}, {}});
+                        std::vector<OutcomeTally>(columns), {}, 0, 0, 0, {}, {}, {}});
   }
   return set;
 }
@@ -325,6 +327,7 @@ void add_cell(const json& cell, const json& result, const ColumnLayout& layout, 
     row.success[{seed, stratum, episode.at("seed").get<std::uint64_t>(), episode.at("index").get<std::uint64_t>()}] =
         episode.at("success").get<bool>();
     add_mode_episode(episode, layout.column_of[stratum], static_cast<std::int64_t>(stratum), seed, row.modes);
+    add_failure_episode(episode, row.failures);
     json line = episode;
     line["variant"] = row.id;
     line["training_seed"] = seed;
@@ -485,6 +488,24 @@ void write_mode_tables(std::ostream& md, const ReportParts& parts) {
      << render_markdown(mode_switch_table(rows, headers)) << "\n";
 }
 
+// Only where the tasks record how far each episode got (the tabletop tasks).
+void write_failure_tables(std::ostream& md, const ReportParts& parts) {
+  std::vector<RowFailures> rows;
+  for (const auto& row : parts.rows.rows) {
+    rows.push_back(row.failures);
+    rows.back().label = row.label;
+  }
+  if (std::all_of(rows.begin(), rows.end(), [](const RowFailures& r) { return r.recorded == 0; })) return;
+  md << "## Where the failures were lost\n\n"
+     << "Each row's failed episodes over every column, by the furthest phase they reached: never grasped the object "
+        "(lost in the approach or the grasp), grasped it but never lifted it 3 cm, lifted it but never brought it "
+        "over the target (lost in transport), over the target but the goal never held (lost in the place), and the "
+        "goal held at some step but not at the end. In brackets the share of the row's failures.\n\n"
+     << render_markdown(failure_phase_table(rows)) << "\n"
+     << "The same failures by the task's reason at the last step.\n\n"
+     << render_markdown(failure_reason_table(rows)) << "\n";
+}
+
 void write_other_measures(std::ostream& md, const ReportParts& parts) {
   const std::vector<Row>& rows = parts.rows.rows;
   md << "## Grasp rate\n\n" << render_markdown(rate_table(rows, parts.columns, &OutcomeTally::grasp)) << "\n";
@@ -506,6 +527,7 @@ void write_other_measures(std::ostream& md, const ReportParts& parts) {
        << render_markdown(held_out) << "\n";
   }
   write_mode_tables(md, parts);
+  write_failure_tables(md, parts);
   md << "## Wall time\n\n" << render_markdown(timing_table(rows)) << "\n";
   if (!parts.cells.missing.empty()) {
     md << "**Missing cells** (not finished or failed; see the run's log):";
