@@ -89,7 +89,6 @@ PipelinePlan plan_pipeline(const Experiment& experiment, const PluginRegistry& p
         cell.fingerprint = record->fingerprint;
         cell.config = variant.config;
         cell.demos = demos;
-        cell.demo_prefix = demos != shared;
         cell.evaluation = variant.evaluation;
         if (record->schema.find("train.seed") != nullptr) cell.config.set("train.seed", seed, "training seed of the cell");
         cell.checkpoint_key = content_key({{"policy", variant.policy},
@@ -184,7 +183,7 @@ CellRunOutcome run_cell(const PipelinePlan& plan, const CellPlan& cell, const Pl
       std::filesystem::create_directories(cell.checkpoint.parent_path());
       ConsoleProgress progress;
       DemoSelection selection;
-      if (cell.demo_prefix) {
+      if (cell.demos != plan.demos.front().counts) {
         selection.training = static_cast<std::size_t>(cell.demos.training);
         selection.held_out = static_cast<std::size_t>(cell.demos.held_out);
       }

@@ -46,8 +46,9 @@ struct CellPlan {
   std::vector<std::string> tasks;  // trained on and evaluated on: the suite's, or every task
   std::int64_t training_seed = 0;
   Config config;  // the variant's config with train.seed = training_seed
-  DemoCounts demos;  // what it trains and is measured on, of each task's shared demo set
-  bool demo_prefix = false;  // fewer demos than the shared set holds: the first `demos` of it
+  // What it trains and is measured on: the first of each task's shared demo set, or the
+  // whole set when they equal its counts.
+  DemoCounts demos;
   RowEvaluation evaluation;  // the row's own evaluation settings (part of the cell key when set)
   std::string fingerprint;  // the policy plugin's build fingerprint, part of both keys
   std::string checkpoint_key, cell_key;

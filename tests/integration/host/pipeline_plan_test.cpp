@@ -115,17 +115,17 @@ TEST_F(PipelinePlanning, RowsWithTheirOwnDemoCountsShareTheLargestSetAndAreKeyed
   const PipelinePlan fewer = plan_of(with_data_on_a("{ demos_per_task = 25 }"));
   EXPECT_EQ(fewer.demos[0].key, base.demos[0].key);
   EXPECT_EQ(fewer.demos[0].counts, (DemoCounts{50, 5}));
-  EXPECT_TRUE(fewer.cells[0].demo_prefix);
+  EXPECT_NE(fewer.cells[0].demos, fewer.demos[0].counts);
   EXPECT_EQ(fewer.cells[0].demos, (DemoCounts{25, 5}));
   EXPECT_NE(fewer.cells[0].checkpoint_key, base.cells[0].checkpoint_key);
-  EXPECT_FALSE(fewer.cells[2].demo_prefix);
+  EXPECT_EQ(fewer.cells[2].demos, fewer.demos[0].counts);
   EXPECT_EQ(fewer.cells[2].checkpoint_key, base.cells[2].checkpoint_key);
   // More demos for a: one larger set, collected whole; b trains on its first 50.
   const PipelinePlan more = plan_of(with_data_on_a("{ demos_per_task = 200 }"));
   EXPECT_NE(more.demos[0].key, base.demos[0].key);
   EXPECT_EQ(more.demos[0].counts, (DemoCounts{200, 5}));
-  EXPECT_FALSE(more.cells[0].demo_prefix);
-  EXPECT_TRUE(more.cells[2].demo_prefix);
+  EXPECT_EQ(more.cells[0].demos, more.demos[0].counts);
+  EXPECT_NE(more.cells[2].demos, more.demos[0].counts);
   EXPECT_EQ(more.cells[2].demos, (DemoCounts{50, 5}));
   EXPECT_NE(more.cells[2].checkpoint_key, base.cells[2].checkpoint_key);
   const ChildInvocation invocation{"/bin/gambench", {}, {}, "/x.toml", {}};
