@@ -38,7 +38,12 @@ std::vector<std::uint64_t> seeds_of(const Dataset& data) {
 
 class DemoSelectionTest : public ::testing::Test {
  protected:
-  void SetUp() override { file_ = five_demo_file(fs::temp_directory_path() / "gambench_demo_selection"); }
+  // One folder per test: ctest runs the tests of this suite at once, in separate processes.
+  void SetUp() override {
+    file_ = five_demo_file(fs::temp_directory_path() /
+                           ("gambench_demo_selection_" +
+                            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name())));
+  }
   void TearDown() override { fs::remove_all(file_.parent_path()); }
   fs::path file_;
 };
