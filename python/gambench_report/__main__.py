@@ -7,6 +7,9 @@
   python3 gambench_report representation CHUNKS.h5 --out DIR
                                                 t-SNE, RDMs, Spearman rho and silhouette of a chunk
                                                 file written by gambench analyze
+  python3 gambench_report failure-traces TRACE EPISODES --out DIR
+                                                one failed episode per task through its phases,
+                                                from gambench eval's --trace and --out files
 """
 
 import argparse
@@ -47,6 +50,18 @@ def index_command(root):
     return 0
 
 
+def failure_traces_command(trace, episodes, out):
+    from episode_trace import TraceError, draw_failure_traces
+    try:
+        chosen = draw_failure_traces(trace, episodes, out)
+    except (TraceError, OSError) as error:
+        print(f"gambench_report failure-traces: {error}", file=sys.stderr)
+        return 1
+    drawn = ", ".join(f"{task} (episode {number})" for task, number in chosen.items())
+    print(f"wrote {out / 'failure_traces.png'} and .svg: {drawn}")
+    return 0
+
+
 def main(argv):
     parser = argparse.ArgumentParser(prog="gambench_report", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -62,6 +77,10 @@ def main(argv):
     representation.add_argument("chunk_file")
     representation.add_argument("--out", required=True)
     representation.add_argument("--rsa-task", default="put_eggplant")
+    failure_traces = commands.add_parser("failure-traces")
+    failure_traces.add_argument("trace")
+    failure_traces.add_argument("episodes")
+    failure_traces.add_argument("--out", required=True)
     args = parser.parse_args(argv)
     if args.command == "figures":
         return figures_command(args.results_dir)
@@ -70,6 +89,8 @@ def main(argv):
     if args.command == "representation":
         from representation import analyse
         return analyse(Path(args.chunk_file), Path(args.out), args.rsa_task)
+    if args.command == "failure-traces":
+        return failure_traces_command(args.trace, args.episodes, Path(args.out))
     from nightly import compare_nights
     return compare_nights(Path(args.previous), Path(args.current), Path(args.out), args.alpha)
 

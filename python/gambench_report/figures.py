@@ -6,7 +6,7 @@ shifts, success under each shift. Each figure is written as PNG and SVG."""
 
 from dataclasses import dataclass
 
-from plotting import plt
+from plotting import plt, save_figure
 from results import wilson
 
 
@@ -20,15 +20,6 @@ def _legend_label(row, width=70):
     label = row["label"] if row["label"] != row["id"] else row["id"]
     text = f"{row['id']}: {label}" if label != row["id"] else row["id"]
     return text if len(text) <= width else text[: width - 1] + "…"
-
-
-def _save(figure, directory, stem):
-    directory.mkdir(parents=True, exist_ok=True)
-    for suffix in ("png", "svg"):
-        # A fixed date keeps the SVG the same for the same numbers.
-        figure.savefig(directory / f"{stem}.{suffix}", dpi=110, bbox_inches="tight",
-                       metadata={"Date": None} if suffix == "svg" else None)
-    plt.close(figure)
 
 
 def _grouped_bars(axes, rows, groups, cell_of, count_of, seed_dots=False):
@@ -68,7 +59,7 @@ def _rate_figure(results, out, measure):
     axes.set_title(results.title, fontsize=10)
     axes.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False)
     stem = f"{measure}_by_variant"
-    _save(figure, out, stem)
+    save_figure(figure, out, stem)
     seeds_note = ("; dots: each training seed" if measure == "success" else "")
     return Figure(stem, f"{measure.capitalize()} rate per variant and task, pooled over training seeds, with Wilson "
                         f"95% intervals{seeds_note}.")
@@ -147,7 +138,7 @@ def _sweep_figure(results, out, key, series):
     axes.legend(fontsize=8, frameon=False)
     axes.set_title(results.title, fontsize=9)
     stem = "success_by_" + key.replace(".", "_")
-    _save(figure, out, stem)
+    save_figure(figure, out, stem)
     interval = ("the 95% bootstrap interval over training seeds and grid configurations" if results.averages
                 else "Wilson 95% intervals")
     return Figure(stem, f"Success over all tasks against {key}, one line per policy, with {interval}.")
@@ -162,7 +153,7 @@ def _shift_figure(results, out):
     axes.set_ylabel("success rate, all tasks (%)")
     axes.legend(fontsize=7, frameon=False)
     axes.set_title(results.title, fontsize=9)
-    _save(figure, out, "success_by_shift")
+    save_figure(figure, out, "success_by_shift")
     return Figure("success_by_shift", "Success over all tasks, nominal and under each shift, with Wilson 95% intervals.")
 
 

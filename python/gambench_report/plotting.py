@@ -6,4 +6,13 @@ import matplotlib
 
 matplotlib.use("Agg")
 matplotlib.rcParams["svg.hashsalt"] = "gambench"
-import matplotlib.pyplot as plt  # noqa: E402,F401
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def save_figure(figure, directory, stem):
+    """directory/stem.png and .svg; a fixed date keeps the SVG the same for the same numbers."""
+    directory.mkdir(parents=True, exist_ok=True)
+    for suffix in ("png", "svg"):
+        figure.savefig(directory / f"{stem}.{suffix}", dpi=110, bbox_inches="tight",
+                       metadata={"Date": None} if suffix == "svg" else None)
+    plt.close(figure)

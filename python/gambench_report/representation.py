@@ -20,7 +20,7 @@ from scipy.stats import spearmanr
 from sklearn.manifold import TSNE
 from sklearn.metrics import silhouette_score
 
-from plotting import plt
+from plotting import plt, save_figure
 
 BOOTSTRAP_REPLICATES = 200
 TSNE_PERPLEXITY = 30
@@ -118,13 +118,6 @@ def unit_vectors(data, task):
     return order, np.array(latent), np.array(physical), depth
 
 
-def _save(figure, out, stem):
-    for suffix in ("png", "svg"):
-        figure.savefig(out / f"{stem}.{suffix}", dpi=110, bbox_inches="tight",
-                       metadata={"Date": None} if suffix == "svg" else None)
-    plt.close(figure)
-
-
 def _tsne_figure(data, out, policy, rng):
     n = len(data["embedding"])
     rows = np.sort(rng.choice(n, MOST_TSNE_POINTS, replace=False)) if n > MOST_TSNE_POINTS else np.arange(n)
@@ -140,7 +133,7 @@ def _tsne_figure(data, out, policy, rng):
     axes.set_title(f"t-SNE of {policy}'s embeddings (perplexity {perplexity}, learning rate {TSNE_LEARNING_RATE})",
                    fontsize=8)
     axes.legend(fontsize=7, markerscale=3)
-    _save(figure, out, "tsne")
+    save_figure(figure, out, "tsne")
     return perplexity, len(rows)
 
 
@@ -152,7 +145,7 @@ def _rdm_figure(matrix, order, title, out, stem):
     axes.set_xlabel("grid index (same placement, each yaw, side by side)", fontsize=7)
     axes.set_title(title, fontsize=8)
     figure.colorbar(image, ax=axes)
-    _save(figure, out, stem)
+    save_figure(figure, out, stem)
 
 
 def analyse(path, out, rsa_task="put_eggplant"):

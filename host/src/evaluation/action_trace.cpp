@@ -10,6 +10,7 @@
 
 #include "config/config_loader.hpp"
 #include "evaluation/episode_journal.hpp"
+#include "evaluation/episode_record.hpp"
 
 namespace gambench::host {
 namespace {
@@ -20,6 +21,16 @@ nlohmann::json pose_json(const Vec3& position, const Vec3& rotation) {
 
 nlohmann::json action_json(const Action& action) {
   return {{"position", action.position}, {"rotation", action.rotation}, {"gripper", action.gripper}};
+}
+
+// What the task made of the observation: enough to follow an episode through its
+// phases and stages (a tabletop task's `phase_reached` is among the diagnostics).
+nlohmann::json state_json(const StepResult& state) {
+  return {{"grasped", state.grasped},
+          {"success", state.success},
+          {"stages_completed", state.stages_completed},
+          {"failure_reason", state.failure_reason},
+          {"diagnostics", diagnostics_json(state.diagnostics)}};
 }
 
 }  // namespace
@@ -65,6 +76,7 @@ void ActionTraceWriter::write(std::size_t episode, const EpisodeSpec& spec, cons
       {"gripper", proprio.gripper},
       {"objects", objects},
       {"action", action_json(*step.action)}};
+  if (step.state != nullptr) line["state"] = state_json(*step.state);
   if (demonstrated != nullptr) line["demonstrated"] = action_json(*demonstrated);
   const std::string text = line.dump() + '\n';
   if (const int error = write_fully(fd_, text.data(), text.size()); error != 0) trace_write_failed(option_, partial_, error);

@@ -20,8 +20,9 @@ class ActionTraceWriter final {
   // command-line option that asked for the trace) if it cannot be written.
   ActionTraceWriter(std::filesystem::path path, std::string option);
 
-  // One line: the episode, the step's observation (end effector, gripper, objects) and
-  // the action; `demonstrated`, in open loop, the demo's action at this step.
+  // One line: the episode, the step's observation (end effector, gripper, objects), the
+  // task's evaluation of it (`state`, from the second step of an episode on) and the
+  // action; `demonstrated`, in open loop, the demo's action at this step.
   void write(std::size_t episode, const EpisodeSpec& spec, const PolicyStep& step,
              const Action* demonstrated = nullptr);
 

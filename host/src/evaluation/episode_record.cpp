@@ -4,10 +4,14 @@
 
 namespace gambench::host {
 
+nlohmann::json diagnostics_json(const std::vector<NamedValue>& diagnostics) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const auto& d : diagnostics) out[d.name] = d.value;
+  return out;
+}
+
 nlohmann::json to_json(const EpisodeRecord& record) {
   const EpisodeOutcome& o = record.outcome;
-  nlohmann::json diagnostics = nlohmann::json::object();
-  for (const auto& d : o.diagnostics) diagnostics[d.name] = d.value;
   return {{"task", record.task},
           {"spec", nlohmann::json::parse(to_json(o.spec))},
           {"shift", shift_name(o.spec.shift)},
@@ -21,7 +25,7 @@ nlohmann::json to_json(const EpisodeRecord& record) {
           {"stages", o.stages},
           {"failure_reason", o.failure_reason},
           {"error", o.error},
-          {"diagnostics", diagnostics}};
+          {"diagnostics", diagnostics_json(o.diagnostics)}};
 }
 
 

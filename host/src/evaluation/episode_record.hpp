@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "config/shift_name.hpp"
 #include "evaluation/rollout.hpp"
@@ -16,6 +17,8 @@ struct EpisodeRecord {
 };
 
 nlohmann::json to_json(const EpisodeRecord& record);
+// A task's diagnostics as one JSON object, name to value (records and traces).
+nlohmann::json diagnostics_json(const std::vector<NamedValue>& diagnostics);
 EpisodeRecord episode_record_from_json(const nlohmann::json& json);  // inverse of to_json
 
 }  // namespace gambench::host

@@ -161,7 +161,7 @@ EpisodeOutcome run_policy_episode(Task& task, Policy& policy, const EpisodeSpec&
     }
     for (std::size_t i = 0; i < chunk.size() && !step.done; ++i) {
       if (fail_on_non_finite(outcome, chunk[i], i)) return outcome;
-      if (on_step) on_step({outcome.steps, replan, i, &observation, &chunk[i]});
+      if (on_step) on_step({outcome.steps, replan, i, &observation, &chunk[i], outcome.steps > 0 ? &step : nullptr});
       if (!guarded(outcome, "task.step()", [&] { step = task.step(chunk[i]); }, monitor)) return outcome;
       observation = step.observation;
       ++outcome.steps;

@@ -73,6 +73,9 @@ struct PolicyStep {
   std::size_t chunk_index = 0;  // the action's position in that chunk
   const Observation* observation = nullptr;  // the latest: what act() saw at chunk_index 0
   const Action* action = nullptr;
+  // The task's evaluation of that observation (phase, stages, diagnostics): the
+  // previous action's step result, so none before an episode's first action.
+  const StepResult* state = nullptr;
 };
 using PolicyStepObserver = std::function<void(const PolicyStep&)>;
 

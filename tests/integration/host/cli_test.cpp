@@ -311,6 +311,16 @@ TEST(CliEvalTrace, WritesOneLinePerExecutedAction) {
   EXPECT_EQ(first.at("chunk_index"), 0);
   EXPECT_EQ(first.at("objects").size(), 2u);
   EXPECT_EQ(first.at("end_effector").at("position").size(), 3u);
+  // The task's evaluation of each observation after the first: a tabletop task's
+  // furthest phase never falls within an episode, and its last value is the outcome's.
+  EXPECT_FALSE(first.contains("state"));
+  double phase = 0;
+  for (std::size_t i = 1; i < lines.size() && lines[i].at("episode") == 0; ++i) {
+    const double now = lines[i].at("state").at("diagnostics").at("phase_reached").get<double>();
+    EXPECT_GE(now, phase) << "step " << i;
+    phase = now;
+  }
+  EXPECT_LE(phase, episodes.at(0).at("diagnostics").at("phase_reached").get<double>());
   // Chunks of 4: the fifth action of an episode comes from the second act().
   EXPECT_EQ(lines.at(4).at("replan"), 1);
   EXPECT_EQ(lines.at(4).at("chunk_index"), 0);

@@ -84,6 +84,33 @@ TEST(ActionTraceWriter, StreamsToThePartialFileAndRenamesOnFinish) {
   std::filesystem::remove_all(folder);
 }
 
+TEST(ActionTraceWriter, AStepWithTheTasksEvaluationCarriesItAsState) {
+  const auto folder = fresh_folder("state");
+  const auto path = folder / "trace.jsonl";
+  ActionTraceWriter trace(path, "--trace");
+  TraceStep s;
+  trace.write(0, s.spec, s.step);  // an episode's first action: nothing evaluated yet
+  StepResult evaluated;
+  evaluated.grasped = true;
+  evaluated.stages_completed = 1;
+  evaluated.failure_reason = "not above target";
+  evaluated.diagnostics = {{"phase_reached", 2.0}, {"gap", 0.04}};
+  s.step.state = &evaluated;
+  trace.write(0, s.spec, s.step);
+  trace.finish();
+  const auto lines = read_lines(path);
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_FALSE(lines[0].contains("state"));
+  const auto& state = lines[1].at("state");
+  EXPECT_EQ(state.at("grasped"), true);
+  EXPECT_EQ(state.at("success"), false);
+  EXPECT_EQ(state.at("stages_completed"), 1);
+  EXPECT_EQ(state.at("failure_reason"), "not above target");
+  EXPECT_DOUBLE_EQ(state.at("diagnostics").at("phase_reached").get<double>(), 2.0);
+  EXPECT_DOUBLE_EQ(state.at("diagnostics").at("gap").get<double>(), 0.04);
+  std::filesystem::remove_all(folder);
+}
+
 TEST(ActionTraceWriter, AnUnfinishedTraceLeavesNoFileUnderItsFinalName) {
   const auto folder = fresh_folder("unfinished");
   const auto path = folder / "trace.jsonl";
