@@ -42,8 +42,10 @@ def read_outcomes(path):
         raise TraceError(f"{path}: not the --out file of gambench eval ({error})") from None
 
 
-def _phase(outcome):
-    return int(outcome.get("diagnostics", {}).get("phase_reached", 0))
+def _phase(record):
+    """The furthest phase in an episode's outcome or a trace line's `state` (0 where the
+    task reported none, as before an episode's first step)."""
+    return min(int(record.get("diagnostics", {}).get("phase_reached", 0)), len(PHASES) - 1)
 
 
 def typical_failures(outcomes):
@@ -75,8 +77,7 @@ def _phase_bands(axes, steps, phases):
 
 def _draw_episode(distance_axes, height_axes, lines, outcome):
     steps = [line["step"] for line in lines]
-    # The first step has no evaluation yet: the episode starts in its approach.
-    phases = [min(int(line.get("state", {}).get("diagnostics", {}).get("phase_reached", 0)), 4) for line in lines]
+    phases = [_phase(line.get("state", {})) for line in lines]
     names = [o["name"] for o in lines[0]["objects"]]
     starts = {o["name"]: o["pose"]["position"] for o in lines[0]["objects"]}
     for axes in (distance_axes, height_axes):
@@ -99,7 +100,7 @@ def _draw_episode(distance_axes, height_axes, lines, outcome):
     height_axes.set_ylabel("height above start (cm)")
     reason = outcome.get("failure_reason") or "failed"
     distance_axes.set_title(f"{outcome['task']}, configuration {outcome['index']}, noise seed {outcome['seed']}: "
-                            f"furthest phase '{PHASES[min(_phase(outcome), 4)]}', {reason}", loc="left", fontsize=9)
+                            f"furthest phase '{PHASES[_phase(outcome)]}', {reason}", loc="left", fontsize=9)
     distance_axes.legend(fontsize=7, loc="upper right")
 
 
