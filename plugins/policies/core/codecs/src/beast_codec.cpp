@@ -22,7 +22,7 @@ BeastCodec BeastCodec::fit(const std::vector<Eigen::MatrixXd>& chunks, const Bea
       high[i] = c == 0 ? control.col(d).maxCoeff() : std::max(high[i], control.col(d).maxCoeff());
     }
   }
-  return {length, options, UniformQuantizer(std::move(low), std::move(high), options.bins)};
+  return {length, options, UniformQuantizer::fitted(std::move(low), std::move(high), options.bins)};
 }
 
 BeastCodec::BeastCodec(Eigen::Index length, const BeastOptions& options, UniformQuantizer bins)

@@ -29,6 +29,18 @@ UniformQuantizer::UniformQuantizer(std::vector<double> low, std::vector<double> 
   }
 }
 
+UniformQuantizer UniformQuantizer::fitted(std::vector<double> low, std::vector<double> high, int bins) {
+  static_cast<void>(UniformQuantizer(low, high, bins));  // throws on bad bounds before any is widened
+  const double width = kMinimumFittedSpan / static_cast<double>(bins);
+  for (std::size_t d = 0; d < low.size(); ++d) {
+    if (high[d] - low[d] >= kMinimumFittedSpan) continue;
+    const double centre = 0.5 * (low[d] + high[d]);
+    low[d] = centre - (static_cast<double>(bins / 2) + 0.5) * width;
+    high[d] = low[d] + kMinimumFittedSpan;
+  }
+  return {std::move(low), std::move(high), bins};
+}
+
 UniformQuantizer UniformQuantizer::fit_quantiles(const Eigen::MatrixXd& samples, double lower, double upper,
                                                  int bins) {
   if (samples.rows() == 0) throw std::invalid_argument("UniformQuantizer::fit_quantiles: no samples");
@@ -38,7 +50,7 @@ UniformQuantizer UniformQuantizer::fit_quantiles(const Eigen::MatrixXd& samples,
     low.push_back(quantile(column, lower));
     high.push_back(quantile(column, upper));
   }
-  return {std::move(low), std::move(high), bins};
+  return fitted(std::move(low), std::move(high), bins);
 }
 
 double UniformQuantizer::bin_width(std::size_t dimension) const {

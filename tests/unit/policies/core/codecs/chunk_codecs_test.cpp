@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <random>
+#include <set>
 
 #include "action_codecs/beast_codec.hpp"
 #include "action_codecs/bins_codec.hpp"
@@ -68,6 +70,26 @@ TEST(BeastCodec, EveryTokenSequenceOfTheRightLengthDecodes) {
   EXPECT_FALSE(codec.decode(std::vector<int>(70, 256)).has_value());
   EXPECT_THROW(BeastCodec::fit(chunks_with_a_gripper(2, 3), BeastOptions{.gripper_dimension = 7}),
                std::invalid_argument);
+}
+
+// A dimension that does not move gives BEAST the same tokens in every chunk, whatever
+// its float noise (one per control point: the ridge shrinks the ends a little more).
+TEST(BeastCodec, ADimensionThatDoesNotMoveHasTheSameTokensInEveryChunk) {
+  constexpr Eigen::Index kStill = 2;
+  std::mt19937 random(13);
+  std::uniform_real_distribution<double> noise(-1e-8, 1e-8);
+  auto chunks = chunks_with_a_gripper(40, 5);
+  for (auto& chunk : chunks) {
+    for (Eigen::Index t = 0; t < kLength; ++t) chunk(t, kStill) = -0.2 + noise(random);
+  }
+  const BeastCodec codec = BeastCodec::fit(chunks, BeastOptions{.gripper_dimension = static_cast<int>(kGripper)});
+  std::map<std::size_t, std::set<int>> tokens_at;
+  for (const auto& chunk : chunks) {
+    const auto encoded = codec.encode(chunk);
+    for (std::size_t i = kStill; i < encoded.size(); i += kDims) tokens_at[i].insert(encoded[i]);
+  }
+  ASSERT_EQ(tokens_at.size(), 10U);
+  for (const auto& [position, tokens] : tokens_at) EXPECT_EQ(tokens.size(), 1U) << position;
 }
 
 TEST(BinsCodec, DecodesEachValueWithinHalfABinOfItself) {

@@ -47,6 +47,28 @@ TEST(FastCodec, RoundingErrorStaysWithinItsBound) {
   }
 }
 
+// A 6-D rotation entry of a grasp that only turns about the vertical is constant up to
+// float noise; scaled between bounds of that noise it would fill every coefficient.
+TEST(FastCodec, ADimensionThatDoesNotMoveHasOnlyZeroCoefficients) {
+  constexpr Eigen::Index kStill = 3;
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> noise(-1e-8, 1e-8);
+  auto chunks = smooth_chunks(60, 5);
+  for (auto& chunk : chunks) {
+    for (Eigen::Index t = 0; t < kLength; ++t) chunk(t, kStill) = 0.5 + noise(random);
+  }
+  const FastCodec codec = FastCodec::fit(chunks, kOptions);
+  for (const auto& chunk : chunks) {
+    const auto symbols = codec.coefficients(chunk);
+    for (Eigen::Index k = 0; k < kLength; ++k) {
+      ASSERT_EQ(symbols[static_cast<std::size_t>(k * kDims + kStill)], codec.coefficient_bound()) << k;
+    }
+    const auto decoded = codec.decode(codec.encode(chunk));
+    ASSERT_TRUE(decoded.has_value());
+    EXPECT_LT((decoded->col(kStill).array() - 0.5).abs().maxCoeff(), 1e-7);
+  }
+}
+
 TEST(FastCodec, BytePairEncodingIsLosslessOnTheTrainingChunksAndCompresses) {
   const auto chunks = smooth_chunks(60, 3);
   const FastCodec codec = FastCodec::fit(chunks, kOptions);

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
 
 #include "../../../../support/expect_throws_message.hpp"
 
@@ -44,6 +45,30 @@ TEST(UniformQuantizer, FitsTheQuantilesOfEachColumn) {
   const auto bins = UniformQuantizer::fit_quantiles(samples, 0.01, 0.99, 98);
   EXPECT_DOUBLE_EQ(bins.bin_width(0), 1.0);
   EXPECT_DOUBLE_EQ(bins.decode(0, 0), 1.5);
+}
+
+// A dimension that does not move, fitted: its float noise must land in one bin, not
+// spread over all of them, and a dimension that moves keeps its quantiles.
+TEST(UniformQuantizer, FittedBoundsHoldADimensionThatDoesNotMoveInOneBin) {
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> noise(-1e-7, 1e-7);
+  Eigen::MatrixXd samples(200, 2);
+  for (int i = 0; i < 200; ++i) {
+    samples(i, 0) = 1.0 + noise(random);
+    samples(i, 1) = i / 199.0;
+  }
+  for (const int count : {256, 5}) {
+    const auto bins = UniformQuantizer::fit_quantiles(samples, 0.01, 0.99, count);
+    EXPECT_NEAR(bins.high()[0] - bins.low()[0], kMinimumFittedSpan, 1e-12);
+    for (int i = 0; i < 200; ++i) EXPECT_EQ(bins.encode(samples(i, 0), 0), count / 2) << count << " " << i;
+    EXPECT_NEAR(bins.decode(count / 2, 0), 1.0, 1e-7);
+    EXPECT_DOUBLE_EQ(bins.low()[1], 0.01);
+    EXPECT_DOUBLE_EQ(bins.high()[1], 0.99);
+  }
+  // The constructor keeps the bounds it is given: a checkpoint's are restored exactly.
+  EXPECT_DOUBLE_EQ(UniformQuantizer({1.0}, {1.0 + 1e-7}, 8).high()[0], 1.0 + 1e-7);
+  GAMBENCH_EXPECT_THROWS_MESSAGE(UniformQuantizer::fitted({1.0}, {0.0}, 8), std::invalid_argument,
+                                 ::testing::HasSubstr("dimension 0 has low > high"));
 }
 
 TEST(UniformQuantizer, RefusesBadBoundsBinsAndValues) {

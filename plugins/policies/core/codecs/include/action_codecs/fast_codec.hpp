@@ -21,7 +21,8 @@ struct FastOptions {
 class FastCodec final {
  public:
   // Bounds and byte-pair merges fitted on `chunks` (each length x dimensions, all of one
-  // shape). Throws std::invalid_argument on no chunks, mixed shapes, or a vocabulary
+  // shape); no dimension's bounds are narrower than kMinimumFittedSpan, so one that does
+  // not move has all its coefficients zero. Throws std::invalid_argument on no chunks, mixed shapes, or a vocabulary
   // smaller than the coefficients' alphabet.
   static FastCodec fit(const std::vector<Eigen::MatrixXd>& chunks, const FastOptions& options);
   FastCodec(Eigen::Index length, std::vector<double> low, std::vector<double> high, double scale,

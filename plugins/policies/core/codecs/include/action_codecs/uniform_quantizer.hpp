@@ -12,13 +12,26 @@ namespace gambench::action_codecs {
 // (numpy's default). Throws std::invalid_argument on no values or q outside [0, 1].
 double quantile(std::vector<double> values, double q);
 
+// The narrowest span that fitted bounds may have, in the chunk's own units: a
+// millimetre, 0.06 degrees of a 6-D rotation entry, a thousandth of the gripper's
+// command. A dimension that does not move (three 6-D entries of a top-down grasp that
+// only turns about the vertical) is fitted bounds of float noise, 1e-8 to 1e-7 wide;
+// quantised between those, the noise spreads over every bin and every DCT coefficient,
+// and most of a sequence becomes tokens that mean nothing.
+inline constexpr double kMinimumFittedSpan = 1e-3;
+
 class UniformQuantizer final {
  public:
   // `low` and `high` per dimension; a dimension whose bounds meet gets a width of 1e-9
   // so every value still has a bin. Throws std::invalid_argument on bins < 1,
   // mismatched sizes or low > high.
   UniformQuantizer(std::vector<double> low, std::vector<double> high, int bins);
-  // Bounds at the lower and upper quantiles of each column of `samples` (rows are samples).
+  // Bounds fitted on data: a dimension narrower than kMinimumFittedSpan is widened to it,
+  // placed so that its values fall at the centre of bin bins/2 (rounded down), where
+  // their noise cannot change their bin. Otherwise as the constructor.
+  static UniformQuantizer fitted(std::vector<double> low, std::vector<double> high, int bins);
+  // fitted() bounds at the lower and upper quantiles of each column of `samples` (rows
+  // are samples).
   static UniformQuantizer fit_quantiles(const Eigen::MatrixXd& samples, double lower, double upper, int bins);
 
   int bins() const { return bins_; }
