@@ -72,15 +72,15 @@ TEST(BeastCodec, EveryTokenSequenceOfTheRightLengthDecodes) {
                std::invalid_argument);
 }
 
-// A dimension that does not move gives BEAST the same tokens in every chunk, whatever
-// its float noise (one per control point: the ridge shrinks the ends a little more).
+// A dimension that does not move (a 6-D rotation entry that stays 0 up to float noise)
+// gives BEAST the same tokens in every chunk.
 TEST(BeastCodec, ADimensionThatDoesNotMoveHasTheSameTokensInEveryChunk) {
   constexpr Eigen::Index kStill = 2;
   std::mt19937 random(13);
-  std::uniform_real_distribution<double> noise(-1e-8, 1e-8);
+  std::uniform_real_distribution<double> noise(-1e-7, 1e-7);
   auto chunks = chunks_with_a_gripper(40, 5);
   for (auto& chunk : chunks) {
-    for (Eigen::Index t = 0; t < kLength; ++t) chunk(t, kStill) = -0.2 + noise(random);
+    for (Eigen::Index t = 0; t < kLength; ++t) chunk(t, kStill) = noise(random);
   }
   const BeastCodec codec = BeastCodec::fit(chunks, BeastOptions{.gripper_dimension = static_cast<int>(kGripper)});
   std::map<std::size_t, std::set<int>> tokens_at;
