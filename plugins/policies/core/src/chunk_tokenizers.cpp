@@ -57,11 +57,16 @@ class FastTokenizer final : public ChunkTokenizer {
     }
     codec_ = FastCodec::fit(evenly_spaced(chunks, static_cast<std::size_t>(config.integer("fast.bpe_chunks"))),
                             options(config));
+    pad_invalid_ = config.string("fast.invalid") == "pad";
   }
   int64_t vocabulary() const override { return codec().bpe().vocabulary(); }
   bool variable_length() const override { return true; }
   std::vector<int> encode(const Eigen::MatrixXd& chunk) const override { return codec().encode(chunk); }
   std::optional<Eigen::MatrixXd> decode(const std::vector<int>& tokens) const override { return codec().decode(tokens); }
+  std::optional<Eigen::MatrixXd> repaired(const std::vector<int>& tokens) const override {
+    if (!pad_invalid_) return std::nullopt;
+    return codec().decode_cut_or_padded(tokens);
+  }
 
   void save(torch::serialize::OutputArchive& archive) const override {
     write_bounds(archive, codec().low(), codec().high());
@@ -82,6 +87,7 @@ class FastTokenizer final : public ChunkTokenizer {
     }
     codec_.emplace(waypoints, std::move(low), std::move(high), config.real("fast.scale"),
                    BytePairEncoding(static_cast<int>(alphabet.item<int64_t>()), std::move(merges)));
+    pad_invalid_ = config.string("fast.invalid") == "pad";
   }
 
  private:
@@ -93,6 +99,7 @@ class FastTokenizer final : public ChunkTokenizer {
     return *codec_;
   }
   std::optional<FastCodec> codec_;
+  bool pad_invalid_ = true;
 };
 
 action_codecs::BeastOptions beast_options(const Config& config) {
@@ -159,6 +166,9 @@ TokenPolicyVariant fast_variant() {
             schema.integer("fast.vocabulary", 1024, 2.0, 65536.0, "byte-pair vocabulary, the coefficient symbols included");
             schema.integer("fast.bpe_chunks", 1000, 1.0, 1e7,
                            "training chunks (evenly spaced) the byte-pair merges are learnt on");
+            schema.choice("fast.invalid", "pad", {"pad", "hold"},
+                          "what a sequence that does not decode executes: its coefficients cut or padded with "
+                          "zeros to the chunk's count (pad), or the observed pose (hold)");
           }};
 }
 

@@ -391,14 +391,18 @@ ActionChunk TokenPolicy::act(const Observation& observation) {
   const TokenDecoderImpl::Decoded plan = m.decoder->greedy(m.observed.next(observation), m.stop_token());
   const auto greedy = plan.tokens[0].contiguous();
   const std::vector<int64_t> row(greedy.data_ptr<int64_t>(), greedy.data_ptr<int64_t>() + greedy.numel());
-  const auto decoded = m.tokenizer->decode(unpadded_tokens(row, m.end_token(), m.tokenizer->variable_length()));
+  const auto tokens = unpadded_tokens(row, m.end_token(), m.tokenizer->variable_length());
+  auto decoded = m.tokenizer->decode(tokens);
+  if (!decoded || !decoded->allFinite()) {
+    ++m.invalid_decodes;
+    decoded = m.tokenizer->repaired(tokens);
+  }
   const int64_t execute_steps = m.config.integer("execute_steps");
   ActionChunk actions;
   if (decoded && decoded->allFinite()) {
     actions = actions_of(*decoded, observation, m.frame.anchored(), execute_steps);
     m.last_gripper = actions.back().gripper;
   } else {
-    ++m.invalid_decodes;
     actions = held_pose(observation, m.last_gripper, execute_steps);
   }
   const auto h = plan.hidden.contiguous();

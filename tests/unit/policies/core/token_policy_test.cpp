@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "../../../support/silent_progress.hpp"
 #include "../../../support/synthetic_demos.hpp"
 
@@ -26,6 +28,27 @@ class NeverDecodes final : public ChunkTokenizer {
   std::optional<Eigen::MatrixXd> decode(const std::vector<int>&) const override { return std::nullopt; }
   void save(torch::serialize::OutputArchive&) const override {}
   void load(torch::serialize::InputArchive&, const Config&, Eigen::Index) override {}
+};
+
+// Never decodes, but repairs every sequence into a chunk 2 cm ahead of the anchor pose.
+class RepairsTwoCentimetresAhead final : public ChunkTokenizer {
+ public:
+  void fit(const std::vector<Eigen::MatrixXd>&, const Config&) override {}
+  int64_t vocabulary() const override { return 4; }
+  bool variable_length() const override { return false; }
+  std::vector<int> encode(const Eigen::MatrixXd&) const override { return {1, 2}; }
+  std::optional<Eigen::MatrixXd> decode(const std::vector<int>&) const override { return std::nullopt; }
+  std::optional<Eigen::MatrixXd> repaired(const std::vector<int>&) const override {
+    Eigen::MatrixXd chunk = Eigen::MatrixXd::Zero(waypoints_, 10);
+    chunk.col(0).setConstant(0.02);
+    chunk.col(3).setOnes();  // the 6-D identity: columns (1, 0, 0) and (0, 1, 0)
+    chunk.col(7).setOnes();
+    chunk.col(9).setOnes();
+    return chunk;
+  }
+  void save(torch::serialize::OutputArchive&) const override {}
+  void load(torch::serialize::InputArchive&, const Config&, Eigen::Index) override {}
+  Eigen::Index waypoints_ = 30;
 };
 
 Config defaults(const ConfigSchema& schema) {
@@ -52,6 +75,29 @@ TEST(TokenPolicy, AnInvalidDecodeHoldsTheObservedPoseAndIsCounted) {
       EXPECT_NEAR(action.position[i], observation.proprio.end_effector.position[i], 1e-6);
     }
     EXPECT_EQ(action.gripper, 1.0);  // nothing commanded yet: open
+  }
+  EXPECT_EQ(policy.invalid_decodes(), 1);
+}
+
+TEST(TokenPolicy, ARepairedInvalidDecodeExecutesTheRepairAndIsCounted) {
+  TokenPolicy policy({"repairs", [] { return std::make_unique<RepairsTwoCentimetresAhead>(); }, [](ConfigSchema&) {}});
+  Config config = defaults(policy.config_schema());
+  config.set("train.steps", std::int64_t{2}, "test");
+  config.set("train.batch_size", std::int64_t{4}, "test");
+  config.set("model.width", std::int64_t{16}, "test");
+  test::SilentProgress progress;
+  const Dataset data = test::synthetic_demos(false);
+  policy.train(data, config, progress);
+  const Observation& observation = data.demos[0].observations[2];
+  const ActionChunk actions = policy.act(observation);
+  ASSERT_EQ(actions.size(), static_cast<std::size_t>(config.integer("execute_steps")));
+  for (const Action& action : actions) {
+    double squared = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      const double offset = action.position[i] - observation.proprio.end_effector.position[i];
+      squared += offset * offset;
+    }
+    EXPECT_NEAR(std::sqrt(squared), 0.02, 1e-5);  // anchored at the observed pose: 2 cm away, not held
   }
   EXPECT_EQ(policy.invalid_decodes(), 1);
 }

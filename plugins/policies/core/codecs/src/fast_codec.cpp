@@ -93,4 +93,11 @@ std::optional<Eigen::MatrixXd> FastCodec::decode(const std::vector<int>& tokens)
   return from_coefficients(*symbols);
 }
 
+std::optional<Eigen::MatrixXd> FastCodec::decode_cut_or_padded(const std::vector<int>& tokens) const {
+  auto symbols = bpe_.decode(tokens);
+  if (!symbols) return std::nullopt;
+  symbols->resize(static_cast<std::size_t>(length_ * dimensions()), bound_);  // bound_: a zero coefficient
+  return from_coefficients(*symbols);
+}
+
 }  // namespace gambench::action_codecs

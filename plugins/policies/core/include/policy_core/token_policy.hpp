@@ -27,6 +27,9 @@ class ChunkTokenizer {
   virtual bool variable_length() const = 0;
   virtual std::vector<int> encode(const Eigen::MatrixXd& chunk) const = 0;
   virtual std::optional<Eigen::MatrixXd> decode(const std::vector<int>& tokens) const = 0;
+  // What a sequence that does not decode executes, if the tokenizer can make a chunk of
+  // it; nothing, and the policy holds its observed pose.
+  virtual std::optional<Eigen::MatrixXd> repaired(const std::vector<int>& /*tokens*/) const { return std::nullopt; }
   // The fitted state in a checkpoint, and back (with the config it was trained with).
   virtual void save(torch::serialize::OutputArchive& archive) const = 0;
   virtual void load(torch::serialize::InputArchive& archive, const Config& config, Eigen::Index waypoints) = 0;

@@ -110,6 +110,27 @@ TEST(FastCodec, InvalidSequencesDecodeToNothingAndNeverToNaN) {
   EXPECT_FALSE(codec.decode({}).has_value());
 }
 
+// A sequence with too few or too many coefficients, cut or padded with zeros: the
+// chunk of its first length x dimensions coefficients, the missing ones zero.
+TEST(FastCodec, CutOrPaddedDecodeKeepsTheCoefficientsItHas) {
+  const FastCodec codec = FastCodec::fit(smooth_chunks(40, 7), kOptions);
+  const auto chunk = smooth_chunks(1, 8).front();
+  const auto symbols = codec.coefficients(chunk);
+  const std::size_t full = symbols.size(), half = full / 2;
+  std::vector<int> padded(symbols.begin(), symbols.begin() + static_cast<std::ptrdiff_t>(half));
+  padded.resize(full, codec.coefficient_bound());
+  const auto from_half = codec.decode_cut_or_padded(codec.bpe().encode({symbols.begin(), symbols.begin() + static_cast<std::ptrdiff_t>(half)}));
+  ASSERT_TRUE(from_half.has_value());
+  EXPECT_LT((*from_half - codec.from_coefficients(padded)).cwiseAbs().maxCoeff(), 1e-12);
+  std::vector<int> longer = symbols;
+  longer.insert(longer.end(), {0, 1, 2});
+  EXPECT_FALSE(codec.decode(codec.bpe().encode(longer)).has_value());
+  const auto cut = codec.decode_cut_or_padded(codec.bpe().encode(longer));
+  ASSERT_TRUE(cut.has_value());
+  EXPECT_LT((*cut - codec.from_coefficients(symbols)).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_FALSE(codec.decode_cut_or_padded({codec.bpe().vocabulary()}).has_value());
+}
+
 TEST(FastCodec, RefusesChunksOfAnotherShapeOrWithNaN) {
   const FastCodec codec = FastCodec::fit(smooth_chunks(10, 6), kOptions);
   EXPECT_THROW(codec.encode(Eigen::MatrixXd::Zero(kLength, kDims - 1)), std::invalid_argument);

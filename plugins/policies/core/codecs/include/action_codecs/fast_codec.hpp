@@ -52,6 +52,11 @@ class FastCodec final {
   // Nothing when the tokens do not decode to exactly length x dimensions coefficients
   // (FAST's invalid sequence; its reference decoder returns zeros instead).
   std::optional<Eigen::MatrixXd> decode(const std::vector<int>& tokens) const;
+  // An invalid sequence's chunk all the same: its coefficients cut to, or padded with
+  // zeros up to, length x dimensions. They run low frequencies first, so this keeps
+  // what the sequence says of the chunk's coarse shape. Nothing for a token outside
+  // the vocabulary.
+  std::optional<Eigen::MatrixXd> decode_cut_or_padded(const std::vector<int>& tokens) const;
 
  private:
   Eigen::Index length_;
