@@ -57,15 +57,23 @@ Config defaults(const ConfigSchema& schema) {
   return config;
 }
 
-TEST(TokenPolicy, AnInvalidDecodeHoldsTheObservedPoseAndIsCounted) {
-  TokenPolicy policy({"never_decodes", [] { return std::make_unique<NeverDecodes>(); }, [](ConfigSchema&) {}});
-  Config config = defaults(policy.config_schema());
+// Two training steps of a small model on the synthetic demos, which it returns;
+// `config` is what it trained with.
+Dataset trained_briefly(TokenPolicy& policy, Config& config) {
+  config = defaults(policy.config_schema());
   config.set("train.steps", std::int64_t{2}, "test");
   config.set("train.batch_size", std::int64_t{4}, "test");
   config.set("model.width", std::int64_t{16}, "test");
   test::SilentProgress progress;
-  const Dataset data = test::synthetic_demos(false);
+  Dataset data = test::synthetic_demos(false);
   policy.train(data, config, progress);
+  return data;
+}
+
+TEST(TokenPolicy, AnInvalidDecodeHoldsTheObservedPoseAndIsCounted) {
+  TokenPolicy policy({"never_decodes", [] { return std::make_unique<NeverDecodes>(); }, [](ConfigSchema&) {}});
+  Config config;
+  const Dataset data = trained_briefly(policy, config);
   EXPECT_EQ(policy.invalid_decodes(), 0);
   const Observation& observation = data.demos[0].observations[2];
   const ActionChunk actions = policy.act(observation);
@@ -81,13 +89,8 @@ TEST(TokenPolicy, AnInvalidDecodeHoldsTheObservedPoseAndIsCounted) {
 
 TEST(TokenPolicy, ARepairedInvalidDecodeExecutesTheRepairAndIsCounted) {
   TokenPolicy policy({"repairs", [] { return std::make_unique<RepairsTwoCentimetresAhead>(); }, [](ConfigSchema&) {}});
-  Config config = defaults(policy.config_schema());
-  config.set("train.steps", std::int64_t{2}, "test");
-  config.set("train.batch_size", std::int64_t{4}, "test");
-  config.set("model.width", std::int64_t{16}, "test");
-  test::SilentProgress progress;
-  const Dataset data = test::synthetic_demos(false);
-  policy.train(data, config, progress);
+  Config config;
+  const Dataset data = trained_briefly(policy, config);
   const Observation& observation = data.demos[0].observations[2];
   const ActionChunk actions = policy.act(observation);
   ASSERT_EQ(actions.size(), static_cast<std::size_t>(config.integer("execute_steps")));
