@@ -19,7 +19,7 @@ TEST(TokenRows, PadWithTheEndTokenAndStopAtItOnlyWhereLengthsVary) {
 }
 
 // Two tokens per chunk that never decode: every act() is an invalid decode.
-class NeverDecodes final : public ChunkTokenizer {
+class NeverDecodes : public ChunkTokenizer {
  public:
   void fit(const std::vector<Eigen::MatrixXd>&, const Config&) override {}
   int64_t vocabulary() const override { return 4; }
@@ -31,24 +31,16 @@ class NeverDecodes final : public ChunkTokenizer {
 };
 
 // Never decodes, but repairs every sequence into a chunk 2 cm ahead of the anchor pose.
-class RepairsTwoCentimetresAhead final : public ChunkTokenizer {
+class RepairsTwoCentimetresAhead final : public NeverDecodes {
  public:
-  void fit(const std::vector<Eigen::MatrixXd>&, const Config&) override {}
-  int64_t vocabulary() const override { return 4; }
-  bool variable_length() const override { return false; }
-  std::vector<int> encode(const Eigen::MatrixXd&) const override { return {1, 2}; }
-  std::optional<Eigen::MatrixXd> decode(const std::vector<int>&) const override { return std::nullopt; }
   std::optional<Eigen::MatrixXd> repaired(const std::vector<int>&) const override {
-    Eigen::MatrixXd chunk = Eigen::MatrixXd::Zero(waypoints_, 10);
+    Eigen::MatrixXd chunk = Eigen::MatrixXd::Zero(30, 10);  // the default horizon's waypoints
     chunk.col(0).setConstant(0.02);
     chunk.col(3).setOnes();  // the 6-D identity: columns (1, 0, 0) and (0, 1, 0)
     chunk.col(7).setOnes();
     chunk.col(9).setOnes();
     return chunk;
   }
-  void save(torch::serialize::OutputArchive&) const override {}
-  void load(torch::serialize::InputArchive&, const Config&, Eigen::Index) override {}
-  Eigen::Index waypoints_ = 30;
 };
 
 Config defaults(const ConfigSchema& schema) {
