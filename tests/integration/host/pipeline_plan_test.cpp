@@ -46,8 +46,14 @@ config = { horizon = 30 }
 class PipelinePlanning : public ::testing::Test {
  protected:
   static void SetUpTestSuite() { registry_.scan({GAMBENCH_TEST_FIXTURE_PLUGIN_DIR}); }
+  // A temporary file of this test's own: ctest runs each test in a process of its own,
+  // several at once, and a file they share is read while another rewrites it.
+  static fs::path own_file(const std::string& stem) {
+    return fs::temp_directory_path() / (stem + "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name() +
+                                        "_" + std::to_string(::getpid()) + ".toml");
+  }
   PipelinePlan plan(const std::string& extra_config, const std::string& noise_seeds = "[0]") {
-    const fs::path path = fs::temp_directory_path() / "gambench_pipeline_plan.toml";
+    const fs::path path = own_file("gambench_pipeline_plan");
     std::ofstream(path) << experiment_text(extra_config, noise_seeds);
     return plan_pipeline(load_experiment(path, registry_, false, {}), registry_, "/cache", "/results");
   }
@@ -107,7 +113,7 @@ std::string with_data_on_a(const std::string& data) {
 TEST_F(PipelinePlanning, RowsWithTheirOwnDemoCountsShareTheLargestSetAndAreKeyedByTheirPrefix) {
   const PipelinePlan base = plan("");
   const auto plan_of = [&](const std::string& text) {
-    const fs::path path = fs::temp_directory_path() / "gambench_pipeline_plan_data.toml";
+    const fs::path path = own_file("gambench_pipeline_plan_data");
     std::ofstream(path) << text;
     return plan_pipeline(load_experiment(path, registry_, false, {}), registry_, "/cache", "/results");
   };
@@ -137,7 +143,7 @@ TEST_F(PipelinePlanning, RowsWithTheirOwnDemoCountsShareTheLargestSetAndAreKeyed
 // evaluation, and so its cell key, differs.
 TEST_F(PipelinePlanning, ARowsOwnEvaluationSharesTheCheckpointButNotTheCell) {
   const PipelinePlan base = plan("");
-  const fs::path path = fs::temp_directory_path() / "gambench_pipeline_plan_evaluation.toml";
+  const fs::path path = own_file("gambench_pipeline_plan_evaluation");
   std::string text = experiment_text("", "[0]");
   std::ofstream(path) << text.replace(text.find("config = { horizon = 30"), 0,
                                       "evaluation = { temporal_ensemble = 0.01 }\n");
@@ -167,7 +173,7 @@ TEST_F(PipelinePlanning, SuitesExpandToACellPerVariantSuiteAndSeed) {
   std::string text = experiment_text("", "[0]");
   text.replace(text.find("tasks = [\"fixture_task\"]\n"), 24, "");
   text += "\n[[suite]]\nid = \"one\"\ntasks = [\"fixture_task\"]\n\n[[suite]]\nid = \"two\"\ntasks = [\"fixture_task_b\"]\n";
-  const fs::path file = fs::temp_directory_path() / "gambench_pipeline_suites.toml";
+  const fs::path file = own_file("gambench_pipeline_suites");
   std::ofstream(file) << text;
   const PipelinePlan p = plan_pipeline(load_experiment(file, registry_, false, {}), registry_, "/cache", "/results");
   ASSERT_EQ(p.cells.size(), 8u);  // 2 variants x 2 suites x 2 seeds
@@ -197,7 +203,7 @@ TEST_F(PipelinePlanning, UnknownCellIsNamedWithTheKnownOnes) {
 TEST_F(PipelinePlanning, MissingWorkComesFromTheCacheAndChildrenRepeatTheScale) {
   const fs::path cache = fs::temp_directory_path() / ("gambench_missing_work_" + std::to_string(::getpid()));
   fs::remove_all(cache);
-  const fs::path file = fs::temp_directory_path() / "gambench_pipeline_missing.toml";
+  const fs::path file = own_file("gambench_pipeline_missing");
   std::ofstream(file) << experiment_text("", "[0]");
   const PipelinePlan p = plan_pipeline(load_experiment(file, registry_, false, {}), registry_, cache, "/results");
   MissingWork missing = missing_work(p);
