@@ -137,6 +137,12 @@ class BeastTokenizer final : public BinnedTokenizer<BeastCodec> {
     if (config.integer("beast.control_points") <= config.integer("beast.degree")) {
       throw ConfigError("beast.control_points", "beast.control_points must exceed beast.degree");
     }
+    const auto waypoints = chunks.empty() ? 0 : chunks.front().rows();
+    if (config.integer("beast.control_points") > waypoints) {
+      throw ConfigError("beast.control_points", "beast.control_points=" + std::to_string(config.integer("beast.control_points")) +
+                                                    " exceeds the " + std::to_string(waypoints) +
+                                                    " waypoints of a tokenized chunk (tokens.waypoints)");
+    }
     codec_ = BeastCodec::fit(chunks, beast_options(config));
   }
   void load(torch::serialize::InputArchive& archive, const Config& config, Eigen::Index waypoints) override {
@@ -187,7 +193,7 @@ TokenPolicyVariant bins_variant() {
           [](ConfigSchema& schema) {
             schema.integer("bins.count", 256, 2.0, 65536.0, "uniform bins per dimension, between its 1st and 99th percentiles");
           },
-          /*executed_waypoints_only=*/true};
+          /*executed_waypoints_by_default=*/true};
 }
 
 }  // namespace gambench::policy_core

@@ -68,8 +68,8 @@ struct TokenPolicy::Model {
 namespace {
 
 // Waypoints per tokenized chunk: the horizon, or only the executed ones.
-int64_t chunk_waypoints(const Config& config, bool executed_only) {
-  return executed_only ? config.integer("execute_steps") : config.integer("horizon");
+int64_t chunk_waypoints(const Config& config) {
+  return config.string("tokens.waypoints") == "executed" ? config.integer("execute_steps") : config.integer("horizon");
 }
 
 // (N, horizon [+1], 7) sample chunks as the (waypoints x 10) matrices the tokenizer
@@ -192,6 +192,10 @@ ConfigSchema TokenPolicy::config_schema() const {
   add_common_keys(schema, TrainingSchedule{.steps = 5000, .batch_size = 256, .warmup = 50, .ema_decay = 0.996});
   add_frame_keys(schema, /*saf=*/false);
   schema.real("train.learning_rate", 2e-3, 0.0, 1.0, "peak AdamW learning rate (GAM's trunk rate)");
+  schema.choice("tokens.waypoints", variant_.executed_waypoints_by_default ? "executed" : "horizon",
+                {"horizon", "executed"},
+                "waypoints each token sequence encodes: the whole horizon, or the execute_steps executed before "
+                "replanning");
   variant_.add_tokenizer_keys(schema);
   return schema;
 }
@@ -252,7 +256,7 @@ TrainSummary TokenPolicy::train(const Dataset& data, const Config& config, Progr
   const bool rgb = config.string("observation") == "rgb";
   const DemoSplit split = split_held_out(data);
   const SampleSet samples = training_samples(split.train, config, frame.anchored(), seed);
-  const int64_t waypoints = chunk_waypoints(config, variant_.executed_waypoints_only);
+  const int64_t waypoints = chunk_waypoints(config);
   const auto chunks = tokenizer_chunks(samples.chunks, frame, waypoints);
   auto tokenizer = variant_.make_tokenizer();
   tokenizer->fit(chunks, config);

@@ -5,8 +5,10 @@
 
 #include <cmath>
 
+#include "../../../support/expect_throws_message.hpp"
 #include "../../../support/silent_progress.hpp"
 #include "../../../support/synthetic_demos.hpp"
+#include "policy_core/chunk_tokenizers.hpp"
 
 namespace gambench::policy_core {
 namespace {
@@ -50,9 +52,10 @@ Config defaults(const ConfigSchema& schema) {
 }
 
 // Two training steps of a small model on the synthetic demos, which it returns;
-// `config` is what it trained with.
-Dataset trained_briefly(TokenPolicy& policy, Config& config) {
+// `config` is what it trained with: the defaults and `waypoints`, if given.
+Dataset trained_briefly(TokenPolicy& policy, Config& config, const std::string& waypoints = "") {
   config = defaults(policy.config_schema());
+  if (!waypoints.empty()) config.set("tokens.waypoints", waypoints, "test");
   config.set("train.steps", std::int64_t{2}, "test");
   config.set("train.batch_size", std::int64_t{4}, "test");
   config.set("model.width", std::int64_t{16}, "test");
@@ -95,6 +98,40 @@ TEST(TokenPolicy, ARepairedInvalidDecodeExecutesTheRepairAndIsCounted) {
     EXPECT_NEAR(std::sqrt(squared), 0.02, 1e-5);  // anchored at the observed pose: 2 cm away, not held
   }
   EXPECT_EQ(policy.invalid_decodes(), 1);
+}
+
+// Decodes nothing, and keeps the rows of the chunks it was fitted on.
+class RecordsFittedRows final : public NeverDecodes {
+ public:
+  explicit RecordsFittedRows(std::shared_ptr<Eigen::Index> rows) : rows_(std::move(rows)) {}
+  void fit(const std::vector<Eigen::MatrixXd>& chunks, const Config&) override { *rows_ = chunks.front().rows(); }
+
+ private:
+  std::shared_ptr<Eigen::Index> rows_;
+};
+
+TEST(TokenPolicy, TokensWaypointsChoosesTheHorizonOrTheExecutedWaypoints) {
+  for (const bool executed_by_default : {false, true}) {
+    for (const std::string waypoints : {"", "horizon", "executed"}) {
+      auto rows = std::make_shared<Eigen::Index>(0);
+      TokenPolicy policy({"records", [rows] { return std::make_unique<RecordsFittedRows>(rows); },
+                          [](ConfigSchema&) {}, executed_by_default});
+      Config config;
+      trained_briefly(policy, config, waypoints);
+      const bool executed = waypoints.empty() ? executed_by_default : waypoints == "executed";
+      EXPECT_EQ(config.string("tokens.waypoints"), executed ? "executed" : "horizon");
+      EXPECT_EQ(*rows, config.integer(executed ? "execute_steps" : "horizon")) << waypoints;
+      EXPECT_NE(config.integer("execute_steps"), config.integer("horizon"));  // the two must be told apart
+    }
+  }
+}
+
+TEST(TokenPolicy, BeastOnTheExecutedWaypointsNeedsNoMoreControlPointsThanWaypoints) {
+  TokenPolicy policy(beast_variant());
+  Config config;
+  // 10 control points (the default) for the 5 executed waypoints.
+  GAMBENCH_EXPECT_CONFIG_ERROR(trained_briefly(policy, config, "executed"), "beast.control_points",
+                               ::testing::HasSubstr("exceeds the 5 waypoints"));
 }
 
 }  // namespace

@@ -3,8 +3,8 @@
 // the regression learn (horizon, frame and anchor options alike), in the continuous
 // 10-D waypoint form; a ChunkTokenizer turns it into tokens and back. A TokenDecoder
 // predicts the tokens autoregressively (teacher forcing in training, greedy decoding
-// in act()). A generated sequence that does not decode is an invalid decode: the
-// policy then holds its observed pose for that chunk, and counts it.
+// in act()). A generated sequence that does not decode is an invalid decode, counted:
+// the policy executes the tokenizer's repair of it, or else holds its observed pose.
 #pragma once
 
 #include <Eigen/Dense>
@@ -39,9 +39,10 @@ struct TokenPolicyVariant {
   std::string name;  // plugin name, written into and checked against checkpoints
   std::function<std::unique_ptr<ChunkTokenizer>()> make_tokenizer;
   std::function<void(ConfigSchema&)> add_tokenizer_keys;
-  // Tokenize only the executed waypoints (execute_steps of the horizon): where the
-  // whole horizon would make the sequence too long (the bins: one token per value).
-  bool executed_waypoints_only = false;
+  // The default of `tokens.waypoints`: tokenize only the executed waypoints
+  // (execute_steps of the horizon) where the whole horizon would make the sequence too
+  // long (the bins: one token per value).
+  bool executed_waypoints_by_default = false;
 };
 
 class TokenPolicy : public Policy {
