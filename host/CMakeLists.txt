@@ -79,8 +79,10 @@ add_library(gambench_host STATIC
   src/report/report_pages.cpp
   src/report/failure_tables.cpp
   src/report/mode_tables.cpp
+  src/report/recorded_episodes.cpp
   src/report/result_tables.cpp
   src/report/results_summary.cpp
+  src/report/row_comparison.cpp
   src/report/statistics.cpp
   "${GIT_INFO_CPP}")
 add_dependencies(gambench_host gambench_git_info)
@@ -101,6 +103,7 @@ add_executable(gambench
   src/cli/analyze_command.cpp
   src/cli/check_command.cpp
   src/cli/collect_command.cpp
+  src/cli/compare_command.cpp
   src/cli/eval_command.cpp
   src/cli/expert_command.cpp
   src/cli/render_command.cpp

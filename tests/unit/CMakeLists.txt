@@ -14,6 +14,7 @@ add_executable(host_unit_tests
   host/report_test.cpp
   host/representation_table_test.cpp
   host/results_summary_test.cpp
+  host/row_comparison_test.cpp
   host/open_loop_test.cpp
   host/action_trace_test.cpp
   host/job_progress_test.cpp

@@ -38,5 +38,6 @@ void add_train_command(CLI::App& app, const GlobalOptions& options, Runner& run)
 void add_eval_command(CLI::App& app, const GlobalOptions& options, Runner& run);
 void add_analyze_command(CLI::App& app, const GlobalOptions& options, Runner& run);
 void add_pipeline_commands(CLI::App& app, const GlobalOptions& options, Runner& run);
+void add_compare_command(CLI::App& app, Runner& run);
 
 }  // namespace gambench::cli

@@ -49,6 +49,7 @@ int main(int argc, char** argv) {
   add_eval_command(app, options, run);
   add_analyze_command(app, options, run);
   add_pipeline_commands(app, options, run);
+  add_compare_command(app, run);
 
   try {
     app.parse(argc, argv);

@@ -1,7 +1,6 @@
 #include "report/results_summary.hpp"
 
 #include <algorithm>
-#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -12,7 +11,9 @@
 
 #include <gambench/atomic_write.hpp>
 #include "report/mode_tables.hpp"
+#include "report/recorded_episodes.hpp"
 #include "report/result_tables.hpp"
+#include "report/row_comparison.hpp"
 #include "report/statistics.hpp"
 
 namespace gambench::host {
@@ -44,26 +45,16 @@ RecordedExperiment read_experiment(const fs::path& dir) {
   e.folder = dir.filename().string();
   e.description = read_json_file(dir / "experiment.json");
   std::map<std::pair<std::string, std::string>, std::int64_t> strata;
-  const fs::path episodes = dir / "episodes.jsonl";
-  std::ifstream in(episodes);
-  if (!in) throw std::runtime_error(episodes.string() + ": cannot be read");
-  std::string line;
-  for (std::size_t number = 1; std::getline(in, line); ++number) {
-    if (line.empty()) continue;
-    const json episode = json::parse(line, nullptr, false);
-    if (episode.is_discarded() || !episode.contains("variant") || !episode.contains("success")) {
-      throw std::runtime_error(episodes.string() + ":" + std::to_string(number) + ": not an episode record");
-    }
-    const std::string task = episode.at("task"), shift = episode.value("shift", "none");
-    const auto stratum = strata.emplace(std::make_pair(task, shift), static_cast<std::int64_t>(strata.size())).first->second;
-    RowEpisodes& row = e.rows[episode.at("variant").get<std::string>()];
-    const std::int64_t seed = episode.at("training_seed");
-    const bool solved = episode.at("success");
-    row.success[{seed, task, shift, episode.at("seed").get<std::uint64_t>(), episode.at("index").get<std::uint64_t>()}] =
-        solved;
-    row.outcomes.push_back({stratum, seed, episode.at("index").get<std::int64_t>(), solved});
-    add_mode_episode(episode, static_cast<std::size_t>(stratum), stratum, seed, row.modes);
-  }
+  for_each_recorded_episode(dir / "episodes.jsonl", [&](const RecordedEpisode& episode) {
+    const auto stratum =
+        strata.emplace(std::make_pair(episode.task, episode.shift), static_cast<std::int64_t>(strata.size()))
+            .first->second;
+    RowEpisodes& row = e.rows[episode.variant];
+    row.success[{episode.training_seed, episode.task, episode.shift, episode.noise_seed, episode.index}] =
+        episode.success;
+    row.outcomes.push_back({stratum, episode.training_seed, static_cast<std::int64_t>(episode.index), episode.success});
+    add_mode_episode(episode.record, static_cast<std::size_t>(stratum), stratum, episode.training_seed, row.modes);
+  });
   if (fs::exists(dir / "report.json")) {
     const json report = read_json_file(dir / "report.json");
     for (const auto& cell : report.at("data").value("cells", json::array())) {
@@ -173,27 +164,24 @@ ClaimResult judge_claim(const RecordedExperiment& e, const json& claim) {
   }
   const RowEpisodes& better_row = better_in_suite ? *better_in_suite : b->second;
   const RowEpisodes& worse_row = worse_in_suite ? *worse_in_suite : w->second;
-  std::int64_t only_better = 0, only_worse = 0, pairs = 0;
+  PairedCounts paired;
   for (const auto& [key, solved] : better_row.success) {
     const auto other = worse_row.success.find(key);
-    if (other == worse_row.success.end()) continue;
-    ++pairs;
-    only_better += solved && !other->second;
-    only_worse += !solved && other->second;
+    if (other != worse_row.success.end()) paired.add(solved, other->second);
   }
-  if (pairs == 0) {
+  if (paired.pairs == 0) {
     result.line = "| " + claim.at("text").get<std::string>() + " | " + label_of(e.description, better) + " | " +
                   label_of(e.description, worse) + " | no paired episodes" + (suite.empty() ? "" : " in " + suite) +
                   " | not measured |";
     return result;
   }
-  const double p = mcnemar_exact_p(only_better, only_worse);
+  const double p = paired.mcnemar_p();
   result.measured = true;
   result.verdict = claim_verdict(rate_of(better_row), rate_of(worse_row), p);
   result.line = "| " + claim.at("text").get<std::string>() + " | " + label_of(e.description, better) + ": " +
                 rate_with_interval(better_row) + " | " + label_of(e.description, worse) + ": " +
-                rate_with_interval(worse_row) + " | " + format_p_value(p) + " (" + std::to_string(only_better) + "/" +
-                std::to_string(only_worse) + ") | " + to_string(result.verdict) + " |";
+                rate_with_interval(worse_row) + " | " + format_p_value(p) + " (" + std::to_string(paired.only_first) + "/" +
+                std::to_string(paired.only_second) + ") | " + to_string(result.verdict) + " |";
   return result;
 }
 

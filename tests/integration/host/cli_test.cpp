@@ -273,6 +273,34 @@ TEST(CliRender, WritesAPngOfTheScene) {
   fs::remove(out);
 }
 
+// Two rows of a fabricated table: a solves every configuration, b the first of 4.
+TEST(CliCompare, PrintsThePairedCountsAndRefusesARowTheTableLacks) {
+  const fs::path dir = test_temp_path("gambench_cli_compare");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "experiment.json") << R"({"name": "t", "rows": [{"id": "a"}, {"id": "b"}]})";
+  std::ofstream episodes(dir / "episodes.jsonl");
+  for (int i = 0; i < 4; ++i) {
+    for (const char* row : {"a", "b"}) {
+      episodes << nlohmann::json{{"variant", row}, {"training_seed", 0}, {"task", "x"}, {"seed", 0}, {"index", i},
+                                 {"success", row[0] == 'a' || i == 0}}
+                      .dump()
+               << "\n";
+    }
+  }
+  episodes.close();
+  const CommandRun r = run("compare " + dir.string() + " a b");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("| x | 4 | 4 (100.0%) | 1 (25.0%) | 3 | 0 | 0.250 |")) << r.output;
+  const CommandRun unknown = run("compare " + dir.string() + " a gam");
+  EXPECT_EQ(unknown.exit_code, 2) << unknown.output;
+  EXPECT_THAT(unknown.output, HasSubstr("no row 'gam'; its rows are a, b")) << unknown.output;
+  const CommandRun no_folder = run("compare " + (dir / "none").string() + " a b");
+  EXPECT_EQ(no_folder.exit_code, 2) << no_folder.output;
+  EXPECT_THAT(no_folder.output, HasSubstr("not a results directory")) << no_folder.output;
+  fs::remove_all(dir);
+}
+
 }  // namespace
 
 namespace {
