@@ -427,6 +427,15 @@ struct ReportParts {
   const CellsRead& cells;
 };
 
+// Whether a row trains on another demo count than the experiment's (a [data] override).
+bool rows_set_their_demos(const json& experiment) {
+  const json& demos = experiment.at("demos_per_task");
+  return std::any_of(experiment.at("rows").begin(), experiment.at("rows").end(), [&](const json& row) {
+    const json data = row.value("data", json::object());
+    return data.is_object() && data.contains("demos_per_task") && data.at("demos_per_task") != demos;
+  });
+}
+
 void write_title_and_rates(std::ostream& md, const ReportParts& parts) {
   const json& experiment = parts.experiment;
   const bool smoke = experiment.at("smoke");
@@ -444,7 +453,8 @@ void write_title_and_rates(std::ostream& md, const ReportParts& parts) {
   md << "Success rate in % with its Wilson 95% interval and the number of episodes, pooled over training seeds ["
      << list(experiment.at("training_seeds")) << "]; each task runs its 24-configuration grid once per noise seed ["
      << list(experiment.at("noise_seeds")) << "]. Policies observe `" << experiment.value("observation", "state")
-     << "`; trained on " << experiment.at("demos_per_task") << " expert demonstrations per task. "
+     << "`; trained on " << experiment.at("demos_per_task") << " expert demonstrations per task"
+     << (rows_set_their_demos(experiment) ? " unless a row sets its own count, which its label names" : "") << ". "
      << "Bold: best in its column, where its interval does not overlap the runner-up's.\n\n";
   md << render_markdown(rate_table(parts.rows.rows, parts.columns, &OutcomeTally::success)) << "\n";
   md << "## Success by training seed\n\n"

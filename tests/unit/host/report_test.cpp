@@ -14,6 +14,7 @@
 namespace gambench::host {
 namespace {
 
+using ::testing::AllOf;
 using ::testing::HasSubstr;
 using ::testing::Not;
 
@@ -56,6 +57,24 @@ class Report : public ::testing::Test {
   }
   fs::path dir_;
 };
+
+TEST_F(Report, TheDemoCountSentenceNamesRowsThatSetTheirOwn) {
+  json description = experiment(false);
+  write("experiment.json", description);
+  write("cells/ref.json", cell("ref", 20, 24));
+  write("cells/weak.json", cell("weak", 2, 24));
+  EXPECT_THAT(write_report(dir_, "test").markdown,
+              AllOf(HasSubstr("trained on 3 expert demonstrations per task. "), Not(HasSubstr("its own count"))));
+  description["rows"][0]["data"] = nullptr;  // as experiment.json writes a row without [data]
+  description["rows"][1]["data"] = {{"demos_per_task", 3}};
+  write("experiment.json", description);
+  EXPECT_THAT(write_report(dir_, "test").markdown, Not(HasSubstr("its own count")));
+  description["rows"][1]["data"] = {{"demos_per_task", 12}};
+  write("experiment.json", description);
+  EXPECT_THAT(write_report(dir_, "test").markdown,
+              HasSubstr("trained on 3 expert demonstrations per task unless a row sets its own count, which its "
+                        "label names. "));
+}
 
 TEST_F(Report, BoldsOnlyASeparatedBestAndPairsEpisodesForMcNemar) {
   write("experiment.json", experiment(false));
