@@ -427,15 +427,6 @@ struct ReportParts {
   const CellsRead& cells;
 };
 
-// Whether a row trains on another demo count than the experiment's (a [data] override).
-bool rows_set_their_demos(const json& experiment) {
-  const json& demos = experiment.at("demos_per_task");
-  return std::any_of(experiment.at("rows").begin(), experiment.at("rows").end(), [&](const json& row) {
-    const json data = row.value("data", json::object());
-    return data.is_object() && data.contains("demos_per_task") && data.at("demos_per_task") != demos;
-  });
-}
-
 void write_title_and_rates(std::ostream& md, const ReportParts& parts) {
   const json& experiment = parts.experiment;
   const bool smoke = experiment.at("smoke");
@@ -609,6 +600,14 @@ json report_json(const ReportParts& parts, const json& block) {
 }
 
 }  // namespace
+
+bool rows_set_their_demos(const json& experiment) {
+  const json& demos = experiment.at("demos_per_task");
+  return std::any_of(experiment.at("rows").begin(), experiment.at("rows").end(), [&](const json& row) {
+    const json data = row.value("data", json::object());
+    return data.is_object() && data.contains("demos_per_task") && data.at("demos_per_task") != demos;
+  });
+}
 
 ReportSummary write_report(const fs::path& results_dir, const std::string& command) {
   RunContext context;

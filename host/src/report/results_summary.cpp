@@ -12,6 +12,7 @@
 #include <gambench/atomic_write.hpp>
 #include "report/mode_tables.hpp"
 #include "report/recorded_episodes.hpp"
+#include "report/report.hpp"
 #include "report/result_tables.hpp"
 #include "report/row_comparison.hpp"
 #include "report/statistics.hpp"
@@ -251,7 +252,8 @@ ResultsSummary write_results_summary(const fs::path& results_root, const std::st
     std::string commits;
     for (const auto& c : e.commits) commits += (commits.empty() ? "" : ", ") + c;
     sections << "**Size.** Training seeds [" << list(d.at("training_seeds")) << "], noise seeds ["
-             << list(d.at("noise_seeds")) << "], " << d.at("demos_per_task") << " demonstrations per task, "
+             << list(d.at("noise_seeds")) << "], " << d.at("demos_per_task") << " demonstrations per task"
+             << (rows_set_their_demos(d) ? " unless a row sets its own count" : "") << ", "
              << episodes << " episodes per row at most; " << e.cells_found << "/" << d.at("cells").size()
              << " cells recorded, from commit " << (commits.empty() ? "unknown" : commits)
              << (e.any_dirty ? " (dirty: not a publishable result)" : "") << ".\n\n"

@@ -11,6 +11,7 @@
 namespace gambench::host {
 namespace {
 
+using ::testing::AllOf;
 using ::testing::HasSubstr;
 using ::testing::Not;
 
@@ -62,6 +63,20 @@ class ResultsSummaryTest : public ::testing::Test {
   }
   fs::path root_;
 };
+
+TEST_F(ResultsSummaryTest, TheSizeSaysWhenARowSetsItsOwnDemoCount) {
+  write_experiment("shared_count", 20, 4, false);
+  write_experiment("own_count", 20, 4, false);
+  json description = json::parse(std::ifstream(root_ / "own_count" / "experiment.json"));
+  description["rows"][1]["data"] = {{"demos_per_task", 200}};
+  std::ofstream(root_ / "own_count" / "experiment.json") << description.dump();
+  const std::string md = write_results_summary(root_, "x", [](const fs::path&) { return "current"; }).markdown;
+  const std::size_t own = md.find("## own_count"), shared = md.find("## shared_count");
+  ASSERT_NE(own, std::string::npos);
+  ASSERT_NE(shared, std::string::npos);
+  EXPECT_THAT(md.substr(own, shared - own), HasSubstr("50 demonstrations per task unless a row sets its own count, "));
+  EXPECT_THAT(md.substr(shared), AllOf(HasSubstr("50 demonstrations per task, "), Not(HasSubstr("its own count"))));
+}
 
 TEST_F(ResultsSummaryTest, VerdictNeedsSignificanceAndADirection) {
   EXPECT_EQ(claim_verdict(0.6, 0.4, 0.01), ClaimVerdict::agrees);
