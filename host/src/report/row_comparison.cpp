@@ -92,8 +92,9 @@ RowComparison compare_recorded_rows(const fs::path& experiment_dir, const std::s
                                 std::to_string(second_success.size()) +
                                 " episodes) have no recorded episode in common");
   }
-  std::sort(out.by_training_seed.begin(), out.by_training_seed.end(),
-            [](const auto& a, const auto& b) { return a.first < b.first; });
+  const auto by_key = [](const auto& a, const auto& b) { return a.first < b.first; };
+  std::sort(out.by_task.begin(), out.by_task.end(), by_key);
+  std::sort(out.by_training_seed.begin(), out.by_training_seed.end(), by_key);
   return out;
 }
 

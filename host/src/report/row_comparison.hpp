@@ -22,7 +22,7 @@ struct PairedCounts {
 struct RowComparison {
   std::string first, second;              // row ids
   std::string first_label, second_label;  // as experiment.json names them
-  std::vector<std::pair<std::string, PairedCounts>> by_task;  // "task", or "task (shift)"; first-seen order
+  std::vector<std::pair<std::string, PairedCounts>> by_task;  // "task", or "task (shift)"; by name
   std::vector<std::pair<std::int64_t, PairedCounts>> by_training_seed;  // ascending
   PairedCounts all;
 };

@@ -51,25 +51,26 @@ TEST_F(RowComparisonTest, CountsEachTaskAndSeedFromThePairedEpisodesOnly) {
       episode("b", seed, "x", i, i >= 3 && i < 10);
     }
   }
-  // Task y at seed 0 only: a solves all 4, b none.
-  for (int i = 0; i < 4; ++i) episode("a", 0, "y", i, true), episode("b", 0, "y", i, false);
-  episode("a", 1, "y", 0, true);  // no pair in b: left out
+  // Task w at seed 0 only, written after x but listed first (by name): a solves all 4, b none.
+  for (int i = 0; i < 4; ++i) episode("a", 0, "w", i, true), episode("b", 0, "w", i, false);
+  episode("a", 1, "w", 0, true);  // no pair in b: left out
   episode("c", 0, "x", 0, true);  // another row: ignored
 
   const RowComparison c = compare_recorded_rows(dir_, "a", "b");
   EXPECT_EQ(c.first_label, "Row A");
   ASSERT_EQ(c.by_task.size(), 2u);
-  EXPECT_EQ(c.by_task[0].first, "x");
-  const PairedCounts& x = c.by_task[0].second;
+  EXPECT_EQ(c.by_task[0].first, "w");
+  EXPECT_EQ(c.by_task[1].first, "x");
+  const PairedCounts& x = c.by_task[1].second;
   EXPECT_EQ(x.pairs, 24);
   EXPECT_EQ(x.first_solved, 12);
   EXPECT_EQ(x.second_solved, 14);
   EXPECT_EQ(x.only_first, 6);   // 0-2 at each seed
   EXPECT_EQ(x.only_second, 8);  // 6-9 at each seed
   EXPECT_DOUBLE_EQ(x.mcnemar_p(), mcnemar_exact_p(6, 8));
-  const PairedCounts& y = c.by_task[1].second;
-  EXPECT_EQ(y.pairs, 4);
-  EXPECT_EQ(y.only_first, 4);
+  const PairedCounts& w = c.by_task[0].second;
+  EXPECT_EQ(w.pairs, 4);
+  EXPECT_EQ(w.only_first, 4);
   EXPECT_EQ(c.all.pairs, 28);
   EXPECT_EQ(c.all.only_first, 10);
   EXPECT_EQ(c.all.only_second, 8);
