@@ -18,6 +18,7 @@
 #include "report/failure_tables.hpp"
 #include "report/mode_tables.hpp"
 #include "report/result_tables.hpp"
+#include "report/row_comparison.hpp"
 #include "report/statistics.hpp"
 
 namespace gambench::host {
@@ -361,20 +362,13 @@ struct McNemarResults {
   std::vector<std::vector<json>> p_values;  // [row][column]
 };
 
-// The pairs of `row` and `reference` in column c, and those only one of them solved.
-struct PairCounts {
-  std::int64_t only_row = 0, only_reference = 0, pairs = 0;
-};
-
-PairCounts pair_counts(const Row& row, const Row& reference, const ColumnOfStratum& column_of, std::size_t c) {
-  PairCounts counts;
+// The pairs of `row` (first) and `reference` (second) in column c.
+PairedCounts pair_counts(const Row& row, const Row& reference, const ColumnOfStratum& column_of, std::size_t c) {
+  PairedCounts counts;
   for (const auto& [key, solved] : row.success) {
     if (column_of[std::get<1>(key)] != c) continue;
     const auto other = reference.success.find(key);
-    if (other == reference.success.end()) continue;
-    ++counts.pairs;
-    counts.only_row += solved && !other->second;
-    counts.only_reference += !solved && other->second;
+    if (other != reference.success.end()) counts.add(solved, other->second);
   }
   return counts;
 }
@@ -391,7 +385,8 @@ McNemarResults mcnemar_results(const RowSet& set, const ColumnLayout& layout) {
     const Row& ref = set.of(row.reference);
     std::vector<std::string> line{row.label, ref.label};
     for (std::size_t c = 0; c < columns.size(); ++c) {
-      const auto [only_row, only_ref, pairs] = pair_counts(row, ref, layout.column_of, c);
+      const PairedCounts counts = pair_counts(row, ref, layout.column_of, c);
+      const std::int64_t only_row = counts.only_first, only_ref = counts.only_second, pairs = counts.pairs;
       if (pairs == 0) {
         line.push_back("no pairs");
         continue;
