@@ -4,6 +4,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS CXX)
 find_package(PNG REQUIRED)
+find_package(ZLIB REQUIRED)
 
 # The SDK: header-only, the only headers a plugin includes.
 add_library(gambench_sdk INTERFACE)
@@ -43,6 +44,7 @@ add_library(gambench_host STATIC
   # files/: files the host reads and writes
   src/files/demo_file.cpp
   src/files/file_lock.cpp
+  src/files/gzip_file.cpp
   src/files/hdf5_write.cpp
   src/files/png_file.cpp
   src/files/run_metadata.cpp
@@ -88,7 +90,8 @@ add_library(gambench_host STATIC
 add_dependencies(gambench_host gambench_git_info)
 target_include_directories(gambench_host PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/src")
 target_link_libraries(gambench_host PUBLIC gambench::sdk Boost::filesystem tomlplusplus::tomlplusplus
-                                           nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} ${HDF5_CXX_LIBRARIES} PNG::PNG)
+                                           nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} ${HDF5_CXX_LIBRARIES} PNG::PNG
+                                           ZLIB::ZLIB)
 target_include_directories(gambench_host SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(gambench_host PUBLIC "GAMBENCH_PLUGIN_BUILD_TYPE=\"$<CONFIG>\"")
 gambench_set_warnings(gambench_host)

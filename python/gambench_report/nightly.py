@@ -4,7 +4,9 @@ episodes (training seed, noise seed, grid index) ran both nights, the exact McNe
 test pairs them; otherwise Fisher's exact test compares the two rates. A change of the
 build fingerprint or of a row's configuration is flagged beside the verdict."""
 
+import gzip
 import json
+import zlib
 from math import comb
 from pathlib import Path
 
@@ -34,10 +36,16 @@ def fisher_exact_p(a, n1, b, n2):
 def read_episodes(directory):
     """(variant, task, shift) -> {(training seed, noise seed, index): success}."""
     episodes = {}
-    path = directory / "episodes.jsonl"
+    path = directory / "episodes.jsonl.gz"
+    if not path.exists() and (directory / "episodes.jsonl").exists():
+        path = directory / "episodes.jsonl"  # a night kept before the episodes were compressed
     if not path.exists():
-        raise SystemExit(f"{path}: missing; the night's results must keep episodes.jsonl")
-    for number, line in enumerate(path.read_text().splitlines(), 1):
+        raise SystemExit(f"{path}: missing; the night's results must keep episodes.jsonl.gz")
+    try:
+        text = gzip.decompress(path.read_bytes()) if path.suffix == ".gz" else path.read_bytes()
+    except (OSError, EOFError, zlib.error) as error:
+        raise SystemExit(f"{path}: corrupt gzip file ({error})")
+    for number, line in enumerate(text.decode().splitlines(), 1):
         if not line.strip():
             continue
         try:

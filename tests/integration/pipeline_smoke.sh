@@ -27,7 +27,7 @@ if pgrep -f "cell .*--cache $work/cache" > /dev/null; then echo "cells outlived 
 if grep -q "collecting" "$work/first.err"; then echo "the resumed run collected demos again"; exit 1; fi
 table="$work/results/ablation-smoke/table.md"
 test -f "$table" || { echo "no $table"; exit 1; }
-for f in table.csv episodes.jsonl report.json experiment.json; do
+for f in table.csv episodes.jsonl.gz report.json experiment.json; do
   test -s "$work/results/ablation-smoke/$f" || { echo "missing $f"; exit 1; }
 done
 grep -q "SMOKE RUN" "$table" || { echo "table does not say it is a smoke run"; exit 1; }

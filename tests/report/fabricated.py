@@ -1,6 +1,7 @@
 """Results directories with known numbers, written as `gambench report` writes them,
 for the report package's tests."""
 
+import gzip
 import json
 from pathlib import Path
 
@@ -13,7 +14,7 @@ def episode(variant, task, training_seed, index, success, shift="none", noise_se
 def write_results(directory, rows, successes, tasks=("a", "b"), n=24, fingerprint="build=Release",
                   training_seeds=(0, 1)):
     """rows: [(id, policy, config, reference)]; successes: {(variant, task, seed): k}
-    episodes solved of n per training seed. Writes report.json and episodes.jsonl."""
+    episodes solved of n per training seed. Writes report.json and episodes.jsonl.gz."""
     directory = Path(directory)
     directory.mkdir(parents=True, exist_ok=True)
     counts, lines = [], []
@@ -37,6 +38,6 @@ def write_results(directory, rows, successes, tasks=("a", "b"), n=24, fingerprin
                           "command": "test", "end_time": "2026-12-17T00:00:00Z"},
               "data": {"experiment": experiment, "counts": counts, "missing_cells": [], "cells": []}}
     (directory / "report.json").write_text(json.dumps(report))
-    (directory / "episodes.jsonl").write_text("\n".join(lines) + "\n")
+    (directory / "episodes.jsonl.gz").write_bytes(gzip.compress(("\n".join(lines) + "\n").encode(), mtime=0))
     (directory / "table.md").write_text("# Fabricated\n\n| Variant | a |\n| --- | ---: |\n| x | **1.0** |\n")
     return directory

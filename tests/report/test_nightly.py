@@ -1,3 +1,4 @@
+import gzip
 import os
 import subprocess
 import sys
@@ -68,6 +69,24 @@ class Nightly(unittest.TestCase):
             self.assertEqual(compare_nights(previous, current, out), 0)
             self.assertIn("**0 regressed, 0 improved, 4 unchanged.**", out.read_text())
 
+    def test_a_night_kept_before_the_compression_still_reads(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            previous, current = self.nights(tmp, EQUAL)
+            compressed = previous / "ablation" / "episodes.jsonl.gz"
+            (previous / "ablation" / "episodes.jsonl").write_bytes(gzip.decompress(compressed.read_bytes()))
+            compressed.unlink()
+            out = Path(tmp) / "nightly.md"
+            self.assertEqual(compare_nights(previous, current, out), 0)
+            self.assertIn("**0 regressed, 0 improved, 4 unchanged.**", out.read_text())
+
+    def test_a_corrupt_episodes_file_names_itself(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            previous, current = self.nights(tmp, EQUAL)
+            compressed = current / "ablation" / "episodes.jsonl.gz"
+            compressed.write_bytes(compressed.read_bytes()[:40])
+            with self.assertRaisesRegex(SystemExit, r"2026-12-17/ablation/episodes.jsonl.gz: corrupt gzip file"):
+                compare_nights(previous, current, Path(tmp) / "nightly.md")
+
 
 class NightlyScript(unittest.TestCase):
     def test_compare_keeps_tonight_and_fails_on_a_regression(self):
@@ -82,7 +101,7 @@ class NightlyScript(unittest.TestCase):
             env = dict(os.environ, GAMBENCH_RESULTS=str(root), GAMBENCH_PYTHON=sys.executable)
             result = subprocess.run(["bash", str(script), "--compare"], env=env, capture_output=True, text=True)
             self.assertEqual(result.returncode, 1, result.stdout + result.stderr)
-            kept = list((root / "history").glob("*/ablation/episodes.jsonl"))
+            kept = list((root / "history").glob("*/ablation/episodes.jsonl.gz"))
             self.assertEqual(len(kept), 2)
             text = (root / "nightly.md").read_text()
             self.assertIn("against 2000-01-01", text)

@@ -7,6 +7,7 @@ add_executable(host_unit_tests
   host/suggest_test.cpp
   host/fingerprint_test.cpp
   host/png_file_test.cpp
+  host/gzip_file_test.cpp
   host/demo_file_test.cpp
   host/demo_selection_test.cpp
   host/temporal_ensemble_test.cpp

@@ -108,7 +108,7 @@ int run_pipeline(const GlobalOptions& global, const PipelineOptions& options) {
       host::run_experiment(plan, *chosen, {command_line(options, "run"), options.from_cache, options.jobs, &children});
   if (outcome.detached) return kExitOk;
   std::cout << outcome.report.markdown << "\nwrote " << (plan.results / "table.md").string()
-            << ", table.csv, episodes.jsonl, report.json (" << outcome.report.cells_found << "/"
+            << ", table.csv, episodes.jsonl.gz, report.json (" << outcome.report.cells_found << "/"
             << outcome.report.cells_expected << " cells, "
             << host::format_minutes(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()) << ")\n";
   print_pages_outcome(outcome.pages);

@@ -1,8 +1,10 @@
 #include "report/recorded_episodes.hpp"
 
-#include <fstream>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
+
+#include "files/gzip_file.hpp"
 
 namespace gambench::host {
 namespace {
@@ -27,10 +29,19 @@ std::optional<RecordedEpisode> episode_of(const json& record) {
 
 }  // namespace
 
+std::filesystem::path episodes_file_of(const std::filesystem::path& results_dir) {
+  const std::filesystem::path compressed = results_dir / kEpisodesFile, plain = results_dir / kPlainEpisodesFile;
+  return !std::filesystem::exists(compressed) && std::filesystem::exists(plain) ? plain : compressed;
+}
+
+void write_recorded_episodes(const std::filesystem::path& results_dir, std::string_view jsonl) {
+  write_gzip_file_atomically(results_dir / kEpisodesFile, jsonl);
+  std::filesystem::remove(results_dir / kPlainEpisodesFile);
+}
+
 void for_each_recorded_episode(const std::filesystem::path& episodes_file,
                                const std::function<void(const RecordedEpisode&)>& visit) {
-  std::ifstream in(episodes_file);
-  if (!in) throw std::runtime_error(episodes_file.string() + ": cannot be read");
+  std::istringstream in(read_gzip_file(episodes_file));
   std::string line;
   for (std::size_t number = 1; std::getline(in, line); ++number) {
     if (line.empty()) continue;

@@ -17,6 +17,7 @@
 #include "report/cell_name.hpp"
 #include "report/failure_tables.hpp"
 #include "report/mode_tables.hpp"
+#include "report/recorded_episodes.hpp"
 #include "report/result_tables.hpp"
 #include "report/row_comparison.hpp"
 #include "report/statistics.hpp"
@@ -287,7 +288,7 @@ RowSet rows_of(const json& experiment, std::size_t columns) {
 
 // What the cells' files add up to, beside the rows' tallies.
 struct CellsRead {
-  std::string episodes_text;  // episodes.jsonl
+  std::string episodes_text;  // episodes.jsonl.gz, uncompressed
   std::vector<std::string> missing;
   std::set<std::pair<std::string, bool>> commits;  // where the cells were computed, and whether dirty
   json summaries = json::array();
@@ -627,7 +628,7 @@ ReportSummary write_report(const fs::path& results_dir, const std::string& comma
   summary.cells_expected = cells.expected;
   write_file_atomically(results_dir / "table.md", summary.markdown);
   write_file_atomically(results_dir / "table.csv", render_csv(csv_table(parts)));
-  write_file_atomically(results_dir / "episodes.jsonl", cells.episodes_text);
+  write_recorded_episodes(results_dir, cells.episodes_text);
   write_file_atomically(results_dir / "report.json", report_json(parts, block).dump(2) + "\n");
   return summary;
 }

@@ -1,6 +1,6 @@
 // The tables of an experiment, rebuilt from its results directory alone
 // (experiment.json and cells/*.json): table.md laid out like the paper's table,
-// table.csv, episodes.jsonl and report.json with the context block.
+// table.csv, episodes.jsonl.gz and report.json with the context block.
 #pragma once
 
 #include <filesystem>

@@ -46,7 +46,7 @@ RecordedExperiment read_experiment(const fs::path& dir) {
   e.folder = dir.filename().string();
   e.description = read_json_file(dir / "experiment.json");
   std::map<std::pair<std::string, std::string>, std::int64_t> strata;
-  for_each_recorded_episode(dir / "episodes.jsonl", [&](const RecordedEpisode& episode) {
+  for_each_recorded_episode(episodes_file_of(dir), [&](const RecordedEpisode& episode) {
     const auto stratum =
         strata.emplace(std::make_pair(episode.task, episode.shift), static_cast<std::int64_t>(strata.size()))
             .first->second;
@@ -208,14 +208,14 @@ ResultsSummary write_results_summary(const fs::path& results_root, const std::st
   std::vector<fs::path> folders;
   for (const auto& entry : fs::directory_iterator(results_root)) {
     if (entry.is_directory() && fs::exists(entry.path() / "experiment.json") &&
-        fs::exists(entry.path() / "episodes.jsonl")) {
+        fs::exists(episodes_file_of(entry.path()))) {
       folders.push_back(entry.path());
     }
   }
   std::sort(folders.begin(), folders.end());
   if (folders.empty()) {
     throw std::runtime_error(results_root.string() +
-                             ": no experiment results in it (no sub-folder with experiment.json and episodes.jsonl; "
+                             ": no experiment results in it (no sub-folder with experiment.json and episodes.jsonl.gz; "
                              "'gambench run' writes them)");
   }
 

@@ -2,7 +2,7 @@
 // question, its size and commit, each row's success with the seed bootstrap interval,
 // and each claim of the paper it tests, with the paired p-value and whether the
 // recorded cells agree. Written from the results alone (experiment.json,
-// episodes.jsonl, report.json of each experiment), never by hand.
+// episodes.jsonl.gz, report.json of each experiment), never by hand.
 #pragma once
 
 #include <filesystem>
@@ -27,7 +27,7 @@ const char* to_string(ClaimVerdict verdict);
 using TableStatus = std::function<std::string(const std::filesystem::path& recorded_folder)>;
 
 // Reads every immediate sub-folder of `results_root` that holds experiment.json and
-// episodes.jsonl (sorted by name) and writes results_root/README.md. Throws
+// an episodes file (episodes.jsonl.gz, or an older folder's episodes.jsonl; sorted by name) and writes results_root/README.md. Throws
 // std::runtime_error naming the folder when it holds no experiment, and naming the
 // file of any experiment that cannot be read.
 ResultsSummary write_results_summary(const std::filesystem::path& results_root, const std::string& command,

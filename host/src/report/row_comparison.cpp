@@ -73,7 +73,7 @@ RowComparison compare_recorded_rows(const fs::path& experiment_dir, const std::s
     throw std::invalid_argument(experiment_dir.string() + ": compares row '" + first + "' with itself");
   }
   std::map<EpisodeKey, bool> first_success, second_success;
-  for_each_recorded_episode(experiment_dir / "episodes.jsonl", [&](const RecordedEpisode& e) {
+  for_each_recorded_episode(episodes_file_of(experiment_dir), [&](const RecordedEpisode& e) {
     if (e.variant != first && e.variant != second) return;
     (e.variant == first ? first_success : second_success)[{e.training_seed, e.task, e.shift, e.noise_seed, e.index}] =
         e.success;

@@ -27,7 +27,7 @@ struct RowComparison {
   PairedCounts all;
 };
 
-// Reads experiment_dir's experiment.json and episodes.jsonl (what `gambench report`
+// Reads experiment_dir's experiment.json and episodes.jsonl.gz (what `gambench report`
 // writes). Throws std::invalid_argument naming the folder for a row id the experiment
 // does not have (listing those it has), the same id twice, or rows with no episode in
 // common; std::runtime_error naming the file for a missing or malformed file.

@@ -15,6 +15,7 @@
 
 #include "command_runner.hpp"
 #include "files/demo_file.hpp"
+#include "files/gzip_file.hpp"
 
 namespace {
 
@@ -349,7 +350,7 @@ TEST_F(RunRobustness, ATruncatedCachedCellIsNamedMovedAsideAndComputedAgain) {
   const std::string arguments = run_arguments(experiment({{"a", ""}, {"b", ", train.steps = 3"}}), "--jobs 1");
   const CommandRun first = run(arguments);
   ASSERT_EQ(first.exit_code, 0) << first.output;
-  const std::string episodes = read_text(dir_ / "results" / "robust" / "episodes.jsonl");
+  const std::string episodes = gambench::host::read_gzip_file(dir_ / "results" / "robust" / "episodes.jsonl.gz");
   fs::path truncated;
   for (const auto& entry : fs::directory_iterator(dir_ / "cache" / "cells")) {
     const std::string name = entry.path().filename().string();
@@ -367,7 +368,7 @@ TEST_F(RunRobustness, ATruncatedCachedCellIsNamedMovedAsideAndComputedAgain) {
       << second.output;
   EXPECT_THAT(second.output, HasSubstr("1/2 cells already finished (cache)")) << second.output;
   EXPECT_TRUE(fs::exists(truncated.string() + ".corrupt"));
-  EXPECT_EQ(read_text(dir_ / "results" / "robust" / "episodes.jsonl"), episodes);
+  EXPECT_EQ(gambench::host::read_gzip_file(dir_ / "results" / "robust" / "episodes.jsonl.gz"), episodes);
 }
 
 TEST_F(RunRobustness, TwoRunsOverOneCacheComputeNothingTwice) {

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "report/recorded_episodes.hpp"
 #include "report/statistics.hpp"
 #include "../../support/expect_throws_message.hpp"
 
@@ -89,9 +90,12 @@ TEST_F(Report, BoldsOnlyASeparatedBestAndPairsEpisodesForMcNemar) {
   char p[32];
   std::snprintf(p, sizeof(p), "%.1e", mcnemar_exact_p(0, 18));
   EXPECT_THAT(summary.markdown, HasSubstr(std::string(p) + " (0/18)")) << summary.markdown;
-  for (const char* file : {"table.md", "table.csv", "episodes.jsonl", "report.json"}) {
+  for (const char* file : {"table.md", "table.csv", "episodes.jsonl.gz", "report.json"}) {
     EXPECT_TRUE(fs::exists(dir_ / file)) << file;
   }
+  std::size_t episodes = 0;
+  for_each_recorded_episode(dir_ / "episodes.jsonl.gz", [&](const RecordedEpisode&) { ++episodes; });
+  EXPECT_EQ(episodes, 48u);  // both rows' 24 episodes, compressed
   std::ifstream csv(dir_ / "table.csv");
   std::string header;
   std::getline(csv, header);

@@ -114,7 +114,7 @@ TEST_F(RowComparisonTest, AMalformedLineIsNamedByFileAndLine) {
                                  HasSubstr("episodes.jsonl:2: not an episode record"));
   fs::remove(dir_ / "episodes.jsonl");
   GAMBENCH_EXPECT_THROWS_MESSAGE(compare_recorded_rows(dir_, "a", "b"), std::runtime_error,
-                                 HasSubstr("episodes.jsonl: cannot be read"));
+                                 HasSubstr("episodes.jsonl.gz: cannot be read"));
 }
 
 }  // namespace
