@@ -85,6 +85,8 @@ ConfigSchema claim_schema() {
   schema.real("entropy_above", 0.0, 0.0, 1.0,
               "instead of worse: the normalised entropy of better's successful episodes' modes exceeds this");
   schema.string("suite", "", "judge the claim on this [[suite]]'s episodes only (default: every column)");
+  schema.add({"gap_shrinks_to", ValueKind::string_list, ConfigValue{std::vector<std::string>{}}, {}, {}, {},
+              "[better, worse] of a second pair: better's lead over worse is larger than this pair's"});
   return schema;
 }
 
@@ -468,7 +470,8 @@ class ExperimentReader final {
     const Config fields = validate_table(table, claim_schema(), location_of(table), "[[claim]]", diagnostics_);
     if (!fields.contains("text") || !fields.contains("better")) return;
     ExperimentClaim claim{fields.string("text"), fields.string("better"), fields.string("worse"), fields.string("suite"),
-                          std::nullopt};
+                          std::nullopt, fields.contains("gap_shrinks_to") ? fields.string_list("gap_shrinks_to")
+                                                                         : std::vector<std::string>{}};
     if (table.contains("entropy_above")) {
       if (!fields.contains("entropy_above")) return;  // out of range or not a number: already reported
       claim.entropy_above = fields.real("entropy_above");
@@ -490,7 +493,22 @@ class ExperimentReader final {
     if (claim.better == claim.worse) {
       diagnostics_.push_back({location_of(table), "[[claim]] compares '" + claim.better + "' with itself"});
     }
+    if (table.contains("gap_shrinks_to")) check_gap_pair(claim, table);
     experiment_.claims.push_back(std::move(claim));
+  }
+
+  // gap_shrinks_to: two distinct variant ids, a pair other than better and worse.
+  void check_gap_pair(const ExperimentClaim& claim, const toml::table& table) {
+    const toml::node& where = *table.get("gap_shrinks_to");
+    const std::vector<std::string>& pair = claim.gap_shrinks_to;
+    if (pair.size() != 2 || pair[0] == pair[1] || claim.worse.empty() ||
+        (pair[0] == claim.better && pair[1] == claim.worse)) {
+      diagnostics_.push_back({location_of(where), "[[claim]] '" + claim.text +
+                                                      "' gap_shrinks_to must be [\"better\", \"worse\"]: two "
+                                                      "different variant ids, beside worse, other than better and worse"});
+      return;
+    }
+    for (const std::string& id : pair) check_variant_id(id, where, "[[claim]] gap_shrinks_to");
   }
 
   void read_representation() {

@@ -53,12 +53,15 @@ struct SlurmSettings {
 // A claim of the paper's that the table tests: the variant `better` solves more
 // episodes than `worse` (paired over the same episodes, all columns pooled); or, with
 // `entropy_above` instead of `worse`, the modes of `better`'s successful episodes have a
-// normalised entropy above that bound (it keeps the demonstrated modes).
+// normalised entropy above that bound (it keeps the demonstrated modes); or, with
+// `gap_shrinks_to` beside `worse`, the gap from `better` down to `worse` is larger than
+// the gap between that pair's rows (e.g. a baseline's lead at 50 demos against 200).
 struct ExperimentClaim {
   std::string text;  // as the paper states it, e.g. "SAF and ALP together beat neither"
   std::string better, worse;  // variant ids; worse empty for an entropy claim
   std::string suite;  // only the episodes of this suite's tasks; empty: every column
   std::optional<double> entropy_above;
+  std::vector<std::string> gap_shrinks_to;  // empty, or {better, worse} of the smaller gap
 };
 
 // [representation]: after the tables, `gambench analyze` on the checkpoints of these

@@ -276,6 +276,7 @@ nlohmann::json experiment_description(const PipelinePlan& plan) {
   for (const auto& c : e.claims) {
     claims.push_back({{"text", c.text}, {"better", c.better}, {"worse", c.worse}, {"suite", c.suite}});
     if (c.entropy_above) claims.back()["entropy_above"] = *c.entropy_above;
+    if (!c.gap_shrinks_to.empty()) claims.back()["gap_shrinks_to"] = c.gap_shrinks_to;
   }
   return {{"name", e.name},
           {"key_scheme", kContentKeyScheme},

@@ -1,6 +1,7 @@
 #include "report/results_summary.hpp"
 
 #include <algorithm>
+#include <array>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -145,8 +146,68 @@ ClaimResult judge_entropy_claim(const RecordedExperiment& e, const json& claim) 
   return result;
 }
 
+// "better's lead over worse is larger than the second pair's": each configuration all
+// four rows ran gives d = (better - worse) - (second better - second worse); the exact
+// sign test on the episodes where d is not 0 decides, and the gaps' sign says which way.
+ClaimResult judge_gap_claim(const RecordedExperiment& e, const json& claim) {
+  const std::array<std::string, 4> ids{claim.at("better"), claim.at("worse"), claim.at("gap_shrinks_to").at(0),
+                                       claim.at("gap_shrinks_to").at(1)};
+  const std::string text = claim.at("text");
+  const auto gap_label = [&](std::size_t first) {
+    return label_of(e.description, ids[first]) + " - " + label_of(e.description, ids[first + 1]);
+  };
+  ClaimResult result;
+  const std::string suite = claim.value("suite", "");
+  std::array<const RowEpisodes*, 4> rows{};
+  std::array<std::optional<RowEpisodes>, 4> in_suite;  // a claim on one suite: its episodes only
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    const auto row = e.rows.find(ids[i]);
+    if (row == e.rows.end()) {
+      result.line = "| " + text + " | " + gap_label(0) + " | " + gap_label(2) + " | no episodes of " + ids[i] +
+                    " | not measured |";
+      return result;
+    }
+    rows[i] = &row->second;
+    if (!suite.empty()) rows[i] = &in_suite[i].emplace(restricted_to_suite(row->second, e.description, suite));
+  }
+  std::array<std::int64_t, 4> solved{};
+  std::int64_t shrank = 0, grew = 0, configurations = 0;
+  for (const auto& [key, first] : rows[0]->success) {
+    std::array<int, 4> s{first, 0, 0, 0};
+    bool in_all = true;
+    for (std::size_t i = 1; i < 4 && in_all; ++i) {
+      const auto other = rows[i]->success.find(key);
+      in_all = other != rows[i]->success.end();
+      if (in_all) s[i] = other->second;
+    }
+    if (!in_all) continue;
+    for (std::size_t i = 0; i < 4; ++i) solved[i] += s[i];
+    const int d = (s[0] - s[1]) - (s[2] - s[3]);
+    shrank += d > 0;
+    grew += d < 0;
+    ++configurations;
+  }
+  if (configurations == 0) {
+    result.line = "| " + text + " | " + gap_label(0) + " | " + gap_label(2) + " | no configuration all four rows ran |"
+                  " not measured |";
+    return result;
+  }
+  const auto points = [&](std::size_t first) {
+    return 100.0 * static_cast<double>(solved[first] - solved[first + 1]) / static_cast<double>(configurations);
+  };
+  const double p = mcnemar_exact_p(shrank, grew);
+  result.measured = true;
+  result.verdict = claim_verdict(points(0), points(2), p);
+  result.line = "| " + text + " | " + gap_label(0) + ": " + format_fixed(points(0), 1) + " points | " + gap_label(2) +
+                ": " + format_fixed(points(2), 1) + " points (" + std::to_string(configurations) +
+                " configurations all four ran) | " + format_p_value(p) + " (sign test, " + std::to_string(shrank) + "/" +
+                std::to_string(grew) + ") | " + to_string(result.verdict) + " |";
+  return result;
+}
+
 ClaimResult judge_claim(const RecordedExperiment& e, const json& claim) {
   if (claim.contains("entropy_above")) return judge_entropy_claim(e, claim);
+  if (!claim.value("gap_shrinks_to", json::array()).empty()) return judge_gap_claim(e, claim);
   const std::string better = claim.at("better"), worse = claim.at("worse");
   ClaimResult result;
   const auto b = e.rows.find(better), w = e.rows.find(worse);

@@ -221,6 +221,26 @@ TEST_F(ExperimentFile, AnEntropyClaimNamesABoundInsteadOfAWorseRow) {
   EXPECT_THAT(errors_of(std::string(kValid) + replace(claim, "0.8", "1.5")), ::testing::HasSubstr("entropy_above"));
 }
 
+TEST_F(ExperimentFile, AGapClaimNamesASecondPairOfRows) {
+  const std::string claim = "\n[[claim]]\ntext = \"the lead shrinks\"\nbetter = \"full\"\nworse = \"no_vel\"\n"
+                            "gap_shrinks_to = [\"no_vel\", \"full\"]\n";
+  const Experiment e = load_experiment(write(std::string(kValid) + claim), registry_, false, {});
+  ASSERT_EQ(e.claims.size(), 1u);
+  EXPECT_EQ(e.claims[0].gap_shrinks_to, (std::vector<std::string>{"no_vel", "full"}));
+  EXPECT_TRUE(load_experiment(write(std::string(kValid) + replace(claim, "gap_shrinks_to = [\"no_vel\", \"full\"]\n", "")),
+                              registry_, false, {})
+                  .claims[0]
+                  .gap_shrinks_to.empty());
+  const std::string bad_pair = "F:31:18: [[claim]] 'the lead shrinks' gap_shrinks_to must be";
+  for (const char* pair : {"[\"no_vel\"]", "[\"full\", \"full\"]", "[\"full\", \"no_vel\"]"}) {
+    EXPECT_THAT(errors_of(std::string(kValid) + replace(claim, "[\"no_vel\", \"full\"]", pair)),
+                ::testing::HasSubstr(bad_pair))
+        << pair;
+  }
+  EXPECT_EQ(errors_of(std::string(kValid) + replace(claim, "[\"no_vel\", \"full\"]", "[\"no_vel\", \"fulll\"]")),
+            "F:31:18: [[claim]] gap_shrinks_to 'fulll' is not a variant id (did you mean 'full'?)");
+}
+
 TEST_F(ExperimentFile, DuplicateVariantIdIsRefused) {
   EXPECT_EQ(errors_of(replace(kValid, "id = \"no_vel\"", "id = \"full\"")), "F:23:6: duplicate variant id 'full'");
 }

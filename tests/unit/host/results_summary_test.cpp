@@ -1,12 +1,15 @@
 // The results summary: claims judged from fabricated experiments with known outcomes.
 #include "report/results_summary.hpp"
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include "../../support/expect_throws_message.hpp"
+#include "report/statistics.hpp"
 
 namespace gambench::host {
 namespace {
@@ -143,6 +146,47 @@ TEST_F(ResultsSummaryTest, AClaimOnASuiteIsJudgedOnThatSuitesEpisodes) {
   EXPECT_THAT(md, HasSubstr("(24/0) | agrees |")) << md;
   EXPECT_THAT(md, HasSubstr("(0/24) | contradicts |")) << md;
   EXPECT_THAT(md, HasSubstr("(24/24) | not resolved (p >= 0.05) |")) << md;
+}
+
+// Over 48 configurations the baseline leads by 40 at "50" (48 against 8) and by 4 at
+// "200" (48 against 44): the lead shrinks on 36 configurations and grows on none. The
+// reversed claim contradicts; a row with no episodes is not measured.
+TEST_F(ResultsSummaryTest, AGapClaimComparesTwoLeadsByTheSignTest) {
+  const fs::path dir = root_ / "gaps";
+  fs::create_directories(dir);
+  const json shrinks = {{"text", "the lead shrinks"}, {"better", "base_50"}, {"worse", "gam_50"},
+                        {"gap_shrinks_to", {"base_200", "gam_200"}}};
+  json reversed = {{"text", "the lead grows"}, {"better", "base_200"}, {"worse", "gam_200"},
+                   {"gap_shrinks_to", {"base_50", "gam_50"}}};
+  json absent = shrinks;
+  absent["text"] = "missing row";
+  absent["gap_shrinks_to"] = {"base_200", "gam_400"};
+  json description = {{"name", "gaps"}, {"claims", {shrinks, reversed, absent}}, {"smoke", false},
+                      {"training_seeds", {0, 1}}, {"noise_seeds", {0}}, {"demos_per_task", 50},
+                      {"rows", {{{"id", "base_50"}}, {{"id", "gam_50"}}, {{"id", "base_200"}}, {{"id", "gam_200"}}}},
+                      {"cells", json::array()}};
+  std::ofstream(dir / "experiment.json") << description.dump();
+  std::ofstream episodes(dir / "episodes.jsonl");
+  for (const auto& [variant, solved] : std::map<std::string, int>{{"base_50", 24}, {"gam_50", 4}, {"base_200", 24}, {"gam_200", 22}}) {
+    for (int seed = 0; seed < 2; ++seed) {
+      for (int index = 0; index < 24; ++index) {
+        episodes << json{{"variant", variant}, {"training_seed", seed}, {"task", "a"}, {"shift", "none"}, {"seed", 0},
+                         {"index", index}, {"success", index < solved}}.dump()
+                 << "\n";
+      }
+    }
+  }
+  episodes.close();
+  const std::string md = write_results_summary(root_, "x", [](const fs::path&) { return "current"; }).markdown;
+  char p[32];
+  std::snprintf(p, sizeof(p), "%.1e", mcnemar_exact_p(36, 0));
+  EXPECT_THAT(md, HasSubstr("| the lead shrinks | base_50 - gam_50: 83.3 points | base_200 - gam_200: 8.3 points (48 "
+                            "configurations all four ran) | " + std::string(p) + " (sign test, 36/0) | agrees |"))
+      << md;
+  EXPECT_THAT(md, HasSubstr("(sign test, 0/36) | contradicts |")) << md;
+  EXPECT_THAT(md, HasSubstr("| missing row | base_50 - gam_50 | base_200 - gam_400 | no episodes of gam_400 | not "
+                            "measured |"))
+      << md;
 }
 
 TEST_F(ResultsSummaryTest, AFolderWithoutExperimentsIsAnErrorNamingIt) {
