@@ -86,16 +86,28 @@ def _settings(row, demos_per_task):
     return settings
 
 
+def _series_base(rows, policy, reference):
+    """The row a policy's series is measured from: the experiment's reference if it is
+    that policy's; else the policy's row that its other rows name as their reference
+    (a baseline whose own settings differ from the reference's, swept around itself);
+    else the experiment's reference."""
+    if reference["policy"] == policy:
+        return reference
+    own = [r for r in rows if r["policy"] == policy]
+    named = [r for r in own if any(o.get("reference") == r["id"] for o in own)]
+    return named[0] if named else reference
+
+
 def sweeps(rows, reference_id, demos_per_task=None):
     """{key: {policy: [(value, row id)]}} for every numeric key some rows sweep: rows
-    that differ from the reference row in that key (and perhaps the policy) alone. A
-    row's demo count is such a key, data.demos_per_task."""
+    that differ from their policy's base row (see _series_base) in that key (and
+    perhaps the policy) alone. A row's demo count is such a key, data.demos_per_task."""
     reference = next((r for r in rows if r["id"] == reference_id), None)
     if reference is None:
         return {}
-    base = _settings(reference, demos_per_task)
     found = {}
     for row in rows:
+        base = _settings(_series_base(rows, row["policy"], reference), demos_per_task)
         settings = _settings(row, demos_per_task)
         shared = set(settings) & set(base)
         changed = [k for k in shared if settings[k] != base[k] and k != "train.seed"]

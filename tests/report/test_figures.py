@@ -52,6 +52,23 @@ class Sweeps(unittest.TestCase):
         self.assertEqual(found["data.demos_per_task"]["regression"], [(200, "reg_200")])
         self.assertEqual(sweeps(rows[:1], "gam_50", 50), {})  # one count: nothing swept
 
+    def test_a_baseline_with_settings_of_its_own_is_swept_around_its_own_row(self):
+        rows = [
+            {"id": "gam_50", "policy": "gam", "config": {"k": 1024, "lr": 0.001}, "reference": ""},
+            {"id": "gam_200", "policy": "gam", "config": {"k": 1024, "lr": 0.001}, "reference": "gam_50",
+             "data": {"demos_per_task": 200}},
+            {"id": "reg_50", "policy": "regression", "config": {"lr": 0.01}, "reference": "gam_50"},
+            {"id": "reg_200", "policy": "regression", "config": {"lr": 0.01}, "reference": "reg_50",
+             "data": {"demos_per_task": 200}},
+        ]
+        found = sweeps(rows, "gam_50", 50)
+        self.assertEqual(sorted(found["data.demos_per_task"]["regression"]), [(50, "reg_50"), (200, "reg_200")])
+        self.assertEqual(sorted(found["data.demos_per_task"]["gam"]), [(50, "gam_50"), (200, "gam_200")])
+        # Without a row of its own policy to start from, the baseline's other lr keeps it out.
+        for row in rows:
+            row.pop("reference")
+        self.assertNotIn("regression", sweeps(rows, "gam_50", 50)["data.demos_per_task"])
+
     def test_no_sweep_without_a_reference_row(self):
         self.assertEqual(sweeps(self.ROWS, "missing"), {})
 
