@@ -470,8 +470,7 @@ class ExperimentReader final {
     const Config fields = validate_table(table, claim_schema(), location_of(table), "[[claim]]", diagnostics_);
     if (!fields.contains("text") || !fields.contains("better")) return;
     ExperimentClaim claim{fields.string("text"), fields.string("better"), fields.string("worse"), fields.string("suite"),
-                          std::nullopt, fields.contains("gap_shrinks_to") ? fields.string_list("gap_shrinks_to")
-                                                                         : std::vector<std::string>{}};
+                          std::nullopt, fields.string_list("gap_shrinks_to")};
     if (table.contains("entropy_above")) {
       if (!fields.contains("entropy_above")) return;  // out of range or not a number: already reported
       claim.entropy_above = fields.real("entropy_above");

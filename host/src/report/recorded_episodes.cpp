@@ -1,7 +1,8 @@
 #include "report/recorded_episodes.hpp"
 
+#include <algorithm>
 #include <optional>
-#include <sstream>
+#include <string_view>
 #include <stdexcept>
 
 #include "files/gzip_file.hpp"
@@ -41,14 +42,17 @@ void write_recorded_episodes(const std::filesystem::path& results_dir, std::stri
 
 void for_each_recorded_episode(const std::filesystem::path& episodes_file,
                                const std::function<void(const RecordedEpisode&)>& visit) {
-  std::istringstream in(read_gzip_file(episodes_file));
-  std::string line;
-  for (std::size_t number = 1; std::getline(in, line); ++number) {
+  const std::string text = read_gzip_file(episodes_file);
+  std::size_t number = 0;
+  for (std::size_t start = 0; start < text.size(); ++number) {
+    const std::size_t end = std::min(text.find('\n', start), text.size());
+    const std::string_view line(text.data() + start, end - start);
+    start = end + 1;
     if (line.empty()) continue;
     const json record = json::parse(line, nullptr, false);
     const std::optional<RecordedEpisode> episode = episode_of(record);
     if (!episode) {
-      throw std::runtime_error(episodes_file.string() + ":" + std::to_string(number) + ": not an episode record");
+      throw std::runtime_error(episodes_file.string() + ":" + std::to_string(number + 1) + ": not an episode record");
     }
     visit(*episode);
   }

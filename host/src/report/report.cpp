@@ -387,15 +387,14 @@ McNemarResults mcnemar_results(const RowSet& set, const ColumnLayout& layout) {
     std::vector<std::string> line{row.label, ref.label};
     for (std::size_t c = 0; c < columns.size(); ++c) {
       const PairedCounts counts = pair_counts(row, ref, layout.column_of, c);
-      const std::int64_t only_row = counts.only_first, only_ref = counts.only_second, pairs = counts.pairs;
-      if (pairs == 0) {
+      if (counts.pairs == 0) {
         line.push_back("no pairs");
         continue;
       }
-      const double p = mcnemar_exact_p(only_row, only_ref);
+      const double p = counts.mcnemar_p();
       out.p_values[r][c] = {
-          {"p", p}, {"reference", ref.id}, {"only_row", only_row}, {"only_reference", only_ref}, {"pairs", pairs}};
-      line.push_back(format_p_value(p) + " (" + std::to_string(only_row) + "/" + std::to_string(only_ref) + ")");
+          {"p", p}, {"reference", ref.id}, {"only_row", counts.only_first}, {"only_reference", counts.only_second}, {"pairs", counts.pairs}};
+      line.push_back(format_p_value(p) + " (" + std::to_string(counts.only_first) + "/" + std::to_string(counts.only_second) + ")");
     }
     out.table.rows.push_back(line);
   }
