@@ -392,9 +392,13 @@ McNemarResults mcnemar_results(const RowSet& set, const ColumnLayout& layout) {
         continue;
       }
       const double p = counts.mcnemar_p();
-      out.p_values[r][c] = {
-          {"p", p}, {"reference", ref.id}, {"only_row", counts.only_first}, {"only_reference", counts.only_second}, {"pairs", counts.pairs}};
-      line.push_back(format_p_value(p) + " (" + std::to_string(counts.only_first) + "/" + std::to_string(counts.only_second) + ")");
+      out.p_values[r][c] = {{"p", p},
+                            {"reference", ref.id},
+                            {"only_row", counts.only_first},
+                            {"only_reference", counts.only_second},
+                            {"pairs", counts.pairs}};
+      line.push_back(format_p_value(p) + " (" + std::to_string(counts.only_first) + "/" +
+                     std::to_string(counts.only_second) + ")");
     }
     out.table.rows.push_back(line);
   }
